@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(femesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FEMESH_BUILD_TESTS "Build the test suite" ON)
+option(FEMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel IOGeometry IOLegacy IOPLY IOXML FiltersCore FiltersVerdict)
+
+add_subdirectory(src/femesh)
+add_subdirectory(apps/femesh)
+
+if(FEMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FEMESH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+add_executable(femesh
+  main.cpp)
+target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(femesh PRIVATE femesh_lib CLI11::CLI11)
+# `make` builds build/femesh: put the executable at the top of the build tree.
+set_target_properties(femesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

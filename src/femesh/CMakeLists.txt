@@ -1,0 +1,13 @@
+# The femesh library. Each area adds its own sources (target_sources) in its
+# CMakeLists.txt, so the layout of the folders is the layout of the library.
+add_library(femesh_lib STATIC)
+set_target_properties(femesh_lib PROPERTIES OUTPUT_NAME femesh)
+target_include_directories(femesh_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(femesh_lib PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(femesh_lib
+  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE CGAL::CGAL ${VTK_LIBRARIES})
+
+foreach(area core surface blocks mesh quality io)
+  add_subdirectory(${area})
+endforeach()

@@ -1,0 +1,2 @@
+target_sources(femesh_lib PRIVATE
+  atomic_write.cpp)
