@@ -3,7 +3,8 @@
 add_library(femesh_lib STATIC)
 set_target_properties(femesh_lib PROPERTIES OUTPUT_NAME femesh)
 target_include_directories(femesh_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_options(femesh_lib PRIVATE -Wall -Wextra -Wpedantic)
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
+target_compile_options(femesh_lib PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(femesh_lib
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE CGAL::CGAL ${VTK_LIBRARIES})

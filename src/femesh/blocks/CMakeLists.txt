@@ -1,1 +1,3 @@
-# sources of femesh/blocks
+target_sources(femesh_lib PRIVATE
+  fit_block.cpp
+  block_divisions.cpp)

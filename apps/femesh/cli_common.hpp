@@ -1,0 +1,33 @@
+// What the CLI's commands share: progress, warnings, JSON output, formatting.
+// The CLI only parses, calls the library and prints.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "femesh/core/phase_log.hpp"
+#include "femesh/quality/hex_quality.hpp"
+
+namespace femesh::cli {
+
+// Flags every command has.
+struct CommonFlags {
+  bool json = false;   // machine-readable summary on stdout
+  bool quiet = false;  // no progress on stderr
+};
+void add_common_flags(CLI::App& app, CommonFlags& flags);
+
+// A PhaseLog that prints progress on stderr when it is a terminal and not quiet.
+PhaseLog make_phase_log(const CommonFlags& flags);
+
+// Warnings always go to stderr (also with --quiet and --json): they name defects.
+void print_warnings(const std::vector<std::string>& warnings);
+
+nlohmann::json phases_json(const PhaseLog& log);
+
+// Quality summary as a human table.
+std::string quality_table(const QualitySummary& s);
+
+}  // namespace femesh::cli

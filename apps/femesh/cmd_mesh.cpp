@@ -1,0 +1,93 @@
+// femesh mesh SURFACE -o OUT... : the main job.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mesh_outputs.hpp"
+#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/mesh/result_json.hpp"
+#include "femesh/surface/read_surface.hpp"
+
+namespace femesh::cli {
+namespace {
+
+struct MeshArgs {
+  std::string surface;
+  std::vector<std::string> outputs;
+  double scale = 1.0;
+  std::string divisions;
+  double element_size = 0;
+  bool oriented = false;
+  double padding = 0;
+  int smooth = SmoothOptions{}.iterations;
+  std::int64_t max_elements = SeedOptions{}.max_hexes;
+  CommonFlags flags;
+};
+
+void run_mesh(const MeshArgs& a) {
+  check_mesh_outputs(a.outputs);
+  PhaseLog log = make_phase_log(a.flags);
+  const LoadedSurface loaded =
+      log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
+
+  MeshSurfaceOptions options;
+  options.block = {.oriented = a.oriented, .padding = a.padding};
+  options.seeds.max_hexes = a.max_elements;
+  if (!a.divisions.empty()) options.seeds.divisions = parse_divisions(a.divisions);
+  if (a.element_size != 0) options.seeds.element_size = a.element_size;
+  options.mesh.smooth.iterations = a.smooth;
+
+  const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
+  print_warnings(r.warnings);
+  log.run("write", [&] {
+    write_mesh_outputs(a.outputs, r.mesh, r.quality, "femesh mesh of " + a.surface);
+  });
+
+  if (a.flags.json) {
+    nlohmann::json j = result_json(r);
+    j["command"] = "mesh";
+    j["surface"]["file"] = a.surface;
+    j["surface"]["scale"] = a.scale;
+    j["surface"]["clean"] = to_json(loaded.clean);
+    j["outputs"] = a.outputs;
+    j["phases"] = phases_json(log);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}), {:.2f} s\n", a.surface, r.mesh.num_nodes(),
+               r.mesh.num_hexes(), r.divisions[0], r.divisions[1], r.divisions[2],
+               log.total_seconds());
+    fmt::print("{}", quality_table(r.summary));
+    for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
+  }
+}
+
+}  // namespace
+
+void register_mesh(CLI::App& app) {
+  auto args = std::make_shared<MeshArgs>();
+  CLI::App* cmd = app.add_subcommand("mesh", "Mesh a closed triangle surface with hexahedra");
+  cmd->add_option("SURFACE", args->surface, "Surface file: .stl .obj .ply .vtk .vtp")->required();
+  cmd->add_option("-o,--output", args->outputs, "Output mesh, by extension: .inp (Abaqus) or .vtu; repeatable")
+      ->required();
+  cmd->add_option("--scale", args->scale, "Multiply coordinates by S (1000: metres to mm)");
+  cmd->add_option("--divisions", args->divisions, "Elements per block axis: N or I,J,K");
+  cmd->add_option("--element-size", args->element_size,
+                  "Target element size H: each axis gets ceil(length / H) elements")
+      ->excludes("--divisions");
+  cmd->add_flag("--oriented", args->oriented, "Align the block with the surface's principal axes");
+  cmd->add_option("--padding", args->padding, "Grow the block by P on every side (surface units)");
+  cmd->add_option("--smooth", args->smooth, "Laplacian smoothing iterations of the surface nodes")
+      ->capture_default_str();
+  cmd->add_option("--max-elements", args->max_elements, "Refuse meshes with more hexes than this")
+      ->capture_default_str();
+  add_common_flags(*cmd, args->flags);
+  cmd->footer(
+      "Without --divisions or --element-size, the element size gives about 8000 hexes.\n"
+      "Example: femesh mesh bone.vtp --scale 1000 --element-size 1 -o bone.inp -o bone.vtu");
+  cmd->callback([args] { run_mesh(*args); });
+}
+
+}  // namespace femesh::cli

@@ -1,0 +1,13 @@
+// The CLI's commands; each registers a subcommand whose callback does the work.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace femesh::cli {
+
+void register_mesh(CLI::App& app);     // femesh mesh SURFACE -o OUT...
+void register_info(CLI::App& app);     // femesh info SURFACE
+void register_quality(CLI::App& app);  // femesh quality MESH
+void register_demo(CLI::App& app);     // femesh demo [-o DIR]
+
+}  // namespace femesh::cli

@@ -1,0 +1,77 @@
+#include "femesh/blocks/fit_block.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "femesh/core/error.hpp"
+
+namespace femesh {
+namespace {
+
+// Principal axes of the surface as a thin shell: eigenvectors of the
+// covariance of the area distribution. For a triangle with vertices a, b, c the
+// second moment about its centroid-free origin is area/12 * (sum x x^T + 9 g g^T)
+// with g the centroid (exact integral of x x^T over a flat triangle).
+Mat3 principal_axes(const TriangleSurface& s) {
+  double area_sum = 0;
+  Vec3 first = Vec3::Zero();
+  Mat3 second = Mat3::Zero();
+  for (const Tri& t : s.triangles) {
+    const Vec3& a = s.points[t[0]];
+    const Vec3& b = s.points[t[1]];
+    const Vec3& c = s.points[t[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const Vec3 g = (a + b + c) / 3.0;
+    area_sum += area;
+    first += area * g;
+    second += area / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
+                             9.0 * g * g.transpose());
+  }
+  if (area_sum <= 0) return Mat3::Identity();
+  const Vec3 mean = first / area_sum;
+  const Mat3 cov = second / area_sum - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(cov);
+  Mat3 axes = eig.eigenvectors();
+  // Order the axes so that each is the one closest to x, y, z in turn (greedy),
+  // and point each into the positive half of that coordinate.
+  Mat3 ordered;
+  std::array<bool, 3> used{false, false, false};
+  for (int coord = 0; coord < 3; ++coord) {
+    int best = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (!used[k] && (best < 0 || std::abs(axes(coord, k)) > std::abs(axes(coord, best)))) best = k;
+    }
+    used[best] = true;
+    Vec3 a = axes.col(best);
+    if (a[coord] < 0) a = -a;
+    ordered.col(coord) = a;
+  }
+  if (ordered.determinant() < 0) ordered.col(2) = -ordered.col(2);
+  return ordered;
+}
+
+}  // namespace
+
+FittedBlock fit_block(const TriangleSurface& surface, const FitBlockOptions& options) {
+  if (surface.triangles.empty()) throw InputError("surface", "has no triangles to fit a block to");
+  if (!(options.padding >= 0) || !std::isfinite(options.padding)) {
+    throw InputError("--padding", "must be a finite distance >= 0");
+  }
+  FittedBlock block;
+  block.axes = options.oriented ? principal_axes(surface) : Mat3::Identity();
+  Bounds local;  // bounds in the block's frame
+  for (const Tri& t : surface.triangles) {
+    for (Index v : t) local.add(block.axes.transpose() * surface.points[v]);
+  }
+  local.min.array() -= options.padding;
+  local.max.array() += options.padding;
+  block.extent = local.size();
+  for (int c = 0; c < 8; ++c) {
+    Vec3 p;
+    for (int a = 0; a < 3; ++a) p[a] = hex::kCornerUvw[c][a] ? local.max[a] : local.min[a];
+    block.corners[c] = block.axes * p;
+  }
+  return block;
+}
+
+}  // namespace femesh

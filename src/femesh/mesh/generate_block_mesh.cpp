@@ -1,0 +1,82 @@
+#include "femesh/mesh/generate_block_mesh.hpp"
+
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "femesh/core/error.hpp"
+#include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/fill_transfinite.hpp"
+#include "femesh/mesh/project_nodes.hpp"
+
+namespace femesh {
+namespace {
+
+std::vector<Vec3> trilinear_nodes(const BlockCorners& corners, const BlockGrid& g) {
+  std::vector<Vec3> nodes(static_cast<size_t>(g.num_nodes()));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, g.nk()), [&](const tbb::blocked_range<Index>& r) {
+    for (Index k = r.begin(); k != r.end(); ++k) {
+      for (Index j = 0; j < g.nj(); ++j) {
+        for (Index i = 0; i < g.ni(); ++i) {
+          nodes[g.node(i, j, k)] = trilinear_point(corners, double(i) / g.div[0],
+                                                   double(j) / g.div[1], double(k) / g.div[2]);
+        }
+      }
+    }
+  });
+  return nodes;
+}
+
+void fill_hexes(const BlockGrid& g, bool flip, Index block_id, HexMesh& mesh) {
+  const size_t n = static_cast<size_t>(g.num_hexes());
+  mesh.hexes.resize(n);
+  mesh.hex_ijk.resize(n);
+  mesh.hex_block.assign(n, block_id);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, g.div[2]), [&](const tbb::blocked_range<Index>& r) {
+    for (Index k = r.begin(); k != r.end(); ++k) {
+      for (Index j = 0; j < g.div[1]; ++j) {
+        for (Index i = 0; i < g.div[0]; ++i) {
+          const size_t h = static_cast<size_t>(i + g.div[0] * (j + g.div[1] * k));
+          mesh.hexes[h] = g.hex(i, j, k, flip);
+          mesh.hex_ijk[h] = {i, j, k};
+        }
+      }
+    }
+  });
+}
+
+}  // namespace
+
+HexMesh generate_block_mesh(const BlockCorners& corners, const Divisions& divisions,
+                            const ClosestPointIndex* surface, const BlockMeshOptions& options,
+                            PhaseLog& log) {
+  for (Index d : divisions) {
+    if (d <= 0) throw InputError("--divisions", "every division must be >= 1");
+  }
+  const double orientation = block_orientation(corners);
+  if (!(orientation != 0) || !std::isfinite(orientation)) {
+    throw InputError("block", "is degenerate (zero volume): its corners are coplanar or coincide");
+  }
+  const BlockGrid grid{divisions};
+  HexMesh mesh;
+  mesh.nodes = log.run("trilinear nodes", [&] { return trilinear_nodes(corners, grid); });
+  const std::vector<Index> boundary = grid.boundary_nodes();
+  mesh.node_on_surface.assign(mesh.nodes.size(), 0);
+
+  if (surface != nullptr) {
+    log.run("project", [&] { project_nodes(*surface, boundary, mesh.nodes); });
+    if (options.smooth.iterations > 0) {
+      log.run("smooth", [&] {
+        const NodeAdjacency adjacency = quad_edge_adjacency(grid.num_nodes(), grid.boundary_quads());
+        smooth_surface_nodes(*surface, adjacency, boundary, options.smooth, mesh.nodes);
+      });
+    }
+    for (Index n : boundary) mesh.node_on_surface[n] = 1;
+  }
+  log.run("interpolate interior", [&] { fill_transfinite(grid, mesh.nodes); });
+  log.run("hexes", [&] { fill_hexes(grid, orientation < 0, options.block_id, mesh); });
+  return mesh;
+}
+
+}  // namespace femesh

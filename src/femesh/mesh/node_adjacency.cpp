@@ -1,0 +1,30 @@
+#include "femesh/mesh/node_adjacency.hpp"
+
+#include <algorithm>
+
+namespace femesh {
+
+NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads) {
+  // Each quad edge in both directions, then sort and deduplicate per row.
+  std::vector<std::pair<Index, Index>> pairs;
+  pairs.reserve(quads.size() * 8);
+  for (const auto& q : quads) {
+    for (int e = 0; e < 4; ++e) {
+      const Index a = q[e], b = q[(e + 1) % 4];
+      pairs.emplace_back(a, b);
+      pairs.emplace_back(b, a);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+
+  NodeAdjacency adj;
+  adj.offsets.assign(static_cast<size_t>(num_nodes) + 1, 0);
+  for (const auto& [a, b] : pairs) ++adj.offsets[a + 1];
+  for (Index n = 0; n < num_nodes; ++n) adj.offsets[n + 1] += adj.offsets[n];
+  adj.neighbours.resize(pairs.size());
+  for (size_t p = 0; p < pairs.size(); ++p) adj.neighbours[p] = pairs[p].second;
+  return adj;
+}
+
+}  // namespace femesh

@@ -1,0 +1,25 @@
+// Node-to-node adjacency along the edges of a quad surface, in compressed rows.
+//
+// Input: quads (#Q x 4 node indices into a mesh of num_nodes nodes). Output: for
+// every node n, neighbours[offsets[n] .. offsets[n+1]) are the distinct nodes
+// joined to n by a quad edge (none for nodes not on the quads).
+// Cost: O(#Q log) time, O(#Q) memory.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "femesh/core/types.hpp"
+
+namespace femesh {
+
+struct NodeAdjacency {
+  std::vector<Index> offsets;     // num_nodes + 1
+  std::vector<Index> neighbours;  // offsets.back()
+
+  Index degree(Index n) const { return offsets[n + 1] - offsets[n]; }
+};
+
+NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads);
+
+}  // namespace femesh

@@ -1,0 +1,3 @@
+femesh_add_test_exe(test_blocks
+  fit_block_test.cpp
+  block_divisions_test.cpp)

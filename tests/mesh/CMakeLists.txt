@@ -1,0 +1,3 @@
+femesh_add_test_exe(test_mesh
+  block_grid_test.cpp
+  fill_transfinite_test.cpp)
