@@ -28,6 +28,15 @@ nlohmann::json phases_json(const PhaseLog& log) {
   return j;
 }
 
+nlohmann::json clean_json(const SurfaceCleanReport& c) {
+  return {{"num_input_points", c.num_input_points},
+          {"num_input_cells", c.num_input_cells},
+          {"num_welded_points", c.num_welded_points},
+          {"num_dropped_triangles", c.num_dropped_triangles},
+          {"num_split_polygons", c.num_split_polygons},
+          {"weld_tolerance", c.weld_tolerance}};
+}
+
 std::string quality_table(const QualitySummary& s) {
   std::string out = fmt::format("{:<24}{:>14}{:>14}{:>14}\n", "metric", "min", "mean", "max");
   for (HexMetric m : kHexMetrics) {

@@ -9,6 +9,7 @@
 
 #include "femesh/core/phase_log.hpp"
 #include "femesh/quality/hex_quality.hpp"
+#include "femesh/surface/clean_surface.hpp"
 
 namespace femesh::cli {
 
@@ -26,6 +27,8 @@ PhaseLog make_phase_log(const CommonFlags& flags);
 void print_warnings(const std::vector<std::string>& warnings);
 
 nlohmann::json phases_json(const PhaseLog& log);
+
+nlohmann::json clean_json(const SurfaceCleanReport& c);
 
 // Quality summary as a human table.
 std::string quality_table(const QualitySummary& s);

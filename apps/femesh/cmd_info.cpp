@@ -29,7 +29,7 @@ void run_info(const InfoArgs& a) {
     j["command"] = "info";
     j["file"] = a.surface;
     j["scale"] = a.scale;
-    j["clean"] = to_json(loaded.clean);
+    j["clean"] = clean_json(loaded.clean);
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
     return;
@@ -51,7 +51,7 @@ void run_info(const InfoArgs& a) {
              d.bounds.min[1], d.bounds.min[2], d.bounds.max[0], d.bounds.max[1], d.bounds.max[2]);
   fmt::print("size         {:.6g} x {:.6g} x {:.6g}\n", d.bounds.size()[0], d.bounds.size()[1],
              d.bounds.size()[2]);
-  fmt::print("units        {}\n", d.units_guess);
+  fmt::print("units        {} ({})\n", d.units_guess, d.units_reason);
   const auto defects = d.defects();
   if (defects.empty()) {
     fmt::print("defects      none: ready to mesh\n");

@@ -51,7 +51,7 @@ void run_mesh(const MeshArgs& a) {
     j["command"] = "mesh";
     j["surface"]["file"] = a.surface;
     j["surface"]["scale"] = a.scale;
-    j["surface"]["clean"] = to_json(loaded.clean);
+    j["surface"]["clean"] = clean_json(loaded.clean);
     j["outputs"] = a.outputs;
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";

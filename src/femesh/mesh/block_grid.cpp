@@ -31,6 +31,30 @@ std::vector<Index> BlockGrid::boundary_nodes() const {
   return out;
 }
 
+std::vector<Index> BlockGrid::edge_chain(int e) const {
+  const auto& from = hex::kCornerUvw[hex::kEdges[e][0]];
+  const int axis = e / 4;
+  std::vector<Index> chain;
+  chain.reserve(div[axis] + 1);
+  std::array<Index, 3> ijk{};
+  for (int a = 0; a < 3; ++a) ijk[a] = from[a] ? div[a] : 0;
+  for (Index t = 0; t <= div[axis]; ++t) {
+    ijk[axis] = t;
+    chain.push_back(node(ijk[0], ijk[1], ijk[2]));
+  }
+  return chain;
+}
+
+std::vector<Index> BlockGrid::face_interior_nodes() const {
+  std::vector<Index> out;
+  for (Index n : boundary_nodes()) {
+    const Index i = n % ni(), j = (n / ni()) % nj(), k = n / (ni() * nj());
+    const int faces = (i == 0 || i == div[0]) + (j == 0 || j == div[1]) + (k == 0 || k == div[2]);
+    if (faces == 1) out.push_back(n);
+  }
+  return out;
+}
+
 std::vector<std::array<Index, 4>> BlockGrid::boundary_quads() const {
   std::vector<std::array<Index, 4>> quads;
   // For each of the 6 faces of the block, the grid of quads on it, built from

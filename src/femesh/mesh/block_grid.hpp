@@ -32,6 +32,13 @@ struct BlockGrid {
   // Indices of all boundary nodes, in increasing order.
   std::vector<Index> boundary_nodes() const;
 
+  // The nodes along block edge e (hex_convention's kEdges), from its first
+  // corner to its second, both included.
+  std::vector<Index> edge_chain(int e) const;
+
+  // Boundary nodes that lie on exactly one block face (not on a block edge).
+  std::vector<Index> face_interior_nodes() const;
+
   // The boundary quads (4 node indices each, outward for a right-handed block).
   std::vector<std::array<Index, 4>> boundary_quads() const;
 };

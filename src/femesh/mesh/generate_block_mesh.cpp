@@ -7,8 +7,10 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/equalize_edge_chain.hpp"
 #include "femesh/mesh/fill_transfinite.hpp"
 #include "femesh/mesh/project_nodes.hpp"
+#include "femesh/mesh/smooth_interior_nodes.hpp"
 
 namespace femesh {
 namespace {
@@ -49,7 +51,7 @@ void fill_hexes(const BlockGrid& g, bool flip, Index block_id, HexMesh& mesh) {
 }  // namespace
 
 HexMesh generate_block_mesh(const BlockCorners& corners, const Divisions& divisions,
-                            const ClosestPointIndex* surface, const BlockMeshOptions& options,
+                            const SurfaceConstraint* surface, const BlockMeshOptions& options,
                             PhaseLog& log) {
   for (Index d : divisions) {
     if (d <= 0) throw InputError("--divisions", "every division must be >= 1");
@@ -65,16 +67,26 @@ HexMesh generate_block_mesh(const BlockCorners& corners, const Divisions& divisi
   mesh.node_on_surface.assign(mesh.nodes.size(), 0);
 
   if (surface != nullptr) {
-    log.run("project", [&] { project_nodes(*surface, boundary, mesh.nodes); });
+    log.run("project", [&] { project_nodes(surface->index, boundary, mesh.nodes); });
     if (options.smooth.iterations > 0) {
       log.run("smooth", [&] {
+        // Block edges first, as curves with fixed ends, then the faces with
+        // their edges fixed: each face's grid becomes a discrete harmonic map
+        // of its square, which cannot fold the way a free closed grid can.
+        // The block's edges keep the curves that closest-point projection gave
+        // them (supporting curves, where the surface is convex across the
+        // edge, the one place an edge hex can be valid) and only even out
+        // along them; then each face smooths with its edges fixed, towards a
+        // discrete harmonic map of its square.
+        for (int e = 0; e < 12; ++e) equalize_edge_chain(surface->index, grid.edge_chain(e), 5, mesh.nodes);
         const NodeAdjacency adjacency = quad_edge_adjacency(grid.num_nodes(), grid.boundary_quads());
-        smooth_surface_nodes(*surface, adjacency, boundary, options.smooth, mesh.nodes);
+        smooth_surface_nodes(*surface, adjacency, grid.face_interior_nodes(), options.smooth, mesh.nodes);
       });
     }
     for (Index n : boundary) mesh.node_on_surface[n] = 1;
   }
   log.run("interpolate interior", [&] { fill_transfinite(grid, mesh.nodes); });
+  log.run("smooth interior", [&] { smooth_interior_nodes(grid, options.interior_smooth_iterations, mesh.nodes); });
   log.run("hexes", [&] { fill_hexes(grid, orientation < 0, options.block_id, mesh); });
   return mesh;
 }

@@ -18,7 +18,9 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
   r.divisions = block_divisions(r.block.corners, options.seeds);
   const ClosestPointIndex index =
       log.run("build closest-point index", [&] { return ClosestPointIndex(surface); });
-  r.mesh = generate_block_mesh(r.block.corners, r.divisions, &index, options.mesh, log);
+  const SurfaceConstraint constraint{surface, index};
+  r.mesh = generate_block_mesh(r.block.corners, r.divisions, &constraint, options.mesh, log);
+  r.untangle = log.run("untangle", [&] { return untangle_hexes(r.mesh, &constraint, options.untangle); });
   r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
   r.summary = summarize_quality(r.quality);
   if (r.summary.num_nonpositive_jacobian > 0) {

@@ -2,7 +2,7 @@
 //
 // Surface -> diagnosis (defects become warnings) -> automatic block ->
 // seeds -> closest-point index -> block mesh (project, smooth, interpolate)
-// -> Verdict quality. The CLI's `mesh` and `demo`, the benchmarks and the
+// -> untangling of any folded hexes -> Verdict quality. The CLI's `mesh` and `demo`, the benchmarks and the
 // integration tests all run this one function.
 #pragma once
 
@@ -11,6 +11,7 @@
 
 #include "femesh/blocks/fit_block.hpp"
 #include "femesh/mesh/generate_block_mesh.hpp"
+#include "femesh/mesh/untangle_hexes.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 
@@ -20,6 +21,7 @@ struct MeshSurfaceOptions {
   FitBlockOptions block{};
   SeedOptions seeds{};
   BlockMeshOptions mesh{};
+  UntangleOptions untangle{};
 };
 
 struct MeshSurfaceResult {
@@ -27,6 +29,7 @@ struct MeshSurfaceResult {
   FittedBlock block;
   Divisions divisions{};
   HexMesh mesh;
+  UntangleReport untangle;
   HexQuality quality;
   QualitySummary summary;
   std::vector<std::string> warnings;  // surface defects, invalid elements

@@ -24,6 +24,10 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
                {"hexes", r.mesh.num_hexes()},
                {"surface_nodes", std::count(r.mesh.node_on_surface.begin(),
                                             r.mesh.node_on_surface.end(), std::uint8_t{1})}};
+  j["untangle"] = {{"inverted_before", r.untangle.num_inverted_before},
+                   {"inverted_after", r.untangle.num_inverted_after},
+                   {"sweeps", r.untangle.num_sweeps},
+                   {"node_moves", r.untangle.num_node_moves}};
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
   return j;

@@ -1,0 +1,45 @@
+// Choosing the reader of a hex mesh file by its extension; see read_hex_mesh.hpp.
+#include "femesh/io/read_hex_mesh.hpp"
+
+#include <algorithm>
+#include <string>
+#include <system_error>
+
+#include "femesh/core/error.hpp"
+#include "femesh/io/read_inp.hpp"
+#include "femesh/io/read_vtk_hex_mesh.hpp"
+
+namespace femesh {
+
+HexMeshReadResult read_hex_mesh_with_report(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(where, "file does not exist");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(where, "is a directory, not a file");
+
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  HexMeshReadResult r;
+  if (ext == ".inp") {
+    r = read_inp(path);
+  } else if (ext == ".vtu") {
+    r = read_vtk_hex_mesh(path, VtkFileKind::xml);
+  } else if (ext == ".vtk") {
+    r = read_vtk_hex_mesh(path, VtkFileKind::legacy);
+  } else {
+    throw InputError(where, "unknown mesh extension '" + ext + "' (choose from .vtu, .vtk, .inp)");
+  }
+  if (r.mesh.hexes.empty()) {
+    throw InputError(where, "contains no hexahedra (" + std::to_string(r.num_skipped_cells) +
+                                " other cells skipped)");
+  }
+  return r;
+}
+
+HexMesh read_hex_mesh(const std::filesystem::path& path) {
+  return read_hex_mesh_with_report(path).mesh;
+}
+
+}  // namespace femesh

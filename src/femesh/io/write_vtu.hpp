@@ -1,0 +1,44 @@
+// Writing a hex mesh as a VTK XML unstructured grid (.vtu), atomically.
+//
+// The file is binary, appended raw (not base64), zlib level 1 by default,
+// 64-bit headers, 32-bit connectivity; ParaView, VTK and meshio read it. It holds
+//   points                 #N float64
+//   cells                  #H VTK_HEXAHEDRON
+//   cell data              every quality metric by metric_name (float64) and
+//                          "min_corner_det", when `quality` is given;
+//                          "block_id" (int32) and "block_ijk" (3 x int32) when
+//                          mesh.hex_block / mesh.hex_ijk are not empty
+//   point data             "on_surface" (uint8) when mesh.node_on_surface is not empty
+// read_hex_mesh reads block_id, block_ijk and on_surface back.
+//
+// Compression, measured on 10^6 hexes with quality (bench/io_quality_bench.cpp):
+//   zlib level 1  87 MB in 2.3 s   (default: smallest; meshio reads it as is)
+//   none         135 MB in 0.19 s
+//   LZ4 level 1  118 MB in 0.22 s  (meshio needs the python lz4 module)
+// Choose none where write time matters more than size.
+//
+// Input: mesh (arrays of #N / #H entries or empty), quality (arrays of #H) or
+// null. Throws InputError naming `path` for mismatched sizes or when VTK fails
+// to write (its message is kept); no file is left behind then. VTK's messages
+// are caught, never printed.
+// Cost: O(#N + #H); the arrays are handed to VTK without copies.
+#pragma once
+
+#include <filesystem>
+
+#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/quality/hex_quality.hpp"
+
+namespace femesh {
+
+enum class VtuCompression { none, zlib, lz4 };
+
+struct VtuWriteOptions {
+  VtuCompression compression = VtuCompression::zlib;
+  int compression_level = 1;  // 1 (fast) .. 9 (small), for zlib and lz4
+};
+
+void write_vtu(const std::filesystem::path& path, const HexMesh& mesh,
+               const HexQuality* quality = nullptr, const VtuWriteOptions& options = {});
+
+}  // namespace femesh

@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""The femesh command line, run as a user runs it.
+
+Bad input: each case must exit non-zero with exactly one line on stderr that
+names the file or option, and leave no output (nor temporary) file behind.
+Good input: --help of every command, info/mesh/quality/demo with --json.
+"""
+import argparse
+import json
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+FEMESH = None
+DATA = None
+
+
+def femesh(*args):
+    return subprocess.run([FEMESH, *args], capture_output=True, text=True)
+
+
+def write_ascii_stl(path, triangles):
+    with open(path, "w") as f:
+        f.write("solid t\n")
+        for tri in triangles:
+            f.write(" facet normal 0 0 1\n  outer loop\n")
+            for v in tri:
+                f.write("   vertex %s %s %s\n" % v)
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid t\n")
+
+
+TETRA = [((0, 0, 0), (0, 1, 0), (1, 0, 0)), ((0, 0, 0), (1, 0, 0), (0, 0, 1)),
+         ((0, 0, 0), (0, 0, 1), (0, 1, 0)), ((1, 0, 0), (0, 1, 0), (0, 0, 1))]
+
+
+class BadInput(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+        self.good = os.path.join(self.dir, "tetra.stl")
+        write_ascii_stl(self.good, TETRA)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def assert_fails(self, args, names, out=None):
+        before = set(os.listdir(self.dir))
+        p = femesh(*args)
+        self.assertNotEqual(p.returncode, 0, f"{args} should fail: {p.stdout}")
+        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, f"{args}: expected one line on stderr, got {p.stderr!r}")
+        self.assertIn(names, lines[0], f"{args}: the error should name {names}")
+        self.assertTrue(lines[0].startswith("femesh: error: "), lines[0])
+        if out is not None:
+            self.assertFalse(os.path.exists(out), f"{args}: {out} must not be written")
+        after = set(os.listdir(self.dir))
+        self.assertEqual(after - before, set(), f"{args}: left files behind: {after - before}")
+
+    def out(self, name="out.inp"):
+        return os.path.join(self.dir, name)
+
+    def test_missing_file(self):
+        missing = os.path.join(self.dir, "missing.stl")
+        self.assert_fails(["mesh", missing, "-o", self.out()], missing, self.out())
+        self.assert_fails(["info", missing], missing)
+        self.assert_fails(["quality", os.path.join(self.dir, "missing.vtu")], "missing.vtu")
+
+    def test_unknown_extension(self):
+        bad = os.path.join(self.dir, "bone.xyz")
+        open(bad, "w").write("1 2 3\n")
+        self.assert_fails(["mesh", bad, "-o", self.out()], bad, self.out())
+        self.assert_fails(["mesh", self.good, "-o", self.out("out.doc")], "out.doc", self.out("out.doc"))
+
+    def test_truncated_binary_stl(self):
+        bad = os.path.join(self.dir, "truncated.stl")
+        with open(bad, "wb") as f:
+            f.write(b"binary".ljust(80, b" ") + struct.pack("<I", 100) + b"\0" * 120)
+        self.assert_fails(["mesh", bad, "-o", self.out()], bad, self.out())
+
+    def test_corrupt_binary_stl_count(self):
+        bad = os.path.join(self.dir, "corrupt.stl")
+        with open(bad, "wb") as f:
+            f.write(b"binary".ljust(80, b" ") + struct.pack("<I", 4000000000))
+            f.write(struct.pack("<12fH", *([0.0] * 12), 0) * 4)
+        self.assert_fails(["mesh", bad, "-o", self.out()], bad, self.out())
+
+    def test_nan_and_infinite_coordinates(self):
+        for word in ("nan", "inf"):
+            bad = os.path.join(self.dir, f"{word}.stl")
+            tris = [list(t) for t in TETRA]
+            tris[1][1] = (word, 0, 0)
+            write_ascii_stl(bad, tris)
+            self.assert_fails(["mesh", bad, "-o", self.out()], bad, self.out())
+            os.remove(bad)
+
+    def test_no_triangles(self):
+        bad = os.path.join(self.dir, "empty.stl")
+        open(bad, "w").write("solid empty\nendsolid empty\n")
+        self.assert_fails(["mesh", bad, "-o", self.out()], bad, self.out())
+        self.assert_fails(["info", bad], bad)
+
+    def test_bad_divisions(self):
+        for d in ("0", "-1", "2,3", "abc", "100000,100000,100000"):
+            self.assert_fails(["mesh", self.good, "--divisions", d, "-o", self.out()], "--divisions"
+                              if d != "100000,100000,100000" else "limit", self.out())
+        self.assert_fails(["mesh", self.good, "--element-size", "-1", "-o", self.out()], "--element-size",
+                          self.out())
+        self.assert_fails(["mesh", self.good, "--element-size", "1e-7", "-o", self.out()], "--element-size",
+                          self.out())
+
+    def test_unwritable_output(self):
+        out = "/nonexistent-dir/out.inp"
+        self.assert_fails(["mesh", self.good, "-o", out], out)
+        locked = os.path.join(self.dir, "locked")
+        os.mkdir(locked, 0o500)
+        if os.geteuid() != 0:  # root can write anywhere
+            self.assert_fails(["mesh", self.good, "-o", os.path.join(locked, "o.inp")], "o.inp")
+
+    def test_bad_scale(self):
+        self.assert_fails(["mesh", self.good, "--scale", "0", "-o", self.out()], "--scale", self.out())
+
+
+class GoodInput(unittest.TestCase):
+    def test_help_of_every_command(self):
+        for cmd in ([], ["mesh"], ["info"], ["quality"], ["demo"]):
+            p = femesh(*cmd, "--help")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("--json" if cmd else "mesh", p.stdout)
+
+    def test_demo_info_mesh_quality_json(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = femesh("demo", "-o", d, "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            demo = json.loads(p.stdout)
+            self.assertEqual(demo["quality"]["num_nonpositive_jacobian"], 0)
+            for f in demo["outputs"]:
+                self.assertTrue(os.path.getsize(f) > 0, f)
+            stl = os.path.join(d, "sample_phalanx.stl")
+            info = json.loads(femesh("info", stl, "--json").stdout)
+            self.assertTrue(info["closed"])
+            self.assertEqual(info["num_components"], 1)
+            vtu = os.path.join(d, "m.vtu")
+            inp = os.path.join(d, "m.inp")
+            p = femesh("mesh", stl, "--divisions", "6,6,20", "-o", vtu, "-o", inp, "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            m = json.loads(p.stdout)
+            self.assertEqual(m["mesh"]["hexes"], 720)
+            self.assertEqual(m["block"]["divisions"], [6, 6, 20])
+            self.assertIn("project", m["phases"])
+            for f in (vtu, inp):
+                q = json.loads(femesh("quality", f, "--json").stdout)
+                self.assertEqual(q["mesh"]["hexes"], 720)
+                self.assertAlmostEqual(q["quality"]["metrics"]["scaled_jacobian"]["min"],
+                                       m["quality"]["metrics"]["scaled_jacobian"]["min"], places=6)
+
+    def test_open_surface_warns_naming_the_defect(self):
+        surface = os.path.join(DATA, "surfaces", "phalanx_index_proximal_lowres_open.vtp")
+        if not os.path.exists(surface):
+            self.skipTest(f"shared data absent: {surface}")
+        with tempfile.TemporaryDirectory() as d:
+            p = femesh("mesh", surface, "--scale", "1000", "-o", os.path.join(d, "o.vtu"))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("warning", p.stderr)
+            self.assertIn("boundary edge", p.stderr)
+
+    def test_iafemesh_meshes_quality(self):
+        mesh = os.path.join(DATA, "meshes", "iafemesh_finger_hex.vtk")
+        if not os.path.exists(mesh):
+            self.skipTest(f"shared data absent: {mesh}")
+        q = json.loads(femesh("quality", mesh, "--json").stdout)
+        self.assertEqual(q["mesh"]["hexes"], 980)
+        self.assertEqual(q["quality"]["num_nonpositive_jacobian"], 4)
+        self.assertFalse(q["valid"])
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--femesh", required=True)
+    ap.add_argument("--data", required=True)
+    args, rest = ap.parse_known_args()
+    FEMESH, DATA = args.femesh, args.data
+    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)

@@ -1,0 +1,2 @@
+femesh_add_test_exe(test_integration
+  mesh_bones_test.cpp)

@@ -1,0 +1,8 @@
+femesh_add_test_exe(test_io
+  format_inp_number_test.cpp
+  read_hex_mesh_test.cpp
+  read_inp_test.cpp
+  write_inp_test.cpp
+  write_vtu_test.cpp)
+# write_vtu's output is inspected with VTK's own reader.
+target_link_libraries(test_io PRIVATE VTK::IOXML VTK::CommonDataModel)
