@@ -39,6 +39,8 @@ struct BoneCase {
   double element_size;  // mm
 };
 
+void PrintTo(const BoneCase& c, std::ostream* os) { *os << c.file << " at " << c.element_size << " mm"; }
+
 class MeshBone : public ::testing::TestWithParam<BoneCase> {};
 
 TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {

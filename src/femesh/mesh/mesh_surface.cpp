@@ -23,6 +23,12 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
   r.untangle = log.run("untangle", [&] { return untangle_hexes(r.mesh, &constraint, options.untangle); });
   r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
   r.summary = summarize_quality(r.quality);
+  if (r.untangle.skipped) {
+    r.warnings.push_back(fmt::format(
+        "untangling skipped: {} of {} hexes are inverted, too many for local repair; the "
+        "block does not fit this shape (try --oriented or more blocks)",
+        r.untangle.num_inverted_before, r.mesh.num_hexes()));
+  }
   if (r.summary.num_nonpositive_jacobian > 0) {
     r.warnings.push_back(fmt::format(
         "{} of {} elements are invalid (Jacobian <= 0 at a corner); try more --smooth "

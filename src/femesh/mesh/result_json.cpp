@@ -27,7 +27,8 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   j["untangle"] = {{"inverted_before", r.untangle.num_inverted_before},
                    {"inverted_after", r.untangle.num_inverted_after},
                    {"sweeps", r.untangle.num_sweeps},
-                   {"node_moves", r.untangle.num_node_moves}};
+                   {"node_moves", r.untangle.num_node_moves},
+                   {"skipped", r.untangle.skipped}};
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
   return j;

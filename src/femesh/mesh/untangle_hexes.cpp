@@ -94,11 +94,11 @@ class NodeOptimizer {
     const Vec3 normal = on_surface ? surface_->normal_at(x0) : Vec3::Zero();
 
     Vec3 d = Vec3::Zero();
-    double best = model_min(d);
-    if (best >= target_) return false;
+    Score best = score(d);
+    if (best.min >= target_) return false;
     double step = 0.25 * radius_;
     for (int it = 0; it < 40; ++it) {
-      Vec3 g = ascent_direction(d, best, normal);
+      Vec3 g = ascent_direction(d, best.min, normal);
       const double gn = g.norm();
       if (!(gn > 1e-14)) break;
       g /= gn;
@@ -107,8 +107,8 @@ class NodeOptimizer {
         Vec3 trial = d + t * g;
         if (trial.norm() > radius_) trial *= radius_ / trial.norm();
         if (on_surface) trial = surface_->closest(x0 + trial) - x0;
-        const double m = model_min(trial);
-        if (m > best) {
+        const Score m = score(trial);
+        if (m.better_than(best)) {
           best = m;
           d = trial;
           step = std::min(2 * t, radius_);
@@ -116,7 +116,7 @@ class NodeOptimizer {
           break;
         }
       }
-      if (!improved || best >= target_) break;
+      if (!improved || best.min >= target_) break;
     }
     if (d == Vec3::Zero()) return false;
     mesh_.nodes[n] = x0 + d;
@@ -170,13 +170,28 @@ class NodeOptimizer {
     radius_ = num_incident > 0 ? 0.3 * incident_sum / num_incident : 0.0;
   }
 
-  double model_min(const Vec3& d) const {
-    double m = std::numeric_limits<double>::infinity();
-    for (const AffineDet& a : dets_) m = std::min(m, a.eval(d));
-    for (const Centre& c : centres_) {
-      m = std::min(m, centre_det(mesh_.nodes, mesh_.hexes[c.hex], node_, x0_ + d, nullptr) * c.inv_scale);
+  // The worst determinant and how many are <= 0, with the node displaced by d.
+  struct Score {
+    Index num_nonpositive = 0;
+    double min = std::numeric_limits<double>::infinity();
+    // Fewer folded corners first, then a better worst one: a move never
+    // spreads a fold to a corner that was fine.
+    bool better_than(const Score& o) const {
+      return num_nonpositive < o.num_nonpositive || (num_nonpositive == o.num_nonpositive && min > o.min);
     }
-    return m;
+  };
+
+  Score score(const Vec3& d) const {
+    Score s;
+    auto add = [&s](double v) {
+      s.min = std::min(s.min, v);
+      if (!(v > 0)) ++s.num_nonpositive;
+    };
+    for (const AffineDet& a : dets_) add(a.eval(d));
+    for (const Centre& c : centres_) {
+      add(centre_det(mesh_.nodes, mesh_.hexes[c.hex], node_, x0_ + d, nullptr) * c.inv_scale);
+    }
+    return s;
   }
 
   // Steepest ascent of the minimum at d: the point of smallest norm in the
@@ -259,6 +274,10 @@ UntangleReport untangle_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
   report.num_inverted_before = count_inverted();
   report.num_inverted_after = report.num_inverted_before;
   if (report.num_inverted_before == 0 || options.max_sweeps <= 0) return report;
+  if (report.num_inverted_before > options.max_inverted_fraction * mesh.num_hexes()) {
+    report.skipped = true;  // folded too widely for local repair
+    return report;
+  }
 
   const Incidence inc = node_hexes(mesh.num_nodes(), mesh.hexes);
   NodeOptimizer optimizer(mesh, surface, inc, options.target_scaled_det);

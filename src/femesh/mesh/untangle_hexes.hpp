@@ -14,8 +14,9 @@
 // sweeps visit only the nodes of inverted hexes (a corner or the centre with a
 // determinant <= 0), until none remains or the count stops falling.
 //
-// It never makes the worst incident corner of a node worse (moves are kept only
-// if they improve it), so a valid mesh stays valid.
+// A move is kept only if it leaves fewer folded corners around the node, or as
+// many and a better worst one, so a valid mesh stays valid and a fold never
+// spreads to a corner that was fine.
 // Cost: O(sweeps * #bad nodes * 30); nothing when the mesh is already valid.
 #pragma once
 
@@ -30,6 +31,9 @@ struct UntangleOptions {
   // Stop once this many node optimizations per mesh node have been spent: a
   // mesh folded everywhere is beyond local repair and must not take minutes.
   double max_moves_per_node = 2.0;
+  // Leave a mesh alone if more than this fraction of its hexes are inverted:
+  // that is a wrong block topology, which local moves cannot mend.
+  double max_inverted_fraction = 0.05;
   // Aim: every scaled corner determinant (det / product of the 3 edge lengths)
   // of a touched hex at least this, so repaired hexes are not left at 1e-9.
   double target_scaled_det = 0.02;
@@ -40,6 +44,7 @@ struct UntangleReport {
   Index num_inverted_after = 0;
   int num_sweeps = 0;
   Index num_node_moves = 0;
+  bool skipped = false;  // too many inverted hexes to try
 };
 
 // Nodes with node_on_surface[n] == 1 slide on `surface` (or stay fixed if null).

@@ -127,13 +127,19 @@ QualitySummary summarize_quality(const HexQuality& q) {
     MetricSummary m{std::numeric_limits<double>::infinity(), 0.0,
                     -std::numeric_limits<double>::infinity()};
     double sum = 0.0;
+    size_t num_defined = 0;
     for (size_t h = 0; h < num_hexes; ++h) {
       const double x = value_of(v[h]);
       m.min = std::min(m.min, x);
       m.max = std::max(m.max, x);
-      sum += x;
+      // Verdict's 1e30 ("undefined", a degenerate hex) shows in the maximum
+      // but would swamp the mean, which is over the defined values.
+      if (x < verdict::kUndefined) {
+        sum += x;
+        ++num_defined;
+      }
     }
-    m.mean = sum / static_cast<double>(num_hexes);
+    m.mean = num_defined > 0 ? sum / static_cast<double>(num_defined) : verdict::kUndefined;
     return m;
   };
   auto identity = [](double x) { return x; };

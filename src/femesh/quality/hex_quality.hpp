@@ -73,7 +73,8 @@ struct QualitySummary {
   const MetricSummary& operator[](HexMetric m) const { return metrics[static_cast<size_t>(m)]; }
 };
 
-// Summary over all hexes. For the scaled Jacobian, Verdict's 1e30 of a
+// Summary over all hexes; means are over the values Verdict defines (a 1e30
+// shows in the maximum only). For the scaled Jacobian, Verdict's 1e30 of a
 // degenerate hex is counted as -1 (it is invalid), so min/mean stay meaningful.
 QualitySummary summarize_quality(const HexQuality& q);
 
