@@ -23,6 +23,8 @@ struct MeshArgs {
   bool oriented = false;
   double padding = 0;
   int smooth = SmoothOptions{}.iterations;
+  int interior_smooth = BlockMeshOptions{}.interior_smooth_iterations;
+  bool untangle = true;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
   CommonFlags flags;
 };
@@ -39,6 +41,8 @@ void run_mesh(const MeshArgs& a) {
   if (!a.divisions.empty()) options.seeds.divisions = parse_divisions(a.divisions);
   if (a.element_size != 0) options.seeds.element_size = a.element_size;
   options.mesh.smooth.iterations = a.smooth;
+  options.mesh.interior_smooth_iterations = a.interior_smooth;
+  if (!a.untangle) options.untangle.max_sweeps = 0;
 
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   print_warnings(r.warnings);
@@ -81,6 +85,11 @@ void register_mesh(CLI::App& app) {
   cmd->add_option("--padding", args->padding, "Grow the block by P on every side (surface units)");
   cmd->add_option("--smooth", args->smooth, "Laplacian smoothing iterations of the surface nodes")
       ->capture_default_str();
+  cmd->add_option("--interior-smooth", args->interior_smooth,
+                  "Laplacian iterations of the interior nodes after transfinite interpolation")
+      ->capture_default_str();
+  cmd->add_flag("--untangle,!--no-untangle", args->untangle,
+                "Repair folded hexes by moving their nodes (default on; surface nodes stay on the surface)");
   cmd->add_option("--max-elements", args->max_elements, "Refuse meshes with more hexes than this")
       ->capture_default_str();
   add_common_flags(*cmd, args->flags);
