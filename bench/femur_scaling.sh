@@ -16,10 +16,10 @@ extent=$("$femesh" info "$surface" --scale 1000 --json |
   /usr/bin/python3 -c 'import json,sys; b=json.load(sys.stdin)["bounds"]; print(*[x-y for x,y in zip(b["max"],b["min"])])')
 
 printf '%-9s %-12s %-9s' target divisions hexes
-phases="read surface,build closest-point index,project,smooth,interpolate interior,quality,write"
+phases="read surface,build closest-point index,project,smooth,interpolate interior,smooth interior,untangle,quality,write"
 IFS=, read -ra names <<<"$phases"
 for n in "${names[@]}"; do printf ' %-8.8s' "$n"; done
-printf ' %-8s %-8s\n' total peakMB
+printf ' %-8s %-8s %-8s %-8s\n' total peakMB invalid minSJ
 
 for target in 10000 100000 1000000; do
   h=$(/usr/bin/python3 -c "import sys; e=[float(x) for x in '$extent'.split()]; print((e[0]*e[1]*e[2]/$target)**(1/3))")
@@ -38,15 +38,17 @@ names = sys.argv[3].split(",")
 d = j["block"]["divisions"]
 wall = sys.argv[4].split(":")
 wall_s = sum(float(x) * 60 ** i for i, x in enumerate(reversed(wall)))
-print("{}x{}x{}".format(*d), j["mesh"]["hexes"], *["%.3f" % ph.get(n, 0.0) for n in names], "%.3f" % wall_s, "%.0f" % rss_mb)
+q = j["quality"]
+print("{}x{}x{}".format(*d), j["mesh"]["hexes"], *["%.3f" % ph.get(n, 0.0) for n in names], "%.3f" % wall_s,
+      "%.0f" % rss_mb, q["num_nonpositive_jacobian"], "%.3f" % q["metrics"]["scaled_jacobian"]["min"])
 PY
 )")
   done
   # Median of the runs, by wall time.
-  median=$(printf '%s\n' "${rows[@]}" | sort -t' ' -k10 -g | sed -n "$(((runs + 1) / 2))p")
+  median=$(printf '%s\n' "${rows[@]}" | sort -t' ' -k12 -g | sed -n "$(((runs + 1) / 2))p")
   read -ra f <<<"$median"
   printf '%-9s %-12s %-9s' "$target" "${f[0]}" "${f[1]}"
-  for ((i = 2; i < ${#f[@]} - 2; i++)); do printf ' %-8s' "${f[$i]}"; done
-  printf ' %-8s %-8s\n' "${f[-2]}" "${f[-1]}"
+  for ((i = 2; i < ${#f[@]}; i++)); do printf ' %-8s' "${f[$i]}"; done
+  printf '\n'
 done
 echo "(median of $runs runs by wall time; phase columns in seconds, total = whole command wall time)"
