@@ -6,12 +6,12 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "mesh_outputs.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/io/write_surface_stl.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
+#include "mesh_outputs.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -38,7 +38,8 @@ void run_demo(const DemoArgs& a) {
   options.seeds.element_size = 1.0;  // mm
   const MeshSurfaceResult r = mesh_surface(surface, options, log);
   print_warnings(r.warnings);
-  log.run("write", [&] { write_mesh_outputs(outputs, r.mesh, r.quality, "femesh demo: sample phalanx"); });
+  log.run("write",
+          [&] { write_mesh_outputs(outputs, r.mesh, r.quality, "femesh demo: sample phalanx"); });
 
   if (a.flags.json) {
     nlohmann::json j = result_json(r);
@@ -53,16 +54,18 @@ void run_demo(const DemoArgs& a) {
   fmt::print("{} nodes, {} hexes ({}x{}x{}) in {:.2f} s\n", r.mesh.num_nodes(), r.mesh.num_hexes(),
              r.divisions[0], r.divisions[1], r.divisions[2], log.total_seconds());
   fmt::print("{}", quality_table(r.summary));
-  fmt::print("results in {}:\n  {}  the input surface\n  {}  Abaqus / CalculiX mesh\n"
-             "  {}  VTK mesh with quality per element (open in ParaView)\n",
-             a.dir, stl, outputs[0], outputs[1]);
+  fmt::print(
+      "results in {}:\n  {}  the input surface\n  {}  Abaqus / CalculiX mesh\n"
+      "  {}  VTK mesh with quality per element (open in ParaView)\n",
+      a.dir, stl, outputs[0], outputs[1]);
 }
 
 }  // namespace
 
 void register_demo(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
-  CLI::App* cmd = app.add_subcommand("demo", "Mesh the built-in sample phalanx and write the results");
+  CLI::App* cmd =
+      app.add_subcommand("demo", "Mesh the built-in sample phalanx and write the results");
   cmd->add_option("-o,--output-dir", args->dir, "Directory for the results")->capture_default_str();
   add_common_flags(*cmd, args->flags);
   cmd->callback([args] { run_demo(*args); });

@@ -41,12 +41,14 @@ void run_info(const InfoArgs& a) {
              c.num_welded_points, c.num_dropped_triangles, c.num_split_polygons);
   fmt::print("closed       {} ({} boundary edges in {} loops)\n", yes_no(d.closed()),
              d.num_boundary_edges, d.num_boundary_loops);
-  fmt::print("manifold     {} ({} non-manifold edges)\n", yes_no(d.manifold()), d.num_nonmanifold_edges);
+  fmt::print("manifold     {} ({} non-manifold edges)\n", yes_no(d.manifold()),
+             d.num_nonmanifold_edges);
   fmt::print("oriented     {} ({} inconsistent edges)\n", yes_no(d.orientation_consistent),
              d.num_inconsistent_edges);
   fmt::print("components   {}\n", d.num_components);
   fmt::print("area         {:.6g}\n", d.area);
-  fmt::print("volume       {:.6g}{}\n", d.enclosed_volume, d.closed() ? "" : " (surface is open: approximate)");
+  fmt::print("volume       {:.6g}{}\n", d.enclosed_volume,
+             d.closed() ? "" : " (surface is open: approximate)");
   fmt::print("bounds       [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n", d.bounds.min[0],
              d.bounds.min[1], d.bounds.min[2], d.bounds.max[0], d.bounds.max[1], d.bounds.max[2]);
   fmt::print("size         {:.6g} x {:.6g} x {:.6g}\n", d.bounds.size()[0], d.bounds.size()[1],
@@ -64,7 +66,8 @@ void run_info(const InfoArgs& a) {
 
 void register_info(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a triangle surface: size, closedness, defects");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Describe a triangle surface: size, closedness, defects");
   cmd->add_option("SURFACE", args->surface, "Surface file: .stl .obj .ply .vtk .vtp")->required();
   cmd->add_option("--scale", args->scale, "Multiply coordinates by S (1000: metres to mm)");
   add_common_flags(*cmd, args->flags);

@@ -6,10 +6,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "mesh_outputs.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "mesh_outputs.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -46,9 +46,8 @@ void run_mesh(const MeshArgs& a) {
 
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   print_warnings(r.warnings);
-  log.run("write", [&] {
-    write_mesh_outputs(a.outputs, r.mesh, r.quality, "femesh mesh of " + a.surface);
-  });
+  log.run("write",
+          [&] { write_mesh_outputs(a.outputs, r.mesh, r.quality, "femesh mesh of " + a.surface); });
 
   if (a.flags.json) {
     nlohmann::json j = result_json(r);
@@ -74,7 +73,8 @@ void register_mesh(CLI::App& app) {
   auto args = std::make_shared<MeshArgs>();
   CLI::App* cmd = app.add_subcommand("mesh", "Mesh a closed triangle surface with hexahedra");
   cmd->add_option("SURFACE", args->surface, "Surface file: .stl .obj .ply .vtk .vtp")->required();
-  cmd->add_option("-o,--output", args->outputs, "Output mesh, by extension: .inp (Abaqus) or .vtu; repeatable")
+  cmd->add_option("-o,--output", args->outputs,
+                  "Output mesh, by extension: .inp (Abaqus) or .vtu; repeatable")
       ->required();
   cmd->add_option("--scale", args->scale, "Multiply coordinates by S (1000: metres to mm)");
   cmd->add_option("--divisions", args->divisions, "Elements per block axis: N or I,J,K");
@@ -88,8 +88,9 @@ void register_mesh(CLI::App& app) {
   cmd->add_option("--interior-smooth", args->interior_smooth,
                   "Laplacian iterations of the interior nodes after transfinite interpolation")
       ->capture_default_str();
-  cmd->add_flag("--untangle,!--no-untangle", args->untangle,
-                "Repair folded hexes by moving their nodes (default on; surface nodes stay on the surface)");
+  cmd->add_flag(
+      "--untangle,!--no-untangle", args->untangle,
+      "Repair folded hexes by moving their nodes (default on; surface nodes stay on the surface)");
   cmd->add_option("--max-elements", args->max_elements, "Refuse meshes with more hexes than this")
       ->capture_default_str();
   add_common_flags(*cmd, args->flags);

@@ -19,7 +19,8 @@ struct QualityArgs {
 void run_quality(const QualityArgs& a) {
   PhaseLog log = make_phase_log(a.flags);
   const HexMesh mesh = log.run("read mesh", [&] { return read_hex_mesh(a.mesh); });
-  const HexQuality q = log.run("quality", [&] { return compute_hex_quality(mesh.nodes, mesh.hexes); });
+  const HexQuality q =
+      log.run("quality", [&] { return compute_hex_quality(mesh.nodes, mesh.hexes); });
   const QualitySummary s = summarize_quality(q);
   const HexTopologyReport t = log.run("topology", [&] { return check_hex_topology(mesh); });
   if (a.flags.json) {
@@ -45,7 +46,8 @@ void run_quality(const QualityArgs& a) {
 
 void register_quality(CLI::App& app) {
   auto args = std::make_shared<QualityArgs>();
-  CLI::App* cmd = app.add_subcommand("quality", "Report Verdict quality and validity of a hex mesh");
+  CLI::App* cmd =
+      app.add_subcommand("quality", "Report Verdict quality and validity of a hex mesh");
   cmd->add_option("MESH", args->mesh, "Mesh file: .inp, .vtu, legacy .vtk (IA-FEMesh)")->required();
   add_common_flags(*cmd, args->flags);
   cmd->callback([args] { run_quality(*args); });

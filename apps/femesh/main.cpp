@@ -1,9 +1,9 @@
 // femesh: from a bone surface to a hexahedral finite element mesh.
 // Each command is a thin layer over the library; errors from the library are
 // InputErrors, caught here once and printed as one line with exit status 1.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 

@@ -2,11 +2,11 @@
 // Properties that can fail: every corner Jacobian positive, a conforming mesh
 // with a closed boundary, boundary nodes on the surface (checked by brute
 // force, independently of the closest-point index), volume matching.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include <filesystem>
-#include <fmt/format.h>
-#include <tbb/parallel_for.h>
 
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
@@ -25,7 +25,8 @@ double max_boundary_distance(const HexMesh& mesh, const TriangleSurface& s) {
     if (!mesh.node_on_surface[n]) return;
     double best = std::numeric_limits<double>::infinity();
     for (const Tri& t : s.triangles) {
-      const Vec3 c = closest_point_on_triangle(mesh.nodes[n], s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+      const Vec3 c =
+          closest_point_on_triangle(mesh.nodes[n], s.points[t[0]], s.points[t[1]], s.points[t[2]]);
       best = std::min(best, (c - mesh.nodes[n]).squaredNorm());
     }
     d[n] = std::sqrt(best);
@@ -39,7 +40,9 @@ struct BoneCase {
   double element_size;  // mm
 };
 
-void PrintTo(const BoneCase& c, std::ostream* os) { *os << c.file << " at " << c.element_size << " mm"; }
+void PrintTo(const BoneCase& c, std::ostream* os) {
+  *os << c.file << " at " << c.element_size << " mm";
+}
 
 class MeshBone : public ::testing::TestWithParam<BoneCase> {};
 
@@ -71,9 +74,10 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
   double volume = 0;
   for (double v : r.quality[HexMetric::volume]) volume += v;
   EXPECT_NEAR(volume / r.diagnosis.enclosed_volume, 1.0, 0.03);
-  std::cout << fmt::format("{}: {} hexes, min scaled Jacobian {:.3f}, mean {:.3f}, volume ratio {:.4f}\n",
-                           GetParam().file, r.mesh.num_hexes(), r.summary[HexMetric::scaled_jacobian].min,
-                           r.summary[HexMetric::scaled_jacobian].mean, volume / r.diagnosis.enclosed_volume);
+  std::cout << fmt::format(
+      "{}: {} hexes, min scaled Jacobian {:.3f}, mean {:.3f}, volume ratio {:.4f}\n",
+      GetParam().file, r.mesh.num_hexes(), r.summary[HexMetric::scaled_jacobian].min,
+      r.summary[HexMetric::scaled_jacobian].mean, volume / r.diagnosis.enclosed_volume);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bones, MeshBone,
@@ -96,9 +100,11 @@ TEST(MeshFemur, MeshesAndReportsItsFigures) {
   const MeshSurfaceResult r = mesh_surface(loaded.surface, {}, log);
   const HexTopologyReport t = check_hex_topology(r.mesh);
   EXPECT_TRUE(t.boundary_closed());
-  EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface), 1e-6 * loaded.surface.bounds().diagonal());
-  std::cout << fmt::format("femur_r: {} hexes, {} invalid, min scaled Jacobian {:.3f}\n", r.mesh.num_hexes(),
-                           r.summary.num_nonpositive_jacobian, r.summary[HexMetric::scaled_jacobian].min);
+  EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface),
+            1e-6 * loaded.surface.bounds().diagonal());
+  std::cout << fmt::format("femur_r: {} hexes, {} invalid, min scaled Jacobian {:.3f}\n",
+                           r.mesh.num_hexes(), r.summary.num_nonpositive_jacobian,
+                           r.summary[HexMetric::scaled_jacobian].min);
   RecordProperty("invalid_elements", r.summary.num_nonpositive_jacobian);
 }
 

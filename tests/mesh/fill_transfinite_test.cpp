@@ -22,10 +22,12 @@ TEST(MeshTransfinite, FlatFacesReproduceTheTrilinearMap) {
   BlockCorners c;
   for (int i = 0; i < 8; ++i) {
     const auto& uvw = hex::kCornerUvw[i];
-    c[i] = Vec3(uvw[0] * 2.0 + 0.3 * uvw[1] * uvw[2], uvw[1] * 1.5 - 0.2 * uvw[0], uvw[2] + 0.4 * uvw[0] * uvw[1]);
+    c[i] = Vec3(uvw[0] * 2.0 + 0.3 * uvw[1] * uvw[2], uvw[1] * 1.5 - 0.2 * uvw[0],
+                uvw[2] + 0.4 * uvw[0] * uvw[1]);
   }
   const BlockGrid g{{5, 4, 6}};
-  const auto exact = grid_nodes(g, [&](double u, double v, double w) { return trilinear_point(c, u, v, w); });
+  const auto exact =
+      grid_nodes(g, [&](double u, double v, double w) { return trilinear_point(c, u, v, w); });
   std::vector<Vec3> x = exact;
   for (Index k = 1; k < g.div[2]; ++k)
     for (Index j = 1; j < g.div[1]; ++j)

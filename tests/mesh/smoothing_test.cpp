@@ -21,7 +21,8 @@ TriangleSurface uv_sphere(double r, int n) {
     const double th = std::numbers::pi * i / n;
     for (int j = 0; j < 2 * n; ++j) {
       const double ph = std::numbers::pi * j / n;
-      s.points.push_back({r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), -r * std::cos(th)});
+      s.points.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), -r * std::cos(th)});
     }
   }
   s.points.push_back({0, 0, r});
@@ -57,7 +58,7 @@ TEST(MeshEqualizeEdgeChain, EvensOutSpacingAlongACurveOnTheSurface) {
     const double len = (nodes[t + 1] - nodes[t]).norm();
     lo = std::min(lo, len);
     hi = std::max(hi, len);
-    EXPECT_LT(std::abs(nodes[t].z()), 0.05);                       // on the equator
+    EXPECT_LT(std::abs(nodes[t].z()), 0.05);                     // on the equator
     EXPECT_LT(index.closest(nodes[t]).distance_squared, 1e-20);  // on the surface
   }
   EXPECT_LT(hi / lo, 1.05);
@@ -79,7 +80,8 @@ TEST(MeshSmoothSurfaceNodes, KeepsNodesOnTheSurfaceAndSpreadsThem) {
       nodes.push_back(index.closest(Vec3(4 * su - 2, 4 * sv - 2, 12)).point);
     }
   for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) quads.push_back({j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i + 1, (j + 1) * 5 + i});
+    for (int i = 0; i < 4; ++i)
+      quads.push_back({j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i + 1, (j + 1) * 5 + i});
   std::vector<Index> inner;
   for (int j = 1; j < 4; ++j)
     for (int i = 1; i < 4; ++i) inner.push_back(j * 5 + i);
@@ -94,7 +96,8 @@ TEST(MeshSmoothSurfaceNodes, KeepsNodesOnTheSurfaceAndSpreadsThem) {
   // The centre node ends near the patch's centre (the pole), not where it was squeezed.
   EXPECT_LT((nodes[12] - Vec3(0, 0, 10)).norm(), 0.2);
   EXPECT_GT((before[12] - Vec3(0, 0, 10)).norm(), 0.8);
-  EXPECT_THROW(smooth_surface_nodes(surface, adjacency, inner, {.iterations = -1}, nodes), InputError);
+  EXPECT_THROW(smooth_surface_nodes(surface, adjacency, inner, {.iterations = -1}, nodes),
+               InputError);
 }
 
 TEST(MeshSmoothInteriorNodes, FixesTheBoundaryAndReachesTheHarmonicGrid) {
@@ -110,7 +113,8 @@ TEST(MeshSmoothInteriorNodes, FixesTheBoundaryAndReachesTheHarmonicGrid) {
   smooth_interior_nodes(g, 2000, x);
   for (Index k = 0; k < g.nk(); ++k)
     for (Index j = 0; j < g.nj(); ++j)
-      for (Index i = 0; i < g.ni(); ++i) EXPECT_LT((x[g.node(i, j, k)] - Vec3(i / 4.0, j / 5.0, k / 6.0)).norm(), 1e-6);
+      for (Index i = 0; i < g.ni(); ++i)
+        EXPECT_LT((x[g.node(i, j, k)] - Vec3(i / 4.0, j / 5.0, k / 6.0)).norm(), 1e-6);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #include "femesh/blocks/block_divisions.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <vector>
 
 #include "femesh/core/error.hpp"
@@ -34,7 +35,8 @@ Divisions parse_divisions(const std::string& text) {
       throw InputError("--divisions", fmt::format("'{}': every division must be >= 1", text));
     }
     if (values[a] > 1'000'000) {
-      throw InputError("--divisions", fmt::format("'{}': {} divisions along one axis is absurd", text, values[a]));
+      throw InputError("--divisions",
+                       fmt::format("'{}': {} divisions along one axis is absurd", text, values[a]));
     }
     d[a] = static_cast<Index>(values[a]);
   }
@@ -56,9 +58,10 @@ Divisions block_divisions(const BlockCorners& corners, const SeedOptions& option
     if (options.element_size) {
       h = *options.element_size;
     } else {
-      const double volume =
-          mean_edge_length(corners, 0) * mean_edge_length(corners, 1) * mean_edge_length(corners, 2);
-      h = std::cbrt(volume / static_cast<double>(std::max<std::int64_t>(1, options.default_num_hexes)));
+      const double volume = mean_edge_length(corners, 0) * mean_edge_length(corners, 1) *
+                            mean_edge_length(corners, 2);
+      h = std::cbrt(volume /
+                    static_cast<double>(std::max<std::int64_t>(1, options.default_num_hexes)));
     }
     if (!(h > 0) || !std::isfinite(h)) {
       throw InputError("--element-size", "must be a positive finite length");
@@ -74,10 +77,11 @@ Divisions block_divisions(const BlockCorners& corners, const SeedOptions& option
   }
   const std::int64_t total = std::int64_t{d[0]} * d[1] * d[2];
   if (total > options.max_hexes) {
-    throw InputError("seeds", fmt::format("{}x{}x{} = {} hexes is over the limit of {} "
-                                          "(about {:.1f} GB of memory); use --max-elements to raise it",
-                                          d[0], d[1], d[2], total, options.max_hexes,
-                                          static_cast<double>(total) * 250e-9));
+    throw InputError("seeds",
+                     fmt::format("{}x{}x{} = {} hexes is over the limit of {} "
+                                 "(about {:.1f} GB of memory); use --max-elements to raise it",
+                                 d[0], d[1], d[2], total, options.max_hexes,
+                                 static_cast<double>(total) * 250e-9));
   }
   return d;
 }

@@ -17,7 +17,7 @@ namespace femesh {
 using Divisions = std::array<Index, 3>;
 
 struct SeedOptions {
-  std::optional<Divisions> divisions;   // at most one of divisions and element_size
+  std::optional<Divisions> divisions;  // at most one of divisions and element_size
   std::optional<double> element_size;
   // With neither: the element size that gives about this many hexes.
   std::int64_t default_num_hexes = 8000;

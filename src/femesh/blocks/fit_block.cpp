@@ -24,8 +24,8 @@ Mat3 principal_axes(const TriangleSurface& s) {
     const Vec3 g = (a + b + c) / 3.0;
     area_sum += area;
     first += area * g;
-    second += area / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                             9.0 * g * g.transpose());
+    second += area / 12.0 *
+              (a * a.transpose() + b * b.transpose() + c * c.transpose() + 9.0 * g * g.transpose());
   }
   if (area_sum <= 0) return Mat3::Identity();
   const Vec3 mean = first / area_sum;
@@ -39,7 +39,8 @@ Mat3 principal_axes(const TriangleSurface& s) {
   for (int coord = 0; coord < 3; ++coord) {
     int best = -1;
     for (int k = 0; k < 3; ++k) {
-      if (!used[k] && (best < 0 || std::abs(axes(coord, k)) > std::abs(axes(coord, best)))) best = k;
+      if (!used[k] && (best < 0 || std::abs(axes(coord, k)) > std::abs(axes(coord, best))))
+        best = k;
     }
     used[best] = true;
     Vec3 a = axes.col(best);

@@ -21,8 +21,8 @@ struct FitBlockOptions {
 
 struct FittedBlock {
   BlockCorners corners;
-  Mat3 axes;     // columns: the block's u, v, w directions (identity if axis-aligned)
-  Vec3 extent;   // side lengths along u, v, w
+  Mat3 axes;    // columns: the block's u, v, w directions (identity if axis-aligned)
+  Vec3 extent;  // side lengths along u, v, w
 };
 
 // Throws InputError if the surface has no triangles or the padding is negative.

@@ -24,8 +24,8 @@
 
 namespace femesh::hex {
 
-inline constexpr std::array<std::array<int, 3>, 8> kCornerUvw = {{
-    {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+inline constexpr std::array<std::array<int, 3>, 8> kCornerUvw = {
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
 
 // Corner of the unit cube at (u,v,w) in {0,1}^3.
 constexpr int corner_at(int u, int v, int w) {
@@ -34,24 +34,31 @@ constexpr int corner_at(int u, int v, int w) {
 }
 
 // The 12 edges as corner pairs; edges 4*a .. 4*a+3 run along axis a (u, v, w).
-inline constexpr std::array<std::array<int, 2>, 12> kEdges = {{
-    {0, 1}, {3, 2}, {4, 5}, {7, 6},   // along u
-    {0, 3}, {1, 2}, {4, 7}, {5, 6},   // along v
-    {0, 4}, {1, 5}, {3, 7}, {2, 6}}};  // along w
+inline constexpr std::array<std::array<int, 2>, 12> kEdges = {{{0, 1},
+                                                               {3, 2},
+                                                               {4, 5},
+                                                               {7, 6},  // along u
+                                                               {0, 3},
+                                                               {1, 2},
+                                                               {4, 7},
+                                                               {5, 6},  // along v
+                                                               {0, 4},
+                                                               {1, 5},
+                                                               {3, 7},
+                                                               {2, 6}}};  // along w
 
 // The 6 faces, outward oriented.
-inline constexpr std::array<std::array<int, 4>, 6> kFaces = {{
-    {0, 4, 7, 3},    // u = 0
-    {1, 2, 6, 5},    // u = 1
-    {0, 1, 5, 4},    // v = 0
-    {3, 7, 6, 2},    // v = 1
-    {0, 3, 2, 1},    // w = 0
-    {4, 5, 6, 7}}};  // w = 1
+inline constexpr std::array<std::array<int, 4>, 6> kFaces = {{{0, 4, 7, 3},    // u = 0
+                                                              {1, 2, 6, 5},    // u = 1
+                                                              {0, 1, 5, 4},    // v = 0
+                                                              {3, 7, 6, 2},    // v = 1
+                                                              {0, 3, 2, 1},    // w = 0
+                                                              {4, 5, 6, 7}}};  // w = 1
 
 // For each corner, its three neighbours along +u, +v, +w directions of the
 // corner's own right-handed frame, so that det[e1 e2 e3] > 0 at every corner
 // of a positively oriented hex (Verdict's corner Jacobians use the same).
-inline constexpr std::array<std::array<int, 3>, 8> kCornerFrames = {{
-    {1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
+inline constexpr std::array<std::array<int, 3>, 8> kCornerFrames = {
+    {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
 
 }  // namespace femesh::hex

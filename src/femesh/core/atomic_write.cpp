@@ -23,7 +23,8 @@ fs::path temporary_sibling(const fs::path& path) {
   std::random_device rd;
   const auto tag = std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000u);
   // Keep the extension last: some writers (VTK) look at it.
-  return parent_or_cwd(path) / ("." + path.stem().string() + ".tmp-" + tag + path.extension().string());
+  return parent_or_cwd(path) /
+         ("." + path.stem().string() + ".tmp-" + tag + path.extension().string());
 }
 
 }  // namespace

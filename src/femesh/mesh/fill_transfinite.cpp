@@ -20,17 +20,15 @@ void fill_transfinite(const BlockGrid& g, std::vector<Vec3>& x) {
           const Vec3 faces = u1 * at(0, j, k) + u * at(I, j, k) + v1 * at(i, 0, k) +
                              v * at(i, J, k) + w1 * at(i, j, 0) + w * at(i, j, K);
           // Edges: along i (fixed j, k ends), along j, along k.
-          const Vec3 edges =
-              v1 * w1 * at(i, 0, 0) + v * w1 * at(i, J, 0) + v1 * w * at(i, 0, K) +
-              v * w * at(i, J, K) + u1 * w1 * at(0, j, 0) + u * w1 * at(I, j, 0) +
-              u1 * w * at(0, j, K) + u * w * at(I, j, K) + u1 * v1 * at(0, 0, k) +
-              u * v1 * at(I, 0, k) + u1 * v * at(0, J, k) + u * v * at(I, J, k);
+          const Vec3 edges = v1 * w1 * at(i, 0, 0) + v * w1 * at(i, J, 0) + v1 * w * at(i, 0, K) +
+                             v * w * at(i, J, K) + u1 * w1 * at(0, j, 0) + u * w1 * at(I, j, 0) +
+                             u1 * w * at(0, j, K) + u * w * at(I, j, K) + u1 * v1 * at(0, 0, k) +
+                             u * v1 * at(I, 0, k) + u1 * v * at(0, J, k) + u * v * at(I, J, k);
           // Corners.
-          const Vec3 corners =
-              w1 * (v1 * (u1 * at(0, 0, 0) + u * at(I, 0, 0)) +
-                    v * (u1 * at(0, J, 0) + u * at(I, J, 0))) +
-              w * (v1 * (u1 * at(0, 0, K) + u * at(I, 0, K)) +
-                   v * (u1 * at(0, J, K) + u * at(I, J, K)));
+          const Vec3 corners = w1 * (v1 * (u1 * at(0, 0, 0) + u * at(I, 0, 0)) +
+                                     v * (u1 * at(0, J, 0) + u * at(I, J, 0))) +
+                               w * (v1 * (u1 * at(0, 0, K) + u * at(I, 0, K)) +
+                                    v * (u1 * at(0, J, K) + u * at(I, J, K)));
           x[g.node(i, j, k)] = faces - edges + corners;
         }
       }

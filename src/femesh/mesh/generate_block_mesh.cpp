@@ -1,9 +1,9 @@
 #include "femesh/mesh/generate_block_mesh.hpp"
 
-#include <cmath>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <cmath>
 
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/block_grid.hpp"
@@ -35,17 +35,18 @@ void fill_hexes(const BlockGrid& g, bool flip, Index block_id, HexMesh& mesh) {
   mesh.hexes.resize(n);
   mesh.hex_ijk.resize(n);
   mesh.hex_block.assign(n, block_id);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, g.div[2]), [&](const tbb::blocked_range<Index>& r) {
-    for (Index k = r.begin(); k != r.end(); ++k) {
-      for (Index j = 0; j < g.div[1]; ++j) {
-        for (Index i = 0; i < g.div[0]; ++i) {
-          const size_t h = static_cast<size_t>(i + g.div[0] * (j + g.div[1] * k));
-          mesh.hexes[h] = g.hex(i, j, k, flip);
-          mesh.hex_ijk[h] = {i, j, k};
-        }
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<Index>(0, g.div[2]),
+                    [&](const tbb::blocked_range<Index>& r) {
+                      for (Index k = r.begin(); k != r.end(); ++k) {
+                        for (Index j = 0; j < g.div[1]; ++j) {
+                          for (Index i = 0; i < g.div[0]; ++i) {
+                            const size_t h = static_cast<size_t>(i + g.div[0] * (j + g.div[1] * k));
+                            mesh.hexes[h] = g.hex(i, j, k, flip);
+                            mesh.hex_ijk[h] = {i, j, k};
+                          }
+                        }
+                      }
+                    });
 }
 
 }  // namespace
@@ -78,15 +79,19 @@ HexMesh generate_block_mesh(const BlockCorners& corners, const Divisions& divisi
         // edge, the one place an edge hex can be valid) and only even out
         // along them; then each face smooths with its edges fixed, towards a
         // discrete harmonic map of its square.
-        for (int e = 0; e < 12; ++e) equalize_edge_chain(surface->index, grid.edge_chain(e), 5, mesh.nodes);
-        const NodeAdjacency adjacency = quad_edge_adjacency(grid.num_nodes(), grid.boundary_quads());
-        smooth_surface_nodes(*surface, adjacency, grid.face_interior_nodes(), options.smooth, mesh.nodes);
+        for (int e = 0; e < 12; ++e)
+          equalize_edge_chain(surface->index, grid.edge_chain(e), 5, mesh.nodes);
+        const NodeAdjacency adjacency =
+            quad_edge_adjacency(grid.num_nodes(), grid.boundary_quads());
+        smooth_surface_nodes(*surface, adjacency, grid.face_interior_nodes(), options.smooth,
+                             mesh.nodes);
       });
     }
     for (Index n : boundary) mesh.node_on_surface[n] = 1;
   }
   log.run("interpolate interior", [&] { fill_transfinite(grid, mesh.nodes); });
-  log.run("smooth interior", [&] { smooth_interior_nodes(grid, options.interior_smooth_iterations, mesh.nodes); });
+  log.run("smooth interior",
+          [&] { smooth_interior_nodes(grid, options.interior_smooth_iterations, mesh.nodes); });
   log.run("hexes", [&] { fill_hexes(grid, orientation < 0, options.block_id, mesh); });
   return mesh;
 }

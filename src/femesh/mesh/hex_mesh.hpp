@@ -23,13 +23,13 @@
 namespace femesh {
 
 struct HexMesh {
-  std::vector<Vec3> nodes;   // #N coordinates
-  std::vector<Hex> hexes;    // #H, 8 node indices each, VTK / C3D8 order
+  std::vector<Vec3> nodes;  // #N coordinates
+  std::vector<Hex> hexes;   // #H, 8 node indices each, VTK / C3D8 order
 
   // Provenance (may be empty).
-  std::vector<Index> hex_block;                  // #H: the building block of each hex
-  std::vector<std::array<Index, 3>> hex_ijk;     // #H: (i,j,k) of the hex within its block
-  std::vector<std::uint8_t> node_on_surface;     // #N: 1 if the node lies on the input surface
+  std::vector<Index> hex_block;               // #H: the building block of each hex
+  std::vector<std::array<Index, 3>> hex_ijk;  // #H: (i,j,k) of the hex within its block
+  std::vector<std::uint8_t> node_on_surface;  // #N: 1 if the node lies on the input surface
 
   Index num_nodes() const { return static_cast<Index>(nodes.size()); }
   Index num_hexes() const { return static_cast<Index>(hexes.size()); }

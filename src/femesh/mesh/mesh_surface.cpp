@@ -20,7 +20,8 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
       log.run("build closest-point index", [&] { return ClosestPointIndex(surface); });
   const SurfaceConstraint constraint{surface, index};
   r.mesh = generate_block_mesh(r.block.corners, r.divisions, &constraint, options.mesh, log);
-  r.untangle = log.run("untangle", [&] { return untangle_hexes(r.mesh, &constraint, options.untangle); });
+  r.untangle =
+      log.run("untangle", [&] { return untangle_hexes(r.mesh, &constraint, options.untangle); });
   r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
   r.summary = summarize_quality(r.quality);
   if (r.untangle.skipped) {
@@ -30,10 +31,10 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         r.untangle.num_inverted_before, r.mesh.num_hexes()));
   }
   if (r.summary.num_nonpositive_jacobian > 0) {
-    r.warnings.push_back(fmt::format(
-        "{} of {} elements are invalid (Jacobian <= 0 at a corner); try more --smooth "
-        "iterations, --oriented or other divisions",
-        r.summary.num_nonpositive_jacobian, r.summary.num_hexes));
+    r.warnings.push_back(
+        fmt::format("{} of {} elements are invalid (Jacobian <= 0 at a corner); try more --smooth "
+                    "iterations, --oriented or other divisions",
+                    r.summary.num_nonpositive_jacobian, r.summary.num_hexes));
   }
   return r;
 }

@@ -2,8 +2,8 @@
 //
 // Surface -> diagnosis (defects become warnings) -> automatic block ->
 // seeds -> closest-point index -> block mesh (project, smooth, interpolate)
-// -> untangling of any folded hexes -> Verdict quality. The CLI's `mesh` and `demo`, the benchmarks and the
-// integration tests all run this one function.
+// -> untangling of any folded hexes -> Verdict quality. The CLI's `mesh` and `demo`, the benchmarks
+// and the integration tests all run this one function.
 #pragma once
 
 #include <string>

@@ -13,18 +13,19 @@ void smooth_interior_nodes(const BlockGrid& g, int iterations, std::vector<Vec3>
   std::vector<Vec3> next = nodes;
   const Index di = 1, dj = g.ni(), dk = g.ni() * g.nj();
   for (int it = 0; it < iterations; ++it) {
-    tbb::parallel_for(tbb::blocked_range<Index>(1, g.div[2]), [&](const tbb::blocked_range<Index>& r) {
-      for (Index k = r.begin(); k != r.end(); ++k) {
-        for (Index j = 1; j < g.div[1]; ++j) {
-          for (Index i = 1; i < g.div[0]; ++i) {
-            const Index n = g.node(i, j, k);
-            next[n] = (nodes[n - di] + nodes[n + di] + nodes[n - dj] + nodes[n + dj] + nodes[n - dk] +
-                       nodes[n + dk]) /
-                      6.0;
-          }
-        }
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<Index>(1, g.div[2]),
+                      [&](const tbb::blocked_range<Index>& r) {
+                        for (Index k = r.begin(); k != r.end(); ++k) {
+                          for (Index j = 1; j < g.div[1]; ++j) {
+                            for (Index i = 1; i < g.div[0]; ++i) {
+                              const Index n = g.node(i, j, k);
+                              next[n] = (nodes[n - di] + nodes[n + di] + nodes[n - dj] +
+                                         nodes[n + dj] + nodes[n - dk] + nodes[n + dk]) /
+                                        6.0;
+                            }
+                          }
+                        }
+                      });
     nodes.swap(next);  // boundary nodes are equal in both buffers
   }
 }

@@ -34,7 +34,8 @@ void smooth_surface_nodes(const SurfaceConstraint& surface, const NodeAdjacency&
                             continue;
                           }
                           Vec3 mean = Vec3::Zero();
-                          for (Index a = begin; a < end; ++a) mean += nodes[adjacency.neighbours[a]];
+                          for (Index a = begin; a < end; ++a)
+                            mean += nodes[adjacency.neighbours[a]];
                           mean /= double(end - begin);
                           Vec3 move = options.relax * (mean - nodes[n]);
                           const Vec3 normal = surface.triangle_normal(triangle[s]);

@@ -81,7 +81,8 @@ struct AffineDet {
 
 class NodeOptimizer {
  public:
-  NodeOptimizer(HexMesh& mesh, const SurfaceConstraint* surface, const Incidence& inc, double target)
+  NodeOptimizer(HexMesh& mesh, const SurfaceConstraint* surface, const Incidence& inc,
+                double target)
       : mesh_(mesh), surface_(surface), inc_(inc), target_(target) {}
 
   // Moves node n to raise the worst of its corner determinants; true if it moved.
@@ -177,7 +178,8 @@ class NodeOptimizer {
     // Fewer folded corners first, then a better worst one: a move never
     // spreads a fold to a corner that was fine.
     bool better_than(const Score& o) const {
-      return num_nonpositive < o.num_nonpositive || (num_nonpositive == o.num_nonpositive && min > o.min);
+      return num_nonpositive < o.num_nonpositive ||
+             (num_nonpositive == o.num_nonpositive && min > o.min);
     }
   };
 
@@ -211,7 +213,8 @@ class NodeOptimizer {
     }
     for (const Centre& c : centres_) {
       Vec3 g;
-      const double v = centre_det(mesh_.nodes, mesh_.hexes[c.hex], node_, x0_ + d, &g) * c.inv_scale;
+      const double v =
+          centre_det(mesh_.nodes, mesh_.hexes[c.hex], node_, x0_ + d, &g) * c.inv_scale;
       if (v <= current_min + band) {
         g *= c.inv_scale;
         g -= g.dot(normal) * normal;
