@@ -4,4 +4,6 @@ foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE femesh_lib benchmark::benchmark)
+  # The synthetic meshes the tests use: #include "support/<name>.hpp".
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()

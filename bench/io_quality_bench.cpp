@@ -18,14 +18,15 @@
 // Run: build/bench/io_quality_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <filesystem>
-#include <random>
 
 #include "femesh/io/read_hex_mesh.hpp"
 #include "femesh/io/write_inp.hpp"
 #include "femesh/io/write_vtu.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/hex_quality.hpp"
+#include "support/structured_hex_grid.hpp"
 
 namespace {
 
@@ -33,37 +34,16 @@ using namespace femesh;
 
 constexpr int kCells = 100;
 
+// Eight blocks of 50 x 50 x 50 cells, (i,j,k) within the block.
 const HexMesh& grid() {
   static const HexMesh mesh = [] {
-    HexMesh m;
-    const int n = kCells;
-    std::mt19937_64 rng(1);
-    std::uniform_real_distribution<double> u(-0.2, 0.2);
-    const double h = 0.5;  // mm
-    const Vec3 origin(-23.4, 11.7, 102.5);
-    auto node = [n](int i, int j, int k) {
-      return static_cast<Index>(i + (n + 1) * (j + (n + 1) * k));
-    };
-    m.nodes.reserve(static_cast<size_t>((n + 1) * (n + 1) * (n + 1)));
-    for (int k = 0; k <= n; ++k) {
-      for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) {
-          m.nodes.push_back(origin + h * Vec3(i + u(rng), j + u(rng), k + u(rng)));
-          const bool boundary = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
-          m.node_on_surface.push_back(boundary ? 1 : 0);
-        }
-      }
-    }
-    for (int k = 0; k < n; ++k) {
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-          m.hexes.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
-                             node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
-                             node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
-          m.hex_block.push_back((i / 50) + 2 * (j / 50) + 4 * (k / 50));
-          m.hex_ijk.push_back({i % 50, j % 50, k % 50});
-        }
-      }
+    HexMesh m = test::structured_hex_grid(
+        kCells, kCells, kCells,
+        {.cell_size = 0.5, .origin = Vec3(-23.4, 11.7, 102.5), .jitter = 0.2, .seed = 1});
+    for (size_t h = 0; h < m.hexes.size(); ++h) {
+      std::array<Index, 3>& ijk = m.hex_ijk[h];
+      m.hex_block[h] = ijk[0] / 50 + 2 * (ijk[1] / 50) + 4 * (ijk[2] / 50);
+      for (Index& c : ijk) c %= 50;
     }
     return m;
   }();

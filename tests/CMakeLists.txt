@@ -6,6 +6,8 @@ set(FEMESH_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
 function(femesh_add_test_exe name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE femesh_lib GTest::gtest_main)
+  # Helpers shared across areas: #include "support/<name>.hpp".
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     FEMESH_SHARED_DATA="${FEMESH_SHARED_DATA}"
     FEMESH_EXE="$<TARGET_FILE:femesh>")

@@ -1,5 +1,6 @@
 // What the io tests share: a small perturbed hex grid with every provenance
-// array, a temporary directory, shared data paths and running meshio.
+// array (built by support/structured_hex_grid.hpp), a temporary directory,
+// shared data paths and running meshio.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -14,41 +15,17 @@
 #include <string>
 
 #include "femesh/mesh/hex_mesh.hpp"
+#include "support/structured_hex_grid.hpp"
 
 namespace femesh::test {
 
-// An n x n x n grid of hexes of size ~1 around `offset`, node coordinates
-// perturbed by random doubles (full 17-digit mantissas), two blocks (x < n/2
-// and the rest), boundary nodes marked on_surface.
+// An n x n x n grid of hexes of size ~`scale` around `offset`, node
+// coordinates perturbed by random doubles (full 17-digit mantissas), two blocks
+// (x < n/2 and the rest), boundary nodes marked on_surface.
 inline HexMesh perturbed_grid(int n, unsigned seed, double scale = 1.0,
                               const Vec3& offset = Vec3::Zero()) {
-  HexMesh m;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
-  auto node = [n](int i, int j, int k) {
-    return static_cast<Index>(i + (n + 1) * (j + (n + 1) * k));
-  };
-  for (int k = 0; k <= n; ++k) {
-    for (int j = 0; j <= n; ++j) {
-      for (int i = 0; i <= n; ++i) {
-        m.nodes.push_back(offset + scale * Vec3(i + u(rng), j + u(rng), k + u(rng)));
-        const bool boundary = i == 0 || j == 0 || k == 0 || i == n || j == n || k == n;
-        m.node_on_surface.push_back(boundary ? 1 : 0);
-      }
-    }
-  }
-  for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        m.hexes.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
-                           node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
-                           node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
-        m.hex_block.push_back(2 * i < n ? 0 : 1);
-        m.hex_ijk.push_back({i, j, k});
-      }
-    }
-  }
-  return m;
+  return structured_hex_grid(n, n, n,
+                             {.cell_size = scale, .origin = offset, .jitter = 0.2, .seed = seed});
 }
 
 // A fresh directory under the system's temporary directory, removed at the end.

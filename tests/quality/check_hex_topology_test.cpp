@@ -7,32 +7,12 @@
 #include <algorithm>
 
 #include "femesh/core/error.hpp"
+#include "support/structured_hex_grid.hpp"
 
 namespace femesh {
 namespace {
 
-// An nx x ny x nz grid of unit hexes, nodes numbered x fastest.
-HexMesh grid_mesh(int nx, int ny, int nz) {
-  HexMesh m;
-  auto node = [&](int i, int j, int k) {
-    return static_cast<Index>(i + (nx + 1) * (j + (ny + 1) * k));
-  };
-  for (int k = 0; k <= nz; ++k) {
-    for (int j = 0; j <= ny; ++j) {
-      for (int i = 0; i <= nx; ++i) m.nodes.emplace_back(i, j, k);
-    }
-  }
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        m.hexes.push_back({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
-                           node(i, j + 1, k), node(i, j, k + 1), node(i + 1, j, k + 1),
-                           node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)});
-      }
-    }
-  }
-  return m;
-}
+using test::structured_hex_grid;  // unit hexes, nodes numbered x fastest
 
 Vec3 centroid(const HexMesh& m, const auto& corners) {
   Vec3 c = Vec3::Zero();
@@ -57,7 +37,7 @@ void expect_outward(const HexMesh& m, const std::vector<std::array<Index, 4>>& q
 }
 
 TEST(QualityTopology, SingleHex) {
-  const HexMesh m = grid_mesh(1, 1, 1);
+  const HexMesh m = structured_hex_grid(1, 1, 1);
   const HexTopologyReport r = check_hex_topology(m);
   EXPECT_EQ(r.num_faces, 6);
   EXPECT_EQ(r.num_boundary_faces, 6);
@@ -72,7 +52,7 @@ TEST(QualityTopology, SingleHex) {
 }
 
 TEST(QualityTopology, TwoByTwoByTwoGrid) {
-  const HexMesh m = grid_mesh(2, 2, 2);
+  const HexMesh m = structured_hex_grid(2, 2, 2);
   const HexTopologyReport r = check_hex_topology(m);
   EXPECT_EQ(r.num_faces, 36);  // 3 directions x 3 planes x 2 x 2
   EXPECT_EQ(r.num_boundary_faces, 24);
@@ -90,7 +70,7 @@ TEST(QualityTopology, TwoByTwoByTwoGrid) {
 }
 
 TEST(QualityTopology, FaceSharedByThreeHexes) {
-  HexMesh m = grid_mesh(1, 1, 2);  // two hexes sharing the face z = 1
+  HexMesh m = structured_hex_grid(1, 1, 2);  // two hexes sharing the face z = 1
   // A third hex on the shared face, with its own top nodes at z = 1.5.
   const Hex& lower = m.hexes[0];
   const auto base = static_cast<Index>(m.nodes.size());
@@ -110,7 +90,7 @@ TEST(QualityTopology, FaceSharedByThreeHexes) {
 }
 
 TEST(QualityTopology, DuplicateHexAndUnusedNode) {
-  HexMesh m = grid_mesh(1, 1, 1);
+  HexMesh m = structured_hex_grid(1, 1, 1);
   Hex rotated = m.hexes[0];
   std::rotate(rotated.begin(), rotated.begin() + 4, rotated.end());  // same nodes, other order
   m.hexes.push_back(rotated);
@@ -125,7 +105,7 @@ TEST(QualityTopology, DuplicateHexAndUnusedNode) {
 
 TEST(QualityTopology, HexesSharingOnlyAnEdge) {
   // Two hexes sharing only an edge: that boundary edge is used by 4 boundary quads.
-  HexMesh m = grid_mesh(2, 2, 1);
+  HexMesh m = structured_hex_grid(2, 2, 1);
   m.hexes.erase(m.hexes.begin() + 2);
   m.hexes.erase(m.hexes.begin() + 1);  // keep hexes (0,0) and (1,1)
   const HexTopologyReport r = check_hex_topology(m);
@@ -142,14 +122,14 @@ TEST(QualityTopology, EmptyMesh) {
 }
 
 TEST(QualityTopology, NodeIndexOutOfRangeThrows) {
-  HexMesh m = grid_mesh(1, 1, 1);
+  HexMesh m = structured_hex_grid(1, 1, 1);
   m.hexes[0][3] = 99;
   EXPECT_THROW(check_hex_topology(m), InputError);
   EXPECT_THROW(boundary_quads(m), InputError);
 }
 
 TEST(QualityTopology, ReportJson) {
-  const nlohmann::json j = to_json(check_hex_topology(grid_mesh(2, 1, 1)));
+  const nlohmann::json j = to_json(check_hex_topology(structured_hex_grid(2, 1, 1)));
   EXPECT_EQ(j["num_faces"], 11);
   EXPECT_EQ(j["num_boundary_faces"], 10);
   EXPECT_EQ(j["boundary_closed"], true);

@@ -83,6 +83,39 @@ std::string read_error(const std::filesystem::path& path) {
   return error_of(path, [&] { read_surface(path); });
 }
 
+// Writes the unit cube to `name` with Writer's defaults, reads it back, checks it.
+template <class Writer>
+void expect_cube_read_back(const std::string& name) {
+  TempDir dir;
+  const auto path = dir.file(name);
+  write_with<Writer>(path, to_polydata(make_cube()));
+  expect_unit_cube(read_surface(path));
+}
+
+// The unit cube as a binary STL `name` in `dir`.
+std::filesystem::path write_binary_cube_stl(const TempDir& dir, const std::string& name) {
+  const auto path = dir.file(name);
+  write_with<vtkSTLWriter>(path, to_polydata(make_cube()),
+                           [](vtkSTLWriter* w) { w->SetFileTypeToBinary(); });
+  return path;
+}
+
+// The error of reading a file `name` that holds `content`.
+std::string file_error(const std::string& name, const std::string& content) {
+  TempDir dir;
+  const auto path = dir.file(name);
+  std::ofstream(path, std::ios::binary) << content;
+  return read_error(path);
+}
+
+// The error of reading `surface` written as the VTK XML polydata file `name`.
+std::string vtp_error(const std::string& name, const TriangleSurface& surface) {
+  TempDir dir;
+  const auto path = dir.file(name);
+  write_with<vtkXMLPolyDataWriter>(path, to_polydata(surface));
+  return read_error(path);
+}
+
 // ---- formats ---------------------------------------------------------------
 
 TEST(SurfaceRead, StlAscii) {
@@ -114,26 +147,11 @@ TEST(SurfaceRead, BinaryStlWhoseHeaderStartsWithSolid) {
   expect_unit_cube(read_surface(path));
 }
 
-TEST(SurfaceRead, Obj) {
-  TempDir dir;
-  const auto path = dir.file("cube.obj");
-  write_with<vtkOBJWriter>(path, to_polydata(make_cube()));
-  expect_unit_cube(read_surface(path));
-}
+TEST(SurfaceRead, Obj) { expect_cube_read_back<vtkOBJWriter>("cube.obj"); }
 
-TEST(SurfaceRead, Ply) {
-  TempDir dir;
-  const auto path = dir.file("cube.ply");
-  write_with<vtkPLYWriter>(path, to_polydata(make_cube()));
-  expect_unit_cube(read_surface(path));
-}
+TEST(SurfaceRead, Ply) { expect_cube_read_back<vtkPLYWriter>("cube.ply"); }
 
-TEST(SurfaceRead, LegacyVtkPolyData) {
-  TempDir dir;
-  const auto path = dir.file("cube.vtk");
-  write_with<vtkPolyDataWriter>(path, to_polydata(make_cube()));
-  expect_unit_cube(read_surface(path));
-}
+TEST(SurfaceRead, LegacyVtkPolyData) { expect_cube_read_back<vtkPolyDataWriter>("cube.vtk"); }
 
 TEST(SurfaceRead, LegacyVtkUnstructuredGridOfTrianglesAndQuads) {
   TempDir dir;
@@ -158,12 +176,7 @@ TEST(SurfaceRead, LegacyVtkUnstructuredGridOfTrianglesAndQuads) {
   EXPECT_EQ(loaded.clean.num_split_polygons, 1);
 }
 
-TEST(SurfaceRead, Vtp) {
-  TempDir dir;
-  const auto path = dir.file("cube.vtp");
-  write_with<vtkXMLPolyDataWriter>(path, to_polydata(make_cube()));
-  expect_unit_cube(read_surface(path));
-}
+TEST(SurfaceRead, Vtp) { expect_cube_read_back<vtkXMLPolyDataWriter>("cube.vtp"); }
 
 // ---- shared files ------------------------------------------------------------
 
@@ -247,19 +260,14 @@ TEST(SurfaceReadError, MissingFile) {
 }
 
 TEST(SurfaceReadError, UnknownExtensionListsTheSupportedOnes) {
-  TempDir dir;
-  const auto path = dir.file("cube.xyz");
-  std::ofstream(path) << "1 2 3\n";
-  const std::string message = read_error(path);
+  const std::string message = file_error("cube.xyz", "1 2 3\n");
   EXPECT_NE(message.find(".xyz"), std::string::npos) << message;
   EXPECT_NE(message.find(".stl, .obj, .ply, .vtk, .vtp"), std::string::npos) << message;
 }
 
 TEST(SurfaceReadError, TruncatedBinaryStl) {
   TempDir dir;
-  const auto path = dir.file("truncated.stl");
-  write_with<vtkSTLWriter>(path, to_polydata(make_cube()),
-                           [](vtkSTLWriter* w) { w->SetFileTypeToBinary(); });
+  const auto path = write_binary_cube_stl(dir, "truncated.stl");
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 30);
   const std::string message = read_error(path);
   EXPECT_NE(message.find("12 triangles"), std::string::npos) << message;
@@ -267,9 +275,7 @@ TEST(SurfaceReadError, TruncatedBinaryStl) {
 
 TEST(SurfaceReadError, CorruptStlCount) {
   TempDir dir;
-  const auto path = dir.file("count.stl");
-  write_with<vtkSTLWriter>(path, to_polydata(make_cube()),
-                           [](vtkSTLWriter* w) { w->SetFileTypeToBinary(); });
+  const auto path = write_binary_cube_stl(dir, "count.stl");
   {
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(80);
@@ -280,59 +286,38 @@ TEST(SurfaceReadError, CorruptStlCount) {
   EXPECT_NE(message.find("10000 triangles"), std::string::npos) << message;
 }
 
-TEST(SurfaceReadError, TooShortForAnStl) {
-  TempDir dir;
-  const auto path = dir.file("short.stl");
-  std::ofstream(path, std::ios::binary) << "\x01\x02\x03";
-  read_error(path);
-}
+TEST(SurfaceReadError, TooShortForAnStl) { file_error("short.stl", "\x01\x02\x03"); }
 
 TEST(SurfaceReadError, NanCoordinateInAsciiStl) {
-  TempDir dir;
-  const auto path = dir.file("nan.stl");
-  std::ofstream(path) << "solid bad\n"
-                         " facet normal 0 0 1\n  outer loop\n"
-                         "   vertex 0 0 0\n   vertex 1 0 0\n   vertex nan 1 0\n"
-                         "  endloop\n endfacet\n"
-                         "endsolid bad\n";
-  read_error(path);
+  file_error("nan.stl",
+             "solid bad\n"
+             " facet normal 0 0 1\n  outer loop\n"
+             "   vertex 0 0 0\n   vertex 1 0 0\n   vertex nan 1 0\n"
+             "  endloop\n endfacet\n"
+             "endsolid bad\n");
 }
 
 TEST(SurfaceReadError, InfiniteCoordinateInVtp) {
-  TempDir dir;
-  const auto path = dir.file("inf.vtp");
   TriangleSurface cube = make_cube();
   cube.points[3].x() = std::numeric_limits<double>::infinity();
-  write_with<vtkXMLPolyDataWriter>(path, to_polydata(cube));
-  const std::string message = read_error(path);
+  const std::string message = vtp_error("inf.vtp", cube);
   EXPECT_NE(message.find("non-finite"), std::string::npos) << message;
 }
 
-TEST(SurfaceReadError, EmptyAsciiStl) {
-  TempDir dir;
-  const auto path = dir.file("empty.stl");
-  std::ofstream(path) << "solid empty\nendsolid empty\n";
-  read_error(path);
-}
+TEST(SurfaceReadError, EmptyAsciiStl) { file_error("empty.stl", "solid empty\nendsolid empty\n"); }
 
 TEST(SurfaceReadError, PointsWithoutTriangles) {
-  TempDir dir;
-  const auto path = dir.file("points.vtp");
   TriangleSurface cube = make_cube();
   cube.triangles.clear();
-  write_with<vtkXMLPolyDataWriter>(path, to_polydata(cube));
-  const std::string message = read_error(path);
+  const std::string message = vtp_error("points.vtp", cube);
   EXPECT_NE(message.find("no triangles"), std::string::npos) << message;
 }
 
 TEST(SurfaceReadError, OnlyDegenerateTriangles) {
-  TempDir dir;
-  const auto path = dir.file("flat.vtp");
   TriangleSurface s;
   s.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   s.triangles = {{0, 1, 2}};
-  write_with<vtkXMLPolyDataWriter>(path, to_polydata(s));
-  const std::string message = read_error(path);
+  const std::string message = vtp_error("flat.vtp", s);
   EXPECT_NE(message.find("no triangles left"), std::string::npos) << message;
 }
 

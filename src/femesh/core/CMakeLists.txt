@@ -1,2 +1,3 @@
 target_sources(femesh_lib PRIVATE
-  atomic_write.cpp)
+  atomic_write.cpp
+  vtk_messages.cpp)

@@ -4,7 +4,6 @@ target_sources(femesh_lib PRIVATE
   read_hex_mesh.cpp
   read_inp.cpp
   read_vtk_hex_mesh.cpp
-  vtk_message_capture.cpp
   write_inp.cpp
   write_surface_stl.cpp
   write_vtu.cpp)

@@ -19,7 +19,7 @@
 #include <string>
 
 #include "femesh/core/error.hpp"
-#include "femesh/io/vtk_message_capture.hpp"
+#include "femesh/core/vtk_messages.hpp"
 
 namespace femesh {
 namespace {
@@ -41,13 +41,13 @@ const int* hex_corner_order(int cell_type) {
   }
 }
 
-void throw_if_failed(const std::string& where, const VtkMessageCapture& vtk_messages,
+// A warning that says "error" means the data was not read as declared: VtkMessages
+// counts it as an error.
+void throw_if_failed(const std::string& where, const VtkMessages& vtk_messages,
                      vtkAlgorithm* reader) {
-  // A warning that says "error" means the data was not read as declared.
-  const std::string warning = vtk_messages.first_warning();
-  const bool warned_error = warning.find("rror") != std::string::npos;
-  if (vtk_messages.has_error() || reader->GetErrorCode() != 0 || warned_error) {
-    std::string reason = vtk_messages.has_error() ? vtk_messages.first_error() : warning;
+  if (vtk_messages.has_errors() || reader->GetErrorCode() != 0) {
+    std::string reason = vtk_messages.first_error();
+    if (reason.empty()) reason = vtk_messages.first_warning();
     if (reason.empty()) reason = vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode());
     throw InputError(where, "VTK could not read the file: " + reason);
   }
@@ -56,7 +56,7 @@ void throw_if_failed(const std::string& where, const VtkMessageCapture& vtk_mess
 vtkSmartPointer<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path,
                                                VtkFileKind kind) {
   const std::string where = path.string();
-  const VtkMessageCapture vtk_messages;
+  const VtkMessages vtk_messages;
   if (kind == VtkFileKind::xml) {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     if (reader->CanReadFile(path.c_str()) == 0) {

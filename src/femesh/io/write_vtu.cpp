@@ -20,7 +20,7 @@
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/vtk_message_capture.hpp"
+#include "femesh/core/vtk_messages.hpp"
 
 namespace femesh {
 namespace {
@@ -126,7 +126,7 @@ void write_vtu(const std::filesystem::path& path, const HexMesh& mesh, const Hex
   const vtkSmartPointer<vtkUnstructuredGrid> grid = make_grid(mesh, quality, offsets);
 
   write_atomically(path, [&](const std::filesystem::path& temp) {
-    const VtkMessageCapture vtk_messages;
+    const VtkMessages vtk_messages;
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetInputData(grid);
     writer->SetFileName(temp.c_str());
@@ -148,7 +148,7 @@ void write_vtu(const std::filesystem::path& path, const HexMesh& mesh, const Hex
         break;
     }
     const int ok = writer->Write();
-    if (ok != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || vtk_messages.has_error()) {
+    if (ok != 1 || writer->GetErrorCode() != vtkErrorCode::NoError || vtk_messages.has_errors()) {
       std::string reason = vtk_messages.first_error();
       if (reason.empty()) {
         reason = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());

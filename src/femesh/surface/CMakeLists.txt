@@ -6,5 +6,4 @@ target_sources(femesh_lib PRIVATE
   orient_outward.cpp
   read_surface.cpp
   sample_phalanx.cpp
-  signed_volume.cpp
-  vtk_message_log.cpp)
+  signed_volume.cpp)

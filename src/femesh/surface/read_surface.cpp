@@ -24,7 +24,7 @@
 #include <string>
 
 #include "femesh/core/error.hpp"
-#include "femesh/surface/vtk_message_log.hpp"
+#include "femesh/core/vtk_messages.hpp"
 
 namespace femesh {
 namespace {
@@ -87,7 +87,7 @@ PolygonSoup read_binary_stl(const std::string& where, const std::string& content
 PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data);
 
 PolygonSoup read_ascii_stl(const std::string& where, const std::string& binary_mismatch) {
-  VtkMessageLog messages;
+  VtkMessages messages;
   vtkNew<vtkSTLReader> reader;
   messages.watch(reader);
   reader->SetFileName(where.c_str());
@@ -137,7 +137,7 @@ PolygonSoup read_stl(const std::string& where) {
 
 template <class Reader>
 vtkSmartPointer<vtkDataSet> run_reader(const std::string& where, const char* format) {
-  VtkMessageLog messages;
+  VtkMessages messages;
   vtkNew<Reader> reader;
   messages.watch(reader);
   if constexpr (requires { reader->CanReadFile(where.c_str()); }) {
