@@ -1,6 +1,8 @@
 # sources of femesh/io
 target_sources(femesh_lib PRIVATE
   format_inp_number.cpp
+  iafemesh_blocks.cpp
+  project_json.cpp
   read_hex_mesh.cpp
   read_inp.cpp
   read_vtk_hex_mesh.cpp
