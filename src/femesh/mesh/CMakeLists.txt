@@ -9,5 +9,6 @@ target_sources(femesh_lib PRIVATE
   untangle_hexes.cpp
   smooth_interior_nodes.cpp
   generate_block_mesh.cpp
+  generate_multiblock_mesh.cpp
   mesh_surface.cpp
   result_json.cpp)

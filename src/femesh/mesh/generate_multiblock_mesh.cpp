@@ -1,0 +1,423 @@
+#include "femesh/mesh/generate_multiblock_mesh.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <map>
+
+#include "femesh/blocks/block_topology.hpp"
+#include "femesh/core/error.hpp"
+#include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/equalize_edge_chain.hpp"
+#include "femesh/mesh/fill_transfinite.hpp"
+#include "femesh/mesh/node_adjacency.hpp"
+#include "femesh/mesh/project_nodes.hpp"
+
+namespace femesh {
+namespace {
+
+// One block of the structure with its grid and the global node of each of its
+// grid nodes.
+struct BlockLayout {
+  BlockId id;
+  Block block;
+  BlockGrid grid;
+  bool flip = false;
+  std::vector<Index> global;  // grid.num_nodes()
+};
+
+// Node numbering by topology: one range per vertex, edge, face, block interior.
+class Numbering {
+ public:
+  Numbering(const BlockStructure& s, const BlockTopology& topo) : s_(s), topo_(topo) {
+    vertex_node_.assign(s.vertices.size(), -1);
+    for (BlockId b : s.block_ids()) {
+      for (VertexId v : s.block(b).vertices) {
+        if (vertex_node_[v.value] < 0) vertex_node_[v.value] = next_++;
+      }
+    }
+    edge_start_.resize(topo.edges.size());
+    edge_div_.resize(topo.edges.size());
+    for (size_t e = 0; e < topo.edges.size(); ++e) {
+      edge_div_[e] = divisions(topo.edges[e].key);
+      edge_start_[e] = next_;
+      next_ += edge_div_[e] - 1;
+    }
+    face_start_.resize(topo.faces.size());
+    face_frame_.resize(topo.faces.size());
+    for (size_t f = 0; f < topo.faces.size(); ++f) {
+      const BlockFace& use = topo.faces[f].uses.front();
+      const auto v = face_vertices(s.block(use.block), use.side);  // cyclic order
+      // Canonical frame: origin at the smallest vertex id, first axis towards
+      // the smaller of its two neighbours on the face.
+      const int o = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+      const VertexId n1 = v[(o + 1) % 4], n2 = v[(o + 3) % 4];
+      FaceFrame frame{v[o], std::min(n1, n2), std::max(n1, n2), 0, 0};
+      frame.nr = divisions(make_edge_key(frame.origin, frame.first));
+      frame.ns = divisions(make_edge_key(frame.origin, frame.second));
+      face_frame_[f] = frame;
+      face_start_[f] = next_;
+      next_ += (frame.nr - 1) * (frame.ns - 1);
+    }
+  }
+
+  Index divisions(EdgeKey key) const {
+    const auto it = s_.seeds.find(key);
+    if (it == s_.seeds.end()) throw InputError(item_name(key), "has no divisions (seed the structure)");
+    return it->second.divisions;
+  }
+
+  // Fills layout.global for every grid node of the block.
+  void number_block(BlockLayout& L) {
+    const Divisions& D = L.grid.div;
+    const Index interior_start = next_;
+    next_ += std::max<Index>(0, D[0] - 1) * std::max<Index>(0, D[1] - 1) * std::max<Index>(0, D[2] - 1);
+    L.global.resize(L.grid.num_nodes());
+    for (Index k = 0; k <= D[2]; ++k) {
+      for (Index j = 0; j <= D[1]; ++j) {
+        for (Index i = 0; i <= D[0]; ++i) {
+          const std::array<Index, 3> p{i, j, k};
+          std::array<int, 3> at{};  // -1 inside, 0 or 1 at that extreme
+          int extremes = 0;
+          for (int a = 0; a < 3; ++a) {
+            at[a] = p[a] == 0 ? 0 : (p[a] == D[a] ? 1 : -1);
+            extremes += at[a] >= 0;
+          }
+          Index g = -1;
+          if (extremes == 3) {
+            g = vertex_node_[L.block.vertices[hex::corner_at(at[0], at[1], at[2])].value];
+          } else if (extremes == 2) {
+            g = edge_node(L, p, at);
+          } else if (extremes == 1) {
+            g = face_node(L, p, at);
+          } else {
+            g = interior_start + (i - 1) + (D[0] - 1) * ((j - 1) + (D[1] - 1) * (k - 1));
+          }
+          L.global[L.grid.node(i, j, k)] = g;
+        }
+      }
+    }
+  }
+
+  Index num_nodes() const { return next_; }
+
+ private:
+  struct FaceFrame {
+    VertexId origin, first, second;
+    Index nr, ns;
+  };
+
+  Index edge_node(const BlockLayout& L, const std::array<Index, 3>& p, const std::array<int, 3>& at) const {
+    int axis = 0;
+    while (at[axis] >= 0) ++axis;
+    // The block edge along `axis` at the other two coordinates' extremes.
+    int local = -1;
+    for (int e = 4 * axis; e < 4 * axis + 4; ++e) {
+      const auto& c = hex::kCornerUvw[hex::kEdges[e][0]];
+      bool match = true;
+      for (int a = 0; a < 3; ++a) match = match && (a == axis || c[a] == at[a]);
+      if (match) local = e;
+    }
+    const EdgeKey key = block_edge(L.block, local);
+    const Index e = topo_.edge_index.at(key);
+    const Index n = edge_div_[e];
+    if (n != L.grid.div[axis]) {
+      throw InputError(item_name(L.id), fmt::format("its edges along axis {} have different divisions "
+                                                    "({} on {} against {})", axis, n, item_name(key),
+                                                    L.grid.div[axis]));
+    }
+    const Index t = block_edge_forward(L.block, local) ? p[axis] : n - p[axis];
+    return edge_start_[e] + t - 1;
+  }
+
+  Index face_node(const BlockLayout& L, const std::array<Index, 3>& p, const std::array<int, 3>& at) const {
+    int axis = 0;
+    while (at[axis] < 0) ++axis;
+    const int side = 2 * axis + at[axis];
+    const Index f = topo_.face_index.at(face_key(L.block, side));
+    const FaceFrame& fr = face_frame_[f];
+    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    // The block's corner at the frame's origin, and which free axis leads to `first`.
+    std::array<int, 3> uvw{};
+    uvw[axis] = at[axis];
+    int o1 = -1, o2 = -1;
+    for (int x = 0; x < 2 && o1 < 0; ++x) {
+      for (int y = 0; y < 2; ++y) {
+        uvw[a1] = x;
+        uvw[a2] = y;
+        if (L.block.vertices[hex::corner_at(uvw[0], uvw[1], uvw[2])] == fr.origin) {
+          o1 = x;
+          o2 = y;
+          break;
+        }
+      }
+    }
+    uvw[a1] = 1 - o1;
+    uvw[a2] = o2;
+    const bool first_along_a1 = L.block.vertices[hex::corner_at(uvw[0], uvw[1], uvw[2])] == fr.first;
+    const Index x = o1 ? L.grid.div[a1] - p[a1] : p[a1];
+    const Index y = o2 ? L.grid.div[a2] - p[a2] : p[a2];
+    const Index r = first_along_a1 ? x : y, s = first_along_a1 ? y : x;
+    return face_start_[f] + (r - 1) + (s - 1) * (fr.nr - 1);
+  }
+
+  const BlockStructure& s_;
+  const BlockTopology& topo_;
+  Index next_ = 0;
+  std::vector<Index> vertex_node_;
+  std::vector<Index> edge_start_, edge_div_;
+  std::vector<Index> face_start_;
+  std::vector<FaceFrame> face_frame_;
+};
+
+// Grid nodes of side `side` of a block grid as (first free axis, second free axis) rows.
+template <class F>
+void for_face_nodes(const BlockGrid& g, int side, F&& f) {
+  const int axis = side / 2, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  std::array<Index, 3> p{};
+  p[axis] = side % 2 ? g.div[axis] : 0;
+  for (Index y = 0; y <= g.div[a2]; ++y) {
+    for (Index x = 0; x <= g.div[a1]; ++x) {
+      p[a1] = x;
+      p[a2] = y;
+      f(x, y, g.node(p[0], p[1], p[2]));
+    }
+  }
+}
+
+// Coons patch of a face grid of (n1+1) x (n2+1) nodes whose border is set.
+void fill_coons(std::vector<Vec3>& x, Index n1, Index n2) {
+  auto at = [&](Index i, Index j) -> Vec3& { return x[i + (n1 + 1) * j]; };
+  for (Index j = 1; j < n2; ++j) {
+    const double v = double(j) / n2;
+    for (Index i = 1; i < n1; ++i) {
+      const double u = double(i) / n1;
+      at(i, j) = (1 - u) * at(0, j) + u * at(n1, j) + (1 - v) * at(i, 0) + v * at(i, n2) -
+                 ((1 - u) * (1 - v) * at(0, 0) + u * (1 - v) * at(n1, 0) + (1 - u) * v * at(0, n2) +
+                  u * v * at(n1, n2));
+    }
+  }
+}
+
+NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes) {
+  std::vector<std::array<Index, 4>> quads;  // each hex edge as a degenerate "quad" a-b-b-a
+  quads.reserve(hexes.size() * 12);
+  for (const Hex& h : hexes) {
+    for (const auto& e : hex::kEdges) quads.push_back({h[e[0]], h[e[1]], h[e[1]], h[e[0]]});
+  }
+  NodeAdjacency adj = quad_edge_adjacency(num_nodes, quads);
+  // Drop self-references the degenerate quads introduce.
+  NodeAdjacency clean;
+  clean.offsets.assign(adj.offsets.size(), 0);
+  for (Index n = 0; n + 1 < static_cast<Index>(adj.offsets.size()); ++n) {
+    for (Index a = adj.offsets[n]; a < adj.offsets[n + 1]; ++a) {
+      if (adj.neighbours[a] != n) clean.neighbours.push_back(adj.neighbours[a]);
+    }
+    clean.offsets[n + 1] = static_cast<Index>(clean.neighbours.size());
+  }
+  return clean;
+}
+
+}  // namespace
+
+MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceConstraint* surface,
+                                        const MultiblockMeshOptions& options, PhaseLog& log) {
+  if (s.num_blocks() == 0) throw InputError("block structure", "has no blocks");
+  const BlockTopology topo = block_topology(s);
+  for (const TopologyFace& f : topo.faces) {
+    if (f.uses.size() > 2) {
+      throw InputError("block structure", fmt::format("a face is shared by {} blocks", f.uses.size()));
+    }
+  }
+  Numbering numbering(s, topo);
+  std::vector<BlockLayout> layouts;
+  for (BlockId b : s.block_ids()) {
+    BlockLayout L;
+    L.id = b;
+    L.block = s.block(b);
+    Divisions d{};
+    for (int a = 0; a < 3; ++a) d[a] = numbering.divisions(block_edge(L.block, 4 * a));
+    L.grid = BlockGrid{d};
+    const double orientation = block_orientation(s.corners(b));
+    if (!(orientation != 0)) throw InputError(item_name(b), "is degenerate (zero volume)");
+    L.flip = orientation < 0;
+    numbering.number_block(L);
+    layouts.push_back(std::move(L));
+  }
+
+  MultiblockMesh out;
+  HexMesh& mesh = out.mesh;
+  mesh.nodes.assign(numbering.num_nodes(), Vec3::Zero());
+  log.run("trilinear nodes", [&] {
+    for (const BlockLayout& L : layouts) {
+      const BlockCorners c = s.corners(L.id);
+      const Divisions& D = L.grid.div;
+      for (Index k = 0; k <= D[2]; ++k)
+        for (Index j = 0; j <= D[1]; ++j)
+          for (Index i = 0; i <= D[0]; ++i)
+            mesh.nodes[L.global[L.grid.node(i, j, k)]] =
+                trilinear_point(c, double(i) / D[0], double(j) / D[1], double(k) / D[2]);
+    }
+  });
+
+  // Exterior faces, their nodes and quads; feature and seam edges.
+  std::vector<std::uint8_t> exterior(mesh.nodes.size(), 0);
+  std::vector<std::array<Index, 4>> quads;
+  std::map<EdgeKey, std::vector<BlockId>> exterior_edge_faces;
+  std::vector<std::uint8_t> on_edge(mesh.nodes.size(), 0);
+  for (const BlockLayout& L : layouts) {
+    for (int side = 0; side < 6; ++side) {
+      const TopologyFace& f = topo.faces[topo.face_index.at(face_key(L.block, side))];
+      if (f.uses.size() != 1) continue;
+      ExteriorBlockFace ef{L.id, side, {}, {}};
+      const int axis = side / 2, a1 = (axis + 1) % 3;
+      const Index n1 = L.grid.div[a1];
+      std::vector<Index> face_nodes;
+      for_face_nodes(L.grid, side, [&](Index, Index, Index local) { face_nodes.push_back(L.global[local]); });
+      for (Index g : face_nodes) exterior[g] = 1;
+      const Index n2 = static_cast<Index>(face_nodes.size()) / (n1 + 1) - 1;
+      for (Index y = 0; y < n2; ++y)
+        for (Index x = 0; x < n1; ++x)
+          quads.push_back({face_nodes[x + (n1 + 1) * y], face_nodes[x + 1 + (n1 + 1) * y],
+                           face_nodes[x + 1 + (n1 + 1) * (y + 1)], face_nodes[x + (n1 + 1) * (y + 1)]});
+      ef.nodes = face_nodes;
+      std::sort(ef.nodes.begin(), ef.nodes.end());
+      out.exterior_faces.push_back(std::move(ef));
+      for (int c = 0; c < 4; ++c) {
+        const auto& fv = hex::kFaces[side];
+        exterior_edge_faces[make_edge_key(L.block.vertices[fv[c]], L.block.vertices[fv[(c + 1) % 4]])]
+            .push_back(L.id);
+      }
+    }
+  }
+
+  // Node chains of the structure's edges, from key.a to key.b.
+  auto edge_chain = [&](EdgeKey key) {
+    for (const BlockLayout& L : layouts) {
+      for (int e = 0; e < 12; ++e) {
+        if (block_edge(L.block, e) != key) continue;
+        const BlockGrid& g = L.grid;
+        std::vector<Index> chain;
+        const auto& c0 = hex::kCornerUvw[hex::kEdges[e][0]];
+        const int axis = e / 4;
+        std::array<Index, 3> p{};
+        for (int a = 0; a < 3; ++a) p[a] = c0[a] ? g.div[a] : 0;
+        for (Index t = 0; t <= g.div[axis]; ++t) {
+          p[axis] = t;
+          chain.push_back(L.global[g.node(p[0], p[1], p[2])]);
+        }
+        if (!block_edge_forward(L.block, e)) std::reverse(chain.begin(), chain.end());
+        return chain;
+      }
+    }
+    return std::vector<Index>{};
+  };
+
+  if (surface != nullptr) {
+    std::vector<Index> exterior_nodes;
+    for (Index n = 0; n < static_cast<Index>(exterior.size()); ++n)
+      if (exterior[n]) exterior_nodes.push_back(n);
+    log.run("project", [&] { project_nodes(surface->index, exterior_nodes, mesh.nodes); });
+    log.run("smooth", [&] {
+      // Features: exterior edges whose two exterior faces are one block's.
+      std::vector<std::uint8_t> fixed(mesh.nodes.size(), 0);
+      for (const auto& [key, blocks] : exterior_edge_faces) {
+        const bool seam = blocks.size() == 2 && blocks[0] != blocks[1];
+        if (seam) continue;
+        const std::vector<Index> chain = edge_chain(key);
+        equalize_edge_chain(surface->index, chain, 5, mesh.nodes);
+        for (Index n : chain) fixed[n] = 1;
+      }
+      std::vector<Index> free_nodes;
+      for (Index n : exterior_nodes)
+        if (!fixed[n]) free_nodes.push_back(n);
+      const NodeAdjacency adjacency = quad_edge_adjacency(numbering.num_nodes(), quads);
+      smooth_surface_nodes(*surface, adjacency, free_nodes, options.smooth, mesh.nodes);
+    });
+  }
+
+  log.run("interpolate interior", [&] {
+    // Edges inside the structure: straight between their (moved) ends.
+    for (const TopologyEdge& e : topo.edges) {
+      if (exterior_edge_faces.count(e.key)) continue;
+      const std::vector<Index> chain = edge_chain(e.key);
+      const Index n = static_cast<Index>(chain.size()) - 1;
+      for (Index t = 1; t < n; ++t)
+        mesh.nodes[chain[t]] = (1 - double(t) / n) * mesh.nodes[chain.front()] +
+                               double(t) / n * mesh.nodes[chain.back()];
+    }
+    // Interior faces: Coons patches of their edges.
+    for (const TopologyFace& f : topo.faces) {
+      if (f.uses.size() != 2) continue;
+      const BlockLayout& L =
+          *std::find_if(layouts.begin(), layouts.end(), [&](const BlockLayout& l) { return l.id == f.uses[0].block; });
+      const int side = f.uses[0].side, axis = side / 2;
+      const Index n1 = L.grid.div[(axis + 1) % 3], n2 = L.grid.div[(axis + 2) % 3];
+      std::vector<Index> ids;
+      std::vector<Vec3> x;
+      for_face_nodes(L.grid, side, [&](Index, Index, Index local) {
+        ids.push_back(L.global[local]);
+        x.push_back(mesh.nodes[L.global[local]]);
+      });
+      fill_coons(x, n1, n2);
+      for (size_t q = 0; q < ids.size(); ++q) mesh.nodes[ids[q]] = x[q];
+    }
+    // Block interiors.
+    for (const BlockLayout& L : layouts) {
+      std::vector<Vec3> x(L.global.size());
+      for (size_t q = 0; q < x.size(); ++q) x[q] = mesh.nodes[L.global[q]];
+      fill_transfinite(L.grid, x);
+      for (size_t q = 0; q < x.size(); ++q) mesh.nodes[L.global[q]] = x[q];
+    }
+  });
+
+  // Hexes with provenance.
+  for (const BlockLayout& L : layouts) {
+    const Divisions& D = L.grid.div;
+    for (Index k = 0; k < D[2]; ++k)
+      for (Index j = 0; j < D[1]; ++j)
+        for (Index i = 0; i < D[0]; ++i) {
+          Hex h = L.grid.hex(i, j, k, L.flip);
+          for (Index& n : h) n = L.global[n];
+          mesh.hexes.push_back(h);
+          mesh.hex_block.push_back(L.id.value);
+          mesh.hex_ijk.push_back({i, j, k});
+        }
+  }
+  for (ExteriorBlockFace& ef : out.exterior_faces) {
+    const std::vector<Index>& nodes = ef.nodes;
+    for (Index h = 0; h < mesh.num_hexes(); ++h) {
+      if (mesh.hex_block[h] != ef.block.value) continue;
+      const auto& ijk = mesh.hex_ijk[h];
+      const int axis = ef.side / 2;
+      const BlockLayout& L =
+          *std::find_if(layouts.begin(), layouts.end(), [&](const BlockLayout& l) { return l.id == ef.block; });
+      if (ijk[axis] == (ef.side % 2 ? L.grid.div[axis] - 1 : 0)) ef.hexes.push_back(h);
+    }
+    (void)nodes;
+  }
+
+  mesh.node_on_surface.assign(mesh.nodes.size(), 0);
+  if (surface != nullptr) {
+    for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = exterior[n];
+    if (options.interior_smooth_iterations > 0) {
+      log.run("smooth interior", [&] {
+        const NodeAdjacency adjacency = hex_edge_adjacency(mesh.num_nodes(), mesh.hexes);
+        std::vector<Vec3> next = mesh.nodes;
+        for (int it = 0; it < options.interior_smooth_iterations; ++it) {
+          for (Index n = 0; n < mesh.num_nodes(); ++n) {
+            if (exterior[n] || adjacency.degree(n) == 0) continue;
+            Vec3 mean = Vec3::Zero();
+            for (Index a = adjacency.offsets[n]; a < adjacency.offsets[n + 1]; ++a)
+              mean += mesh.nodes[adjacency.neighbours[a]];
+            next[n] = mean / double(adjacency.degree(n));
+          }
+          mesh.nodes.swap(next);
+        }
+      });
+    }
+  }
+  (void)on_edge;
+  return out;
+}
+
+}  // namespace femesh

@@ -1,0 +1,59 @@
+// A conforming hex mesh of a block structure, fitted to a surface.
+//
+// Nodes are numbered by the topology, once per vertex, edge, face and block
+// interior (never by merging coincident coordinates), so blocks that share a
+// face share its nodes and neighbouring blocks match node to node. Positions
+// are built level by level, each from the one below (as blockMesh does):
+//   1. every node by its block's trilinear map;
+//   2. with a surface, every node of an exterior face (a face of one block
+//      only) onto it by closest-point projection; exterior block edges that are
+//      features (the two exterior faces along them belong to one block, i.e. a
+//      block's own corner edge) even out along their curves; every other
+//      exterior node (face interiors, seams between blocks, vertices where only
+//      seams meet) smooths tangentially across block boundaries;
+//   3. edges inside the structure: straight between their end vertices;
+//   4. interior faces: Coons patches (2D transfinite) of their four edges;
+//   5. block interiors: transfinite interpolation of their six faces;
+//   6. with a surface, Laplacian smoothing of every node not on the surface.
+// Divisions come from the structure's edge seeds (fill_chain_seeds first);
+// uniform spacing (grading is not applied yet). Hexes are positively oriented
+// for blocks of either handedness.
+// Cost: O(#nodes) plus the smoothing iterations; nodes and hexes are SoA.
+#pragma once
+
+#include <vector>
+
+#include "femesh/blocks/block_structure.hpp"
+#include "femesh/core/phase_log.hpp"
+#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/mesh/smooth_surface_nodes.hpp"
+#include "femesh/mesh/surface_constraint.hpp"
+
+namespace femesh {
+
+struct MultiblockMeshOptions {
+  SmoothOptions smooth{};
+  int interior_smooth_iterations = 50;
+};
+
+// An exterior face of a block and the mesh entities on it (for node sets,
+// surfaces and loads).
+struct ExteriorBlockFace {
+  BlockId block;
+  int side = 0;               // hex_convention face index
+  std::vector<Index> hexes;   // the hexes with a face on it
+  std::vector<Index> nodes;   // its nodes, ascending
+};
+
+struct MultiblockMesh {
+  HexMesh mesh;
+  std::vector<ExteriorBlockFace> exterior_faces;
+};
+
+// Throws InputError naming the edge if a block edge has no seed, or the block
+// if its edges along one axis disagree.
+MultiblockMesh generate_multiblock_mesh(const BlockStructure& structure,
+                                        const SurfaceConstraint* surface,
+                                        const MultiblockMeshOptions& options, PhaseLog& log);
+
+}  // namespace femesh
