@@ -1,2 +1,3 @@
 femesh_add_test_exe(test_integration
-  mesh_bones_test.cpp)
+  mesh_bones_test.cpp
+  multiblock_test.cpp)

@@ -1,7 +1,8 @@
 #include "femesh/mesh/generate_multiblock_mesh.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <map>
 
 #include "femesh/blocks/block_topology.hpp"
@@ -62,7 +63,8 @@ class Numbering {
 
   Index divisions(EdgeKey key) const {
     const auto it = s_.seeds.find(key);
-    if (it == s_.seeds.end()) throw InputError(item_name(key), "has no divisions (seed the structure)");
+    if (it == s_.seeds.end())
+      throw InputError(item_name(key), "has no divisions (seed the structure)");
     return it->second.divisions;
   }
 
@@ -70,7 +72,8 @@ class Numbering {
   void number_block(BlockLayout& L) {
     const Divisions& D = L.grid.div;
     const Index interior_start = next_;
-    next_ += std::max<Index>(0, D[0] - 1) * std::max<Index>(0, D[1] - 1) * std::max<Index>(0, D[2] - 1);
+    next_ +=
+        std::max<Index>(0, D[0] - 1) * std::max<Index>(0, D[1] - 1) * std::max<Index>(0, D[2] - 1);
     L.global.resize(L.grid.num_nodes());
     for (Index k = 0; k <= D[2]; ++k) {
       for (Index j = 0; j <= D[1]; ++j) {
@@ -106,7 +109,8 @@ class Numbering {
     Index nr, ns;
   };
 
-  Index edge_node(const BlockLayout& L, const std::array<Index, 3>& p, const std::array<int, 3>& at) const {
+  Index edge_node(const BlockLayout& L, const std::array<Index, 3>& p,
+                  const std::array<int, 3>& at) const {
     int axis = 0;
     while (at[axis] >= 0) ++axis;
     // The block edge along `axis` at the other two coordinates' extremes.
@@ -121,15 +125,17 @@ class Numbering {
     const Index e = topo_.edge_index.at(key);
     const Index n = edge_div_[e];
     if (n != L.grid.div[axis]) {
-      throw InputError(item_name(L.id), fmt::format("its edges along axis {} have different divisions "
-                                                    "({} on {} against {})", axis, n, item_name(key),
-                                                    L.grid.div[axis]));
+      throw InputError(item_name(L.id),
+                       fmt::format("its edges along axis {} have different divisions "
+                                   "({} on {} against {})",
+                                   axis, n, item_name(key), L.grid.div[axis]));
     }
     const Index t = block_edge_forward(L.block, local) ? p[axis] : n - p[axis];
     return edge_start_[e] + t - 1;
   }
 
-  Index face_node(const BlockLayout& L, const std::array<Index, 3>& p, const std::array<int, 3>& at) const {
+  Index face_node(const BlockLayout& L, const std::array<Index, 3>& p,
+                  const std::array<int, 3>& at) const {
     int axis = 0;
     while (at[axis] < 0) ++axis;
     const int side = 2 * axis + at[axis];
@@ -153,7 +159,8 @@ class Numbering {
     }
     uvw[a1] = 1 - o1;
     uvw[a2] = o2;
-    const bool first_along_a1 = L.block.vertices[hex::corner_at(uvw[0], uvw[1], uvw[2])] == fr.first;
+    const bool first_along_a1 =
+        L.block.vertices[hex::corner_at(uvw[0], uvw[1], uvw[2])] == fr.first;
     const Index x = o1 ? L.grid.div[a1] - p[a1] : p[a1];
     const Index y = o2 ? L.grid.div[a2] - p[a2] : p[a2];
     const Index r = first_along_a1 ? x : y, s = first_along_a1 ? y : x;
@@ -225,7 +232,8 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
   const BlockTopology topo = block_topology(s);
   for (const TopologyFace& f : topo.faces) {
     if (f.uses.size() > 2) {
-      throw InputError("block structure", fmt::format("a face is shared by {} blocks", f.uses.size()));
+      throw InputError("block structure",
+                       fmt::format("a face is shared by {} blocks", f.uses.size()));
     }
   }
   Numbering numbering(s, topo);
@@ -272,19 +280,22 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       const int axis = side / 2, a1 = (axis + 1) % 3;
       const Index n1 = L.grid.div[a1];
       std::vector<Index> face_nodes;
-      for_face_nodes(L.grid, side, [&](Index, Index, Index local) { face_nodes.push_back(L.global[local]); });
+      for_face_nodes(L.grid, side,
+                     [&](Index, Index, Index local) { face_nodes.push_back(L.global[local]); });
       for (Index g : face_nodes) exterior[g] = 1;
       const Index n2 = static_cast<Index>(face_nodes.size()) / (n1 + 1) - 1;
       for (Index y = 0; y < n2; ++y)
         for (Index x = 0; x < n1; ++x)
           quads.push_back({face_nodes[x + (n1 + 1) * y], face_nodes[x + 1 + (n1 + 1) * y],
-                           face_nodes[x + 1 + (n1 + 1) * (y + 1)], face_nodes[x + (n1 + 1) * (y + 1)]});
+                           face_nodes[x + 1 + (n1 + 1) * (y + 1)],
+                           face_nodes[x + (n1 + 1) * (y + 1)]});
       ef.nodes = face_nodes;
       std::sort(ef.nodes.begin(), ef.nodes.end());
       out.exterior_faces.push_back(std::move(ef));
       for (int c = 0; c < 4; ++c) {
         const auto& fv = hex::kFaces[side];
-        exterior_edge_faces[make_edge_key(L.block.vertices[fv[c]], L.block.vertices[fv[(c + 1) % 4]])]
+        exterior_edge_faces[make_edge_key(L.block.vertices[fv[c]],
+                                          L.block.vertices[fv[(c + 1) % 4]])]
             .push_back(L.id);
       }
     }
@@ -349,7 +360,8 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
     for (const TopologyFace& f : topo.faces) {
       if (f.uses.size() != 2) continue;
       const BlockLayout& L =
-          *std::find_if(layouts.begin(), layouts.end(), [&](const BlockLayout& l) { return l.id == f.uses[0].block; });
+          *std::find_if(layouts.begin(), layouts.end(),
+                        [&](const BlockLayout& l) { return l.id == f.uses[0].block; });
       const int side = f.uses[0].side, axis = side / 2;
       const Index n1 = L.grid.div[(axis + 1) % 3], n2 = L.grid.div[(axis + 2) % 3];
       std::vector<Index> ids;
@@ -389,8 +401,8 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       if (mesh.hex_block[h] != ef.block.value) continue;
       const auto& ijk = mesh.hex_ijk[h];
       const int axis = ef.side / 2;
-      const BlockLayout& L =
-          *std::find_if(layouts.begin(), layouts.end(), [&](const BlockLayout& l) { return l.id == ef.block; });
+      const BlockLayout& L = *std::find_if(layouts.begin(), layouts.end(),
+                                           [&](const BlockLayout& l) { return l.id == ef.block; });
       if (ijk[axis] == (ef.side % 2 ? L.grid.div[axis] - 1 : 0)) ef.hexes.push_back(h);
     }
     (void)nodes;

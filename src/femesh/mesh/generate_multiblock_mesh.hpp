@@ -40,9 +40,9 @@ struct MultiblockMeshOptions {
 // surfaces and loads).
 struct ExteriorBlockFace {
   BlockId block;
-  int side = 0;               // hex_convention face index
-  std::vector<Index> hexes;   // the hexes with a face on it
-  std::vector<Index> nodes;   // its nodes, ascending
+  int side = 0;              // hex_convention face index
+  std::vector<Index> hexes;  // the hexes with a face on it
+  std::vector<Index> nodes;  // its nodes, ascending
 };
 
 struct MultiblockMesh {
