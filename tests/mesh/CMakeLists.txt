@@ -2,4 +2,5 @@ femesh_add_test_exe(test_mesh
   block_grid_test.cpp
   fill_transfinite_test.cpp
   smoothing_test.cpp
-  untangle_hexes_test.cpp)
+  untangle_hexes_test.cpp
+  multiblock_grading_test.cpp)

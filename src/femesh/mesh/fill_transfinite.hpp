@@ -19,4 +19,14 @@ namespace femesh {
 
 void fill_transfinite(const BlockGrid& grid, std::vector<Vec3>& nodes);
 
+// The same with the parameter of each grid line given: params[a][t] in [0, 1],
+// increasing, params[a][0] = 0 and params[a][div[a]] = 1 (graded seeds). With
+// graded flat faces it reproduces the graded trilinear map.
+void fill_transfinite(const BlockGrid& grid, const std::array<std::vector<double>, 3>& params,
+                      std::vector<Vec3>& nodes);
+
+// Uniform parameters t / n, t = 0..n, or graded ones whose element lengths form
+// a geometric series with first / last = ratio (ratio 1: uniform).
+std::vector<double> graded_parameters(Index n, double ratio);
+
 }  // namespace femesh

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "femesh/blocks/block_topology.hpp"
+#include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/block_grid.hpp"
 #include "femesh/mesh/equalize_edge_chain.hpp"
@@ -22,6 +23,7 @@ struct BlockLayout {
   BlockId id;
   Block block;
   BlockGrid grid;
+  std::array<std::vector<double>, 3> params;  // graded parameter of each grid line
   bool flip = false;
   std::vector<Index> global;  // grid.num_nodes()
 };
@@ -191,13 +193,16 @@ void for_face_nodes(const BlockGrid& g, int side, F&& f) {
   }
 }
 
-// Coons patch of a face grid of (n1+1) x (n2+1) nodes whose border is set.
-void fill_coons(std::vector<Vec3>& x, Index n1, Index n2) {
+// Coons patch of a face grid of (n1+1) x (n2+1) nodes whose border is set,
+// with the parameters of its grid lines.
+void fill_coons(std::vector<Vec3>& x, const std::vector<double>& pu,
+                const std::vector<double>& pv) {
+  const Index n1 = static_cast<Index>(pu.size()) - 1, n2 = static_cast<Index>(pv.size()) - 1;
   auto at = [&](Index i, Index j) -> Vec3& { return x[i + (n1 + 1) * j]; };
   for (Index j = 1; j < n2; ++j) {
-    const double v = double(j) / n2;
+    const double v = pv[j];
     for (Index i = 1; i < n1; ++i) {
-      const double u = double(i) / n1;
+      const double u = pu[i];
       at(i, j) = (1 - u) * at(0, j) + u * at(n1, j) + (1 - v) * at(i, 0) + v * at(i, n2) -
                  ((1 - u) * (1 - v) * at(0, 0) + u * (1 - v) * at(n1, 0) + (1 - u) * v * at(0, n2) +
                   u * v * at(n1, n2));
@@ -245,6 +250,8 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
     Divisions d{};
     for (int a = 0; a < 3; ++a) d[a] = numbering.divisions(block_edge(L.block, 4 * a));
     L.grid = BlockGrid{d};
+    const BlockSeeds seeds = block_seeds(s, b);
+    for (int a = 0; a < 3; ++a) L.params[a] = graded_parameters(d[a], seeds.grading[a]);
     const double orientation = block_orientation(s.corners(b));
     if (!(orientation != 0)) throw InputError(item_name(b), "is degenerate (zero volume)");
     L.flip = orientation < 0;
@@ -263,7 +270,7 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
         for (Index j = 0; j <= D[1]; ++j)
           for (Index i = 0; i <= D[0]; ++i)
             mesh.nodes[L.global[L.grid.node(i, j, k)]] =
-                trilinear_point(c, double(i) / D[0], double(j) / D[1], double(k) / D[2]);
+                trilinear_point(c, L.params[0][i], L.params[1][j], L.params[2][k]);
     }
   });
 
@@ -352,9 +359,10 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       if (exterior_edge_faces.count(e.key)) continue;
       const std::vector<Index> chain = edge_chain(e.key);
       const Index n = static_cast<Index>(chain.size()) - 1;
-      for (Index t = 1; t < n; ++t)
-        mesh.nodes[chain[t]] = (1 - double(t) / n) * mesh.nodes[chain.front()] +
-                               double(t) / n * mesh.nodes[chain.back()];
+      const std::vector<double> t = graded_parameters(n, s.seeds.at(e.key).grading);
+      for (Index q = 1; q < n; ++q)
+        mesh.nodes[chain[q]] =
+            (1 - t[q]) * mesh.nodes[chain.front()] + t[q] * mesh.nodes[chain.back()];
     }
     // Interior faces: Coons patches of their edges.
     for (const TopologyFace& f : topo.faces) {
@@ -363,21 +371,20 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
           *std::find_if(layouts.begin(), layouts.end(),
                         [&](const BlockLayout& l) { return l.id == f.uses[0].block; });
       const int side = f.uses[0].side, axis = side / 2;
-      const Index n1 = L.grid.div[(axis + 1) % 3], n2 = L.grid.div[(axis + 2) % 3];
       std::vector<Index> ids;
       std::vector<Vec3> x;
       for_face_nodes(L.grid, side, [&](Index, Index, Index local) {
         ids.push_back(L.global[local]);
         x.push_back(mesh.nodes[L.global[local]]);
       });
-      fill_coons(x, n1, n2);
+      fill_coons(x, L.params[(axis + 1) % 3], L.params[(axis + 2) % 3]);
       for (size_t q = 0; q < ids.size(); ++q) mesh.nodes[ids[q]] = x[q];
     }
     // Block interiors.
     for (const BlockLayout& L : layouts) {
       std::vector<Vec3> x(L.global.size());
       for (size_t q = 0; q < x.size(); ++q) x[q] = mesh.nodes[L.global[q]];
-      fill_transfinite(L.grid, x);
+      fill_transfinite(L.grid, L.params, x);
       for (size_t q = 0; q < x.size(); ++q) mesh.nodes[L.global[q]] = x[q];
     }
   });

@@ -15,8 +15,8 @@
 //   4. interior faces: Coons patches (2D transfinite) of their four edges;
 //   5. block interiors: transfinite interpolation of their six faces;
 //   6. with a surface, Laplacian smoothing of every node not on the surface.
-// Divisions come from the structure's edge seeds (fill_chain_seeds first);
-// uniform spacing (grading is not applied yet). Hexes are positively oriented
+// Divisions and grading come from the structure's edge seeds (fill_chain_seeds
+// first): graded grid lines are geometric series, used by every level. Hexes are positively oriented
 // for blocks of either handedness.
 // Cost: O(#nodes) plus the smoothing iterations; nodes and hexes are SoA.
 #pragma once
