@@ -13,6 +13,7 @@
 #include "femesh/mesh/fill_transfinite.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/project_nodes.hpp"
+#include "femesh/mesh/smooth_interior_nodes.hpp"
 
 namespace femesh {
 namespace {
@@ -210,25 +211,6 @@ void fill_coons(std::vector<Vec3>& x, const std::vector<double>& pu,
   }
 }
 
-NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes) {
-  std::vector<std::array<Index, 4>> quads;  // each hex edge as a degenerate "quad" a-b-b-a
-  quads.reserve(hexes.size() * 12);
-  for (const Hex& h : hexes) {
-    for (const auto& e : hex::kEdges) quads.push_back({h[e[0]], h[e[1]], h[e[1]], h[e[0]]});
-  }
-  NodeAdjacency adj = quad_edge_adjacency(num_nodes, quads);
-  // Drop self-references the degenerate quads introduce.
-  NodeAdjacency clean;
-  clean.offsets.assign(adj.offsets.size(), 0);
-  for (Index n = 0; n + 1 < static_cast<Index>(adj.offsets.size()); ++n) {
-    for (Index a = adj.offsets[n]; a < adj.offsets[n + 1]; ++a) {
-      if (adj.neighbours[a] != n) clean.neighbours.push_back(adj.neighbours[a]);
-    }
-    clean.offsets[n + 1] = static_cast<Index>(clean.neighbours.size());
-  }
-  return clean;
-}
-
 }  // namespace
 
 MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceConstraint* surface,
@@ -420,18 +402,11 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
     for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = exterior[n];
     if (options.interior_smooth_iterations > 0) {
       log.run("smooth interior", [&] {
-        const NodeAdjacency adjacency = hex_edge_adjacency(mesh.num_nodes(), mesh.hexes);
-        std::vector<Vec3> next = mesh.nodes;
-        for (int it = 0; it < options.interior_smooth_iterations; ++it) {
-          for (Index n = 0; n < mesh.num_nodes(); ++n) {
-            if (exterior[n] || adjacency.degree(n) == 0) continue;
-            Vec3 mean = Vec3::Zero();
-            for (Index a = adjacency.offsets[n]; a < adjacency.offsets[n + 1]; ++a)
-              mean += mesh.nodes[adjacency.neighbours[a]];
-            next[n] = mean / double(adjacency.degree(n));
-          }
-          mesh.nodes.swap(next);
-        }
+        std::vector<Index> inner;
+        for (Index n = 0; n < mesh.num_nodes(); ++n)
+          if (!exterior[n]) inner.push_back(n);
+        smooth_interior_nodes(hex_edge_adjacency(mesh.num_nodes(), mesh.hexes), inner,
+                              options.interior_smooth_iterations, mesh.nodes);
       });
     }
   }

@@ -22,4 +22,7 @@ struct NodeAdjacency {
 
 NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads);
 
+// The same along the 12 edges of every hex.
+NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes);
+
 }  // namespace femesh

@@ -30,4 +30,25 @@ void smooth_interior_nodes(const BlockGrid& g, int iterations, std::vector<Vec3>
   }
 }
 
+void smooth_interior_nodes(const NodeAdjacency& adjacency, const std::vector<Index>& which,
+                           int iterations, std::vector<Vec3>& nodes) {
+  if (iterations < 0) throw InputError("--interior-smooth", "must be >= 0 iterations");
+  std::vector<Vec3> next = nodes;
+  for (int it = 0; it < iterations; ++it) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, which.size(), 1024),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t s = r.begin(); s != r.end(); ++s) {
+                          const Index n = which[s];
+                          const Index begin = adjacency.offsets[n], end = adjacency.offsets[n + 1];
+                          if (begin == end) continue;
+                          Vec3 mean = Vec3::Zero();
+                          for (Index a = begin; a < end; ++a)
+                            mean += nodes[adjacency.neighbours[a]];
+                          next[n] = mean / double(end - begin);
+                        }
+                      });
+    nodes.swap(next);  // nodes outside `which` are equal in both buffers
+  }
+}
+
 }  // namespace femesh

@@ -12,9 +12,15 @@
 #include <vector>
 
 #include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/node_adjacency.hpp"
 
 namespace femesh {
 
 void smooth_interior_nodes(const BlockGrid& grid, int iterations, std::vector<Vec3>& nodes);
+
+// The same on any mesh: the nodes in `which` move to the mean of their
+// neighbours along `adjacency` (hex edges), the others stay.
+void smooth_interior_nodes(const NodeAdjacency& adjacency, const std::vector<Index>& which,
+                           int iterations, std::vector<Vec3>& nodes);
 
 }  // namespace femesh
