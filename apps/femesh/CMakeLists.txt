@@ -5,7 +5,8 @@ add_executable(femesh
   cmd_mesh.cpp
   cmd_info.cpp
   cmd_quality.cpp
-  cmd_demo.cpp)
+  cmd_demo.cpp
+  cmd_project.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(femesh PRIVATE femesh_lib CLI11::CLI11)
 # `make` builds build/femesh: put the executable at the top of the build tree.

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   femesh::cli::register_info(app);
   femesh::cli::register_quality(app);
   femesh::cli::register_demo(app);
+  femesh::cli::register_project(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

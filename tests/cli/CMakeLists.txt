@@ -2,3 +2,8 @@ add_test(NAME Cli.CommandLine
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.CommandLine PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.Project
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/project_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Project PROPERTIES TIMEOUT 600)

@@ -11,4 +11,5 @@ target_sources(femesh_lib PRIVATE
   generate_block_mesh.cpp
   generate_multiblock_mesh.cpp
   mesh_surface.cpp
+  build_project.cpp
   result_json.cpp)

@@ -1,0 +1,593 @@
+// femesh project new|edit|show|build : a project file (NAME.femesh.json) of a
+// block structure, edited step by step with undo/redo, then meshed.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "femesh/blocks/blocks_json.hpp"
+#include "femesh/blocks/check_block_structure.hpp"
+#include "femesh/blocks/edge_chains.hpp"
+#include "femesh/core/error.hpp"
+#include "femesh/mesh/build_project.hpp"
+#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/quality/hex_quality.hpp"
+#include "mesh_outputs.hpp"
+
+namespace femesh::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- parsing of option values ----------------------------------------------
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      values.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError(option, "\"" + text + "\" is not a comma-separated list of numbers");
+    }
+  }
+  return values;
+}
+
+Vec3 parse_vec3(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parse_numbers(text, option);
+  if (v.size() != 3) throw InputError(option, "expected X,Y,Z, got \"" + text + "\"");
+  return {v[0], v[1], v[2]};
+}
+
+EdgeKey parse_edge(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parse_numbers(text, option);
+  if (v.size() != 2 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) {
+    throw InputError(option, "expected two vertex ids A,B, got \"" + text + "\"");
+  }
+  return {VertexId{static_cast<std::int32_t>(v[0])}, VertexId{static_cast<std::int32_t>(v[1])}};
+}
+
+std::vector<BlockId> parse_block_ids(const std::string& text, const std::string& option) {
+  std::vector<BlockId> ids;
+  if (text.empty()) return ids;
+  for (double x : parse_numbers(text, option)) {
+    if (x != std::floor(x)) throw InputError(option, "expected block ids, got \"" + text + "\"");
+    ids.push_back(BlockId{static_cast<std::int32_t>(x)});
+  }
+  return ids;
+}
+
+int parse_axis(const std::string& text, const std::string& option) {
+  if (text == "u" || text == "i" || text == "0") return 0;
+  if (text == "v" || text == "j" || text == "1") return 1;
+  if (text == "w" || text == "k" || text == "2") return 2;
+  throw InputError(option, "unknown axis \"" + text + "\"; valid: u, v, w");
+}
+
+int parse_plane(const std::string& text) {
+  if (text == "x") return 0;
+  if (text == "y") return 1;
+  if (text == "z") return 2;
+  throw InputError("--plane", "unknown plane \"" + text + "\"; valid: x, y, z");
+}
+
+// ---- project new -----------------------------------------------------------
+
+struct NewArgs {
+  std::string surface;
+  std::string blocks;
+  std::string output;
+  double scale = 1.0;
+  bool oriented = false;
+  double padding = 0;
+  std::string divisions;
+  double element_size = 0;
+  std::int64_t max_elements = SeedOptions{}.max_hexes;
+  bool force = false;
+  CommonFlags flags;
+};
+
+void run_new(const NewArgs& a) {
+  if (!a.force && fs::exists(a.output)) {
+    throw InputError(a.output, "exists; use --force to overwrite it");
+  }
+  ProjectFile p;
+  if (!a.blocks.empty()) {
+    std::optional<fs::path> surface;
+    if (!a.surface.empty()) surface = a.surface;
+    p = new_project_from_blocks(a.blocks, surface, a.scale);
+  } else {
+    if (a.surface.empty()) throw InputError("project new", "give a SURFACE or --blocks FILE.vtk");
+    SeedOptions seeds;
+    seeds.max_hexes = a.max_elements;
+    if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
+    if (a.element_size != 0) seeds.element_size = a.element_size;
+    p = new_project_from_surface(a.surface, a.scale, {.oriented = a.oriented, .padding = a.padding},
+                                 seeds);
+  }
+  if (p.surface) p.surface = path_for_project(*p.surface, a.output);
+  write_project(a.output, p);
+  const BlockStructure& s = p.blocks();
+  if (a.flags.json) {
+    nlohmann::json j;
+    j["command"] = "project new";
+    j["project"] = a.output;
+    j["surface"] = p.surface ? nlohmann::json(*p.surface) : nlohmann::json(nullptr);
+    j["blocks"] = s.num_blocks();
+    j["vertices"] = s.num_vertices();
+    j["hexes"] = num_hexes(s);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print("wrote {}: {} blocks, {} vertices, {} hexes\n", a.output, s.num_blocks(),
+               s.num_vertices(), num_hexes(s));
+  }
+}
+
+// ---- project edit ----------------------------------------------------------
+
+struct EditArgs {
+  std::string project;
+  std::string gesture;
+  CommonFlags flags;
+  // Set by the verb's callback; the edit command's callback applies it.
+  std::optional<Edit> edit;
+  std::string history_move;  // "undo" or "redo"
+  std::vector<std::string> extras;
+
+  // Verb arguments (each verb uses a few).
+  std::int32_t vertex = -1, vertex_b = -1, block = -1;
+  int side = -1;
+  std::string by, to, axis, edge, blocks, plane, point, normal;
+  double offset = 0, t = 0.5, distance = 0, tolerance = 0, size = 0, ratio = 1;
+  Index count = 0;
+  bool all = false;
+  std::string json;
+};
+
+ChainTarget chain_target(const EditArgs& a) {
+  const int given = (!a.edge.empty()) + (a.block >= 0) + a.all;
+  if (given != 1) throw InputError("target", "give exactly one of --edge A,B, --block B, --all");
+  if (!a.edge.empty()) return EdgeChainRef{parse_edge(a.edge, "--edge")};
+  if (a.block >= 0) {
+    if (a.axis.empty()) throw InputError("--block", "needs --axis u|v|w");
+    return BlockAxisChainRef{BlockId{a.block}, parse_axis(a.axis, "--axis")};
+  }
+  return AllChains{};
+}
+
+nlohmann::json diagnostics_json(const std::vector<Diagnostic>& ds) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Diagnostic& d : ds) {
+    j.push_back({{"severity", d.severity == Severity::error ? "error" : "warning"},
+                 {"item", d.item},
+                 {"message", d.message}});
+  }
+  return j;
+}
+
+void run_edit(const EditArgs& a) {
+  if (!a.edit && a.history_move.empty()) {
+    const std::string valid =
+        "move-vertex, move-edge, move-face, lock, unlock, split, extrude, delete, mirror, "
+        "divisions, grading, json, undo, redo";
+    if (a.extras.empty()) throw InputError("project edit", "needs a verb; valid: " + valid);
+    throw InputError(a.extras.front(), "unknown edit verb; valid: " + valid);
+  }
+  ProjectFile p = read_project(a.project);
+  std::string what;
+  if (a.edit) {
+    p.history.apply(*a.edit, a.gesture);
+    what = edit_type_name(*a.edit);
+  } else if (a.history_move == "undo") {
+    p.history.undo();
+    what = "undo";
+  } else {
+    p.history.redo();
+    what = "redo";
+  }
+  write_project(a.project, p);  // only after the edit succeeded
+  const BlockStructure& s = p.blocks();
+  const std::vector<Diagnostic> ds = check_block_structure(s);
+  if (a.flags.json) {
+    nlohmann::json j;
+    j["command"] = "project edit";
+    j["project"] = a.project;
+    j["action"] = what;
+    if (a.edit) j["edit"] = to_json(*a.edit);
+    j["cursor"] = p.history.cursor();
+    j["num_states"] = p.history.states().size();
+    j["blocks"] = s.num_blocks();
+    j["vertices"] = s.num_vertices();
+    j["hexes"] = num_hexes(s);
+    j["diagnostics"] = diagnostics_json(ds);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print("{}: {} (step {} of {}): {} blocks, {} vertices, {} hexes\n", a.project, what,
+               p.history.cursor(), p.history.states().size() - 1, s.num_blocks(), s.num_vertices(),
+               num_hexes(s));
+    for (const Diagnostic& d : ds) {
+      fmt::print("{}: {}: {}\n", d.severity == Severity::error ? "error" : "warning", d.item,
+                 d.message);
+    }
+  }
+}
+
+// Registers one verb: its callback turns the parsed arguments into an edit.
+CLI::App* add_verb(CLI::App& edit, const std::shared_ptr<EditArgs>& args, const std::string& name,
+                   const std::string& description, std::function<Edit(const EditArgs&)> make) {
+  CLI::App* v = edit.add_subcommand(name, description);
+  add_common_flags(*v, args->flags);
+  v->callback([args, make] { args->edit = make(*args); });
+  return v;
+}
+
+void register_edit(CLI::App& project) {
+  auto args = std::make_shared<EditArgs>();
+  CLI::App* cmd = project.add_subcommand(
+      "edit", "Apply one edit (or undo/redo) to a project file; a failed edit changes nothing");
+  cmd->add_option("PROJECT", args->project, "Project file NAME.femesh.json")->required();
+  cmd->add_option("--gesture", args->gesture,
+                  "Gesture id: consecutive edits with the same id undo as one step");
+  add_common_flags(*cmd, args->flags);
+  cmd->require_subcommand(0, 1);
+  cmd->allow_extras();
+  cmd->footer(
+      "Ids are those `femesh project show` prints; faces are BLOCK SIDE, side 0..5 = u0 u1 v0 v1 "
+      "w0 w1.\nExample: femesh project edit p.femesh.json split 0 --axis w --t 0.5");
+  cmd->callback([args, cmd] {
+    args->extras = cmd->remaining();
+    run_edit(*args);
+  });
+
+  auto vec = [](const std::string& s, const char* o) { return parse_vec3(s, o); };
+
+  CLI::App* v = add_verb(*cmd, args, "move-vertex", "Move a vertex by a vector or to a position",
+                         [vec](const EditArgs& a) -> Edit {
+                           MoveVertex e{VertexId{a.vertex}, std::nullopt, std::nullopt};
+                           if (a.by.empty() == a.to.empty())
+                             throw InputError("move-vertex", "give exactly one of --by, --to");
+                           if (!a.by.empty()) e.by = vec(a.by, "--by");
+                           if (!a.to.empty()) e.to = vec(a.to, "--to");
+                           return e;
+                         });
+  v->add_option("ID", args->vertex, "Vertex id")->required();
+  v->add_option("--by", args->by, "Displacement X,Y,Z");
+  v->add_option("--to", args->to, "New position X,Y,Z");
+
+  v = add_verb(*cmd, args, "move-edge", "Move both vertices of an edge by a vector",
+               [vec](const EditArgs& a) -> Edit {
+                 return MoveEdge{{VertexId{a.vertex}, VertexId{a.vertex_b}}, vec(a.by, "--by")};
+               });
+  v->add_option("A", args->vertex, "First vertex id")->required();
+  v->add_option("B", args->vertex_b, "Second vertex id")->required();
+  v->add_option("--by", args->by, "Displacement X,Y,Z")->required();
+
+  v = add_verb(*cmd, args, "move-face", "Move the 4 vertices of a block face by a vector",
+               [vec](const EditArgs& a) -> Edit {
+                 return MoveFace{{BlockId{a.block}, a.side}, vec(a.by, "--by")};
+               });
+  v->add_option("BLOCK", args->block, "Block id")->required();
+  v->add_option("SIDE", args->side, "Face 0..5: u0 u1 v0 v1 w0 w1")->required();
+  v->add_option("--by", args->by, "Displacement X,Y,Z")->required();
+
+  v = add_verb(*cmd, args, "lock", "Lock a vertex: it refuses moves",
+               [](const EditArgs& a) -> Edit { return LockVertex{VertexId{a.vertex}}; });
+  v->add_option("ID", args->vertex, "Vertex id")->required();
+  v = add_verb(*cmd, args, "unlock", "Unlock a vertex",
+               [](const EditArgs& a) -> Edit { return UnlockVertex{VertexId{a.vertex}}; });
+  v->add_option("ID", args->vertex, "Vertex id")->required();
+
+  v = add_verb(*cmd, args, "split",
+               "Split a block across an axis; the split propagates so no vertex hangs",
+               [](const EditArgs& a) -> Edit {
+                 SplitBlock e{BlockId{a.block}, std::nullopt, std::nullopt, a.t};
+                 if (a.axis.empty() == a.edge.empty())
+                   throw InputError("split", "give exactly one of --axis, --edge");
+                 if (!a.axis.empty()) e.axis = parse_axis(a.axis, "--axis");
+                 if (!a.edge.empty()) e.edge = parse_edge(a.edge, "--edge");
+                 return e;
+               });
+  v->add_option("BLOCK", args->block, "Block id")->required();
+  v->add_option("--axis", args->axis, "Axis to divide: u, v or w");
+  v->add_option("--edge", args->edge, "An edge A,B of the block to divide (t runs from A to B)");
+  v->add_option("--t", args->t, "Where to split, in (0, 1)")->capture_default_str();
+
+  v = add_verb(*cmd, args, "extrude", "Add a block on an exterior face, along its outward normal",
+               [](const EditArgs& a) -> Edit {
+                 return ExtrudeFace{{BlockId{a.block}, a.side}, a.distance};
+               });
+  v->add_option("BLOCK", args->block, "Block id")->required();
+  v->add_option("SIDE", args->side, "Face 0..5: u0 u1 v0 v1 w0 w1")->required();
+  v->add_option("DISTANCE", args->distance, "Extrusion distance (> 0)")->required();
+
+  v = add_verb(*cmd, args, "delete", "Remove a block (and the vertices only it used)",
+               [](const EditArgs& a) -> Edit { return DeleteBlock{BlockId{a.block}}; });
+  v->add_option("BLOCK", args->block, "Block id")->required();
+
+  v = add_verb(*cmd, args, "mirror",
+               "Add the mirror image of blocks about a plane, merging vertices on it",
+               [vec](const EditArgs& a) -> Edit {
+                 const std::vector<BlockId> ids = parse_block_ids(a.blocks, "--blocks");
+                 Mirror e;
+                 if (!a.plane.empty()) {
+                   if (!a.point.empty() || !a.normal.empty())
+                     throw InputError("mirror", "give --plane or --point/--normal, not both");
+                   e = mirror_about_coordinate_plane(ids, parse_plane(a.plane), a.offset);
+                 } else {
+                   if (a.point.empty() || a.normal.empty())
+                     throw InputError("mirror", "give --plane x|y|z or --point and --normal");
+                   e.blocks = ids;
+                   e.point = vec(a.point, "--point");
+                   e.normal = vec(a.normal, "--normal");
+                 }
+                 if (a.tolerance > 0) e.tolerance = a.tolerance;
+                 return e;
+               });
+  v->add_option("--blocks", args->blocks, "Block ids B1,B2,... (default: all)");
+  v->add_option("--plane", args->plane, "Coordinate plane x, y or z (= --offset)");
+  v->add_option("--offset", args->offset, "Offset of the coordinate plane");
+  v->add_option("--point", args->point, "A point X,Y,Z of the plane");
+  v->add_option("--normal", args->normal, "The plane's normal X,Y,Z");
+  v->add_option("--tolerance", args->tolerance, "Merge radius (default 1e-3 x mean edge)");
+
+  auto add_target = [&](CLI::App* verb) {
+    verb->add_option("--edge", args->edge, "The chain of edge A,B");
+    verb->add_option("--block", args->block, "The chain of a block axis (with --axis)");
+    verb->add_option("--axis", args->axis, "Block axis u, v or w");
+    verb->add_flag("--all", args->all, "Every chain");
+  };
+  v = add_verb(
+      *cmd, args, "divisions", "Set the divisions of edge chains", [](const EditArgs& a) -> Edit {
+        SetDivisions e{chain_target(a), std::nullopt, std::nullopt};
+        if ((a.count > 0) == (a.size > 0))
+          throw InputError("divisions", "give exactly one of --count N (>= 1), --size H (> 0)");
+        if (a.count > 0) e.count = a.count;
+        if (a.size > 0) e.element_size = a.size;
+        return e;
+      });
+  add_target(v);
+  v->add_option("--count", args->count, "Elements along the chain (>= 1)");
+  v->add_option("--size", args->size, "Element size H: ceil(length / H) elements");
+
+  v = add_verb(*cmd, args, "grading", "Set the grading (first / last element length) of chains",
+               [](const EditArgs& a) -> Edit {
+                 return SetGrading{chain_target(a), a.ratio};
+               });
+  add_target(v);
+  v->add_option("--ratio", args->ratio, "First / last element length (> 0)")->required();
+
+  v = add_verb(*cmd, args, "json",
+               "Apply an edit given as JSON (the schema of docs/project_file.md)",
+               [](const EditArgs& a) -> Edit {
+                 nlohmann::json j;
+                 try {
+                   j = nlohmann::json::parse(a.json);
+                 } catch (const nlohmann::json::parse_error& e) {
+                   throw InputError("json", std::string("not valid JSON: ") + e.what());
+                 }
+                 try {
+                   return edit_from_json(j);
+                 } catch (const InputError& e) {
+                   throw InputError("json edit" + e.where(), e.reason());
+                 }
+               });
+  v->add_option("EDIT", args->json, R"(e.g. '{"type": "split_block", "block": 0, "axis": 2}')")
+      ->required();
+
+  for (const char* name : {"undo", "redo"}) {
+    CLI::App* h = cmd->add_subcommand(
+        name, std::string(name) == "undo" ? "Undo the last step" : "Redo the next step");
+    add_common_flags(*h, args->flags);
+    h->callback([args, name] { args->history_move = name; });
+  }
+}
+
+// ---- project show ----------------------------------------------------------
+
+struct ShowArgs {
+  std::string project;
+  CommonFlags flags;
+};
+
+nlohmann::json vec_json(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+void run_show(const ShowArgs& a) {
+  const ProjectFile p = read_project(a.project);
+  const BlockStructure& s = p.blocks();
+  const EdgeChains chains = edge_chains(s);
+  const std::vector<Diagnostic> ds = check_block_structure(s);
+  auto seed_of = [&](EdgeKey e) {
+    const auto it = s.seeds.find(e);
+    return it == s.seeds.end() ? EdgeSeed{0, 1.0} : it->second;
+  };
+  if (a.flags.json) {
+    nlohmann::json j;
+    j["command"] = "project show";
+    j["project"] = a.project;
+    j["surface"] = p.surface ? nlohmann::json(*p.surface) : nlohmann::json(nullptr);
+    j["scale"] = p.scale;
+    j["meshing"] = p.meshing;
+    nlohmann::json vs = nlohmann::json::array();
+    for (VertexId id : s.vertex_ids()) {
+      const Vertex& v = s.vertex(id);
+      vs.push_back({{"id", id.value}, {"position", vec_json(v.position)}, {"locked", v.locked}});
+    }
+    j["vertices"] = vs;
+    nlohmann::json bs = nlohmann::json::array();
+    for (BlockId id : s.block_ids()) {
+      nlohmann::json ids = nlohmann::json::array();
+      for (VertexId v : s.block(id).vertices) ids.push_back(v.value);
+      const BlockSeeds seeds = block_seeds(s, id);
+      bs.push_back({{"id", id.value},
+                    {"vertices", ids},
+                    {"divisions", {seeds.divisions[0], seeds.divisions[1], seeds.divisions[2]}}});
+    }
+    j["blocks"] = bs;
+    nlohmann::json cs = nlohmann::json::array();
+    for (const EdgeChain& c : chains.chains) {
+      const EdgeKey e = c.edges.front().edge;
+      const EdgeSeed seed = seed_of(e);
+      cs.push_back({{"edge", {e.a.value, e.b.value}},
+                    {"divisions", seed.divisions},
+                    {"grading", seed.grading},
+                    {"num_edges", c.edges.size()},
+                    {"orientable", c.orientable}});
+    }
+    j["chains"] = cs;
+    j["diagnostics"] = diagnostics_json(ds);
+    j["valid"] = is_valid(ds);
+    j["hexes"] = num_hexes(s);
+    j["history"] = {{"cursor", p.history.cursor()},
+                    {"num_states", p.history.states().size()},
+                    {"can_undo", p.history.can_undo()},
+                    {"can_redo", p.history.can_redo()}};
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  fmt::print("{}: surface {} (scale {}), {} vertices, {} blocks, {} chains, {} hexes\n", a.project,
+             p.surface ? *p.surface : "none", p.scale, s.num_vertices(), s.num_blocks(),
+             chains.chains.size(), num_hexes(s));
+  fmt::print("vertices:\n");
+  for (VertexId id : s.vertex_ids()) {
+    const Vertex& v = s.vertex(id);
+    fmt::print("  {:>5}  {:>14.6g} {:>14.6g} {:>14.6g}{}\n", id.value, v.position[0], v.position[1],
+               v.position[2], v.locked ? "  locked" : "");
+  }
+  fmt::print("blocks:\n");
+  for (BlockId id : s.block_ids()) {
+    std::string ids;
+    for (VertexId v : s.block(id).vertices) ids += fmt::format(" {}", v.value);
+    const Divisions d = block_seeds(s, id).divisions;
+    fmt::print("  {:>5}  vertices{}  {}x{}x{}\n", id.value, ids, d[0], d[1], d[2]);
+  }
+  fmt::print("chains:\n");
+  for (const EdgeChain& c : chains.chains) {
+    const EdgeKey e = c.edges.front().edge;
+    const EdgeSeed seed = seed_of(e);
+    fmt::print("  edge {}-{}: {} divisions, grading {}, {} edges{}\n", e.a.value, e.b.value,
+               seed.divisions, seed.grading, c.edges.size(),
+               c.orientable ? "" : ", not orientable");
+  }
+  fmt::print("check: {} errors, {} warnings\n", num_errors(ds),
+             static_cast<Index>(ds.size()) - num_errors(ds));
+  for (const Diagnostic& d : ds) {
+    fmt::print("  {}: {}: {}\n", d.severity == Severity::error ? "error" : "warning", d.item,
+               d.message);
+  }
+  fmt::print("history: step {} of {}{}{}\n", p.history.cursor(), p.history.states().size() - 1,
+             p.history.can_undo() ? ", can undo" : "", p.history.can_redo() ? ", can redo" : "");
+}
+
+// ---- project build ---------------------------------------------------------
+
+struct BuildArgs {
+  std::string project;
+  std::vector<std::string> outputs;
+  CommonFlags flags;
+};
+
+void run_build(const BuildArgs& a) {
+  check_mesh_outputs(a.outputs);
+  PhaseLog log = make_phase_log(a.flags);
+  const ProjectFile p = log.run("read project", [&] { return read_project(a.project); });
+  const ProjectBuildResult r = build_project(p, a.project, log);
+  print_warnings(r.warnings);
+  const HexMesh& m = r.mesh.mesh;
+  log.run("write", [&] {
+    write_mesh_outputs(a.outputs, m, r.quality, "femesh project build of " + a.project);
+  });
+  if (a.flags.json) {
+    nlohmann::json j;
+    j["command"] = "project build";
+    j["project"] = a.project;
+    if (r.diagnosis) j["surface"] = to_json(*r.diagnosis);
+    j["blocks"] = p.blocks().num_blocks();
+    j["mesh"] = {{"nodes", m.num_nodes()},
+                 {"hexes", m.num_hexes()},
+                 {"surface_nodes",
+                  std::count(m.node_on_surface.begin(), m.node_on_surface.end(), std::uint8_t{1})},
+                 {"exterior_block_faces", r.mesh.exterior_faces.size()}};
+    j["untangle"] = {{"inverted_before", r.untangle.num_inverted_before},
+                     {"inverted_after", r.untangle.num_inverted_after},
+                     {"sweeps", r.untangle.num_sweeps},
+                     {"node_moves", r.untangle.num_node_moves},
+                     {"skipped", r.untangle.skipped}};
+    j["quality"] = to_json(r.summary);
+    j["warnings"] = r.warnings;
+    j["outputs"] = a.outputs;
+    j["phases"] = phases_json(log);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    fmt::print("{}: {} blocks, {} nodes, {} hexes, {:.2f} s\n", a.project, p.blocks().num_blocks(),
+               m.num_nodes(), m.num_hexes(), log.total_seconds());
+    fmt::print("{}", quality_table(r.summary));
+    for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
+  }
+}
+
+}  // namespace
+
+void register_project(CLI::App& app) {
+  CLI::App* project =
+      app.add_subcommand("project", "Project files: a block structure edited step by step");
+  project->require_subcommand(1);
+
+  auto na = std::make_shared<NewArgs>();
+  CLI::App* cmd = project->add_subcommand(
+      "new", "Create a project: one block around a surface, or IA-FEMesh blocks (--blocks)");
+  cmd->add_option("SURFACE", na->surface, "Surface file: .stl .obj .ply .vtk .vtp");
+  cmd->add_option("-o,--output", na->output, "Project file to write, NAME.femesh.json")->required();
+  CLI::Option* blocks =
+      cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");
+  cmd->add_option("--scale", na->scale, "Multiply surface coordinates by S (1000: m to mm)");
+  cmd->add_flag("--oriented", na->oriented, "Align the block with the surface's principal axes")
+      ->excludes(blocks);
+  cmd->add_option("--padding", na->padding, "Grow the block by P on every side")->excludes(blocks);
+  CLI::Option* div =
+      cmd->add_option("--divisions", na->divisions, "Elements per block axis: N or I,J,K")
+          ->excludes(blocks);
+  cmd->add_option("--element-size", na->element_size, "Target element size H")
+      ->excludes(div)
+      ->excludes(blocks);
+  cmd->add_option("--max-elements", na->max_elements, "Refuse more hexes than this")
+      ->capture_default_str();
+  cmd->add_flag("--force", na->force, "Overwrite an existing project file");
+  add_common_flags(*cmd, na->flags);
+  cmd->footer(
+      "Example: femesh project new bone.vtp --scale 1000 --oriented --element-size 1 -o "
+      "bone.femesh.json\nThe surface path is stored relative to the project file.");
+  cmd->callback([na] { run_new(*na); });
+
+  register_edit(*project);
+
+  auto sa = std::make_shared<ShowArgs>();
+  cmd = project->add_subcommand("show",
+                                "Print a project's vertices, blocks, chains, validity and history");
+  cmd->add_option("PROJECT", sa->project, "Project file NAME.femesh.json")->required();
+  add_common_flags(*cmd, sa->flags);
+  cmd->callback([sa] { run_show(*sa); });
+
+  auto ba = std::make_shared<BuildArgs>();
+  cmd = project->add_subcommand("build", "Mesh a project's blocks (fitted to its surface, if any)");
+  cmd->add_option("PROJECT", ba->project, "Project file NAME.femesh.json")->required();
+  cmd->add_option("-o,--output", ba->outputs,
+                  "Output mesh, by extension: .inp (Abaqus) or .vtu; repeatable")
+      ->required();
+  add_common_flags(*cmd, ba->flags);
+  cmd->footer(
+      "Meshing options come from the project's \"meshing\" object: smooth, interior_smooth, "
+      "untangle.");
+  cmd->callback([ba] { run_build(*ba); });
+}
+
+}  // namespace femesh::cli

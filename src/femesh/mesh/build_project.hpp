@@ -1,0 +1,86 @@
+// A project file in, its conforming hex mesh and quality out; and new projects.
+//
+// build_project runs the multiblock job on a project (io/project_json.hpp):
+//   with a surface: read it (the project's scale; a relative path is resolved
+//   against the project file's directory) -> diagnosis (defects become
+//   warnings) -> closest-point index -> generate_multiblock_mesh fitted to the
+//   surface -> untangling of folded hexes -> Verdict quality;
+//   without a surface: the blocks meshed as they stand (no projection, no
+//   untangling) -> quality.
+// Invalid elements (a corner Jacobian <= 0) become a warning, not an error.
+// The CLI's `project build` and (later) the server run this one function.
+//
+// Meshing options come from the project's "meshing" object (all optional):
+//   "smooth"          int >= 0, surface-node Laplacian iterations (default 80)
+//   "interior_smooth" int >= 0, interior-node Laplacian iterations (default 50)
+//   "untangle"        bool, repair folded hexes (default true; surface only)
+// Unknown keys are refused, naming them and the valid ones.
+//
+// Errors (InputError): a missing or unreadable surface (naming the file), bad
+// meshing options ("FILE#/meshing/smooth: ..."), a block structure that cannot
+// be meshed (naming the edge or block).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "femesh/blocks/block_divisions.hpp"
+#include "femesh/blocks/fit_block.hpp"
+#include "femesh/core/phase_log.hpp"
+#include "femesh/io/project_json.hpp"
+#include "femesh/mesh/generate_multiblock_mesh.hpp"
+#include "femesh/mesh/untangle_hexes.hpp"
+#include "femesh/quality/hex_quality.hpp"
+#include "femesh/surface/diagnose_surface.hpp"
+
+namespace femesh {
+
+struct ProjectMeshingOptions {
+  MultiblockMeshOptions mesh{};
+  UntangleOptions untangle{};
+};
+
+// Reads the project's "meshing" object; `where` prefixes the JSON pointer in
+// errors (the project file's path).
+ProjectMeshingOptions project_meshing_options(const nlohmann::json& meshing,
+                                              const std::string& where = "");
+
+struct ProjectBuildResult {
+  std::optional<SurfaceDiagnosis> diagnosis;  // none without a surface
+  MultiblockMesh mesh;
+  UntangleReport untangle;
+  HexQuality quality;
+  QualitySummary summary;
+  std::vector<std::string> warnings;  // surface defects, invalid elements
+};
+
+// The project's surface path resolved against the project file's directory
+// (as given if absolute); none without a surface.
+std::optional<std::filesystem::path> project_surface_path(
+    const ProjectFile& p, const std::filesystem::path& project_path);
+
+ProjectBuildResult build_project(const ProjectFile& p, const std::filesystem::path& project_path,
+                                 PhaseLog& log);
+
+// `file` as a path relative to the directory of `project_path` (to be stored
+// in a project written there), or absolute if no relative path exists.
+std::string path_for_project(const std::filesystem::path& file,
+                             const std::filesystem::path& project_path);
+
+// A new project of one block around the surface (fit_block), its three chains
+// seeded by block_divisions. `surface_path` is read (scaled) to fit the block
+// and stored as given in ProjectFile::surface.
+ProjectFile new_project_from_surface(const std::filesystem::path& surface_path, double scale,
+                                     const FitBlockOptions& block = {},
+                                     const SeedOptions& seeds = {});
+
+// A new project of an IA-FEMesh building-block file (io/iafemesh_blocks.hpp),
+// its seeds as in the file, with an optional surface (stored as given; its
+// existence is checked).
+ProjectFile new_project_from_blocks(const std::filesystem::path& blocks_path,
+                                    const std::optional<std::filesystem::path>& surface_path,
+                                    double scale = 1.0);
+
+}  // namespace femesh
