@@ -16,6 +16,7 @@
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/build_project.hpp"
+#include "femesh/mesh/result_json.hpp"
 #include "femesh/mesh/hex_mesh.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
@@ -512,16 +513,9 @@ void run_build(const BuildArgs& a) {
     j["project"] = a.project;
     if (r.diagnosis) j["surface"] = to_json(*r.diagnosis);
     j["blocks"] = p.blocks().num_blocks();
-    j["mesh"] = {{"nodes", m.num_nodes()},
-                 {"hexes", m.num_hexes()},
-                 {"surface_nodes",
-                  std::count(m.node_on_surface.begin(), m.node_on_surface.end(), std::uint8_t{1})},
-                 {"exterior_block_faces", r.mesh.exterior_faces.size()}};
-    j["untangle"] = {{"inverted_before", r.untangle.num_inverted_before},
-                     {"inverted_after", r.untangle.num_inverted_after},
-                     {"sweeps", r.untangle.num_sweeps},
-                     {"node_moves", r.untangle.num_node_moves},
-                     {"skipped", r.untangle.skipped}};
+    j["mesh"] = mesh_counts_json(m);
+    j["mesh"]["exterior_block_faces"] = r.mesh.exterior_faces.size();
+    j["untangle"] = to_json(r.untangle);
     j["quality"] = to_json(r.summary);
     j["warnings"] = r.warnings;
     j["outputs"] = a.outputs;

@@ -9,6 +9,21 @@ nlohmann::json vec_json(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
+nlohmann::json mesh_counts_json(const HexMesh& mesh) {
+  return {{"nodes", mesh.num_nodes()},
+          {"hexes", mesh.num_hexes()},
+          {"surface_nodes",
+           std::count(mesh.node_on_surface.begin(), mesh.node_on_surface.end(), std::uint8_t{1})}};
+}
+
+nlohmann::json to_json(const UntangleReport& r) {
+  return {{"inverted_before", r.num_inverted_before},
+          {"inverted_after", r.num_inverted_after},
+          {"sweeps", r.num_sweeps},
+          {"node_moves", r.num_node_moves},
+          {"skipped", r.skipped}};
+}
+
 nlohmann::json result_json(const MeshSurfaceResult& r) {
   nlohmann::json j;
   j["surface"] = to_json(r.diagnosis);
@@ -20,15 +35,8 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
                 {"axes", axes},
                 {"extent", vec_json(r.block.extent)},
                 {"divisions", {r.divisions[0], r.divisions[1], r.divisions[2]}}};
-  j["mesh"] = {{"nodes", r.mesh.num_nodes()},
-               {"hexes", r.mesh.num_hexes()},
-               {"surface_nodes", std::count(r.mesh.node_on_surface.begin(),
-                                            r.mesh.node_on_surface.end(), std::uint8_t{1})}};
-  j["untangle"] = {{"inverted_before", r.untangle.num_inverted_before},
-                   {"inverted_after", r.untangle.num_inverted_after},
-                   {"sweeps", r.untangle.num_sweeps},
-                   {"node_moves", r.untangle.num_node_moves},
-                   {"skipped", r.untangle.skipped}};
+  j["mesh"] = mesh_counts_json(r.mesh);
+  j["untangle"] = to_json(r.untangle);
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
   return j;

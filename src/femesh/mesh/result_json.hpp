@@ -10,4 +10,9 @@ namespace femesh {
 
 nlohmann::json result_json(const MeshSurfaceResult& r);
 
+// Pieces shared by every command that meshes: node, hex and surface-node
+// counts, and the untangling report.
+nlohmann::json mesh_counts_json(const HexMesh& mesh);
+nlohmann::json to_json(const UntangleReport& r);
+
 }  // namespace femesh
