@@ -260,7 +260,6 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
   std::vector<std::uint8_t> exterior(mesh.nodes.size(), 0);
   std::vector<std::array<Index, 4>> quads;
   std::map<EdgeKey, std::vector<BlockId>> exterior_edge_faces;
-  std::vector<std::uint8_t> on_edge(mesh.nodes.size(), 0);
   for (const BlockLayout& L : layouts) {
     for (int side = 0; side < 6; ++side) {
       const TopologyFace& f = topo.faces[topo.face_index.at(face_key(L.block, side))];
@@ -384,17 +383,23 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
           mesh.hex_ijk.push_back({i, j, k});
         }
   }
+  // The hexes on each exterior block face: block b's hexes start at
+  // hex_start[b], numbered i + I (j + J k) like the grid's.
+  std::map<BlockId, std::pair<const BlockLayout*, Index>> block_hexes;
+  Index start = 0;
+  for (const BlockLayout& L : layouts) {
+    block_hexes[L.id] = {&L, start};
+    start += L.grid.num_hexes();
+  }
   for (ExteriorBlockFace& ef : out.exterior_faces) {
-    const std::vector<Index>& nodes = ef.nodes;
-    for (Index h = 0; h < mesh.num_hexes(); ++h) {
-      if (mesh.hex_block[h] != ef.block.value) continue;
-      const auto& ijk = mesh.hex_ijk[h];
-      const int axis = ef.side / 2;
-      const BlockLayout& L = *std::find_if(layouts.begin(), layouts.end(),
-                                           [&](const BlockLayout& l) { return l.id == ef.block; });
-      if (ijk[axis] == (ef.side % 2 ? L.grid.div[axis] - 1 : 0)) ef.hexes.push_back(h);
-    }
-    (void)nodes;
+    const auto [L, first] = block_hexes.at(ef.block);
+    const Divisions& D = L->grid.div;
+    const int axis = ef.side / 2, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    std::array<Index, 3> ijk{};
+    ijk[axis] = ef.side % 2 ? D[axis] - 1 : 0;
+    for (ijk[a2] = 0; ijk[a2] < D[a2]; ++ijk[a2])
+      for (ijk[a1] = 0; ijk[a1] < D[a1]; ++ijk[a1])
+        ef.hexes.push_back(first + ijk[0] + D[0] * (ijk[1] + D[1] * ijk[2]));
   }
 
   mesh.node_on_surface.assign(mesh.nodes.size(), 0);
@@ -410,7 +415,6 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       });
     }
   }
-  (void)on_edge;
   return out;
 }
 
