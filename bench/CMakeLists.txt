@@ -7,3 +7,6 @@ foreach(src ${bench_sources})
   # The synthetic meshes the tests use: #include "support/<name>.hpp".
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
+# CGAL's AABB tree is the peer the closest-point benchmark compares against;
+# the library itself uses its own BVH.
+target_link_libraries(closest_point_bench PRIVATE CGAL::CGAL)

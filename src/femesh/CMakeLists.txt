@@ -7,7 +7,7 @@ target_include_directories(femesh_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(femesh_lib PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(femesh_lib
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
-  PRIVATE CGAL::CGAL ${VTK_LIBRARIES})
+  PRIVATE ${VTK_LIBRARIES})
 
 foreach(area core surface blocks mesh quality io)
   add_subdirectory(${area})
