@@ -183,3 +183,26 @@ TEST(SurfaceClosestPoint, SharedPhalanxMatchesBruteForce) {
 
 }  // namespace
 }  // namespace femesh
+
+namespace femesh {
+namespace {
+
+// A hint (any triangle, near or far, or out of range) never changes the answer.
+TEST(SurfaceClosestPoint, HintsGiveTheSameAnswer) {
+  const TriangleSurface sphere = make_icosphere(1.0, 3);
+  const ClosestPointIndex index(sphere);
+  std::mt19937 random(6);
+  const std::vector<Vec3> queries = random_points(random, sphere.bounds(), 3000, 0.5);
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const ClosestPointIndex::Hit plain = index.closest(queries[i]);
+    const Index far_hint = static_cast<Index>(random() % sphere.triangles.size());
+    for (const Index hint : {plain.triangle, far_hint, Index{-1}, sphere.num_triangles() + 5}) {
+      const ClosestPointIndex::Hit hinted = index.closest(queries[i], hint);
+      EXPECT_NEAR(hinted.distance_squared, plain.distance_squared, 1e-15) << i << " hint " << hint;
+      EXPECT_LT((hinted.point - plain.point).norm(), 1e-9) << i << " hint " << hint;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace femesh

@@ -40,7 +40,7 @@ void smooth_surface_nodes(const SurfaceConstraint& surface, const NodeAdjacency&
                           Vec3 move = options.relax * (mean - nodes[n]);
                           const Vec3 normal = surface.triangle_normal(triangle[s]);
                           move -= move.dot(normal) * normal;
-                          const auto hit = surface.index.closest(nodes[n] + move);
+                          const auto hit = surface.index.closest(nodes[n] + move, triangle[s]);
                           moved[s] = hit.point;
                           triangle[s] = hit.triangle;
                         }

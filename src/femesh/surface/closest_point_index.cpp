@@ -37,8 +37,9 @@ double box_distance_squared(const Node& n, const Vec3& q) {
 
 struct ClosestPointIndex::Impl {
   std::vector<Node> nodes;
-  std::vector<Vec3> corners;     // 3 per slot, slots in leaf order
-  std::vector<Index> triangles;  // the surface triangle of each slot
+  std::vector<Vec3> corners;            // 3 per slot, slots in leaf order
+  std::vector<Index> triangles;         // the surface triangle of each slot
+  std::vector<Index> slot_of_triangle;  // inverse of `triangles`
 
   explicit Impl(const TriangleSurface& surface) {
     const Index n = surface.num_triangles();
@@ -54,6 +55,8 @@ struct ClosestPointIndex::Impl {
       nodes.reserve(2 * static_cast<std::size_t>(n / kLeafSize + 1));
       build(surface, centroids, 0, n, 0);
     }
+    slot_of_triangle.resize(n);
+    for (Index slot = 0; slot < n; ++slot) slot_of_triangle[triangles[slot]] = slot;
     corners.reserve(3 * static_cast<std::size_t>(n));
     for (const Index t : triangles) {
       for (const Index v : surface.triangles[t]) corners.push_back(surface.points[v]);
@@ -90,11 +93,18 @@ struct ClosestPointIndex::Impl {
     build(surface, centroids, middle, end, depth + 1);
   }
 
-  Hit closest(const Vec3& q) const {
+  Hit closest(const Vec3& q, Index hint = -1) const {
     constexpr double inf = std::numeric_limits<double>::infinity();
     Hit hit{Vec3::Constant(std::numeric_limits<double>::quiet_NaN()), -1, inf};
     if (nodes.empty()) return hit;
     Index best_slot = -1;
+    if (hint >= 0 && hint < static_cast<Index>(slot_of_triangle.size())) {
+      const Index s = slot_of_triangle[hint];
+      const Vec3* c = &corners[3 * static_cast<std::size_t>(s)];
+      hit.point = closest_point_on_triangle(q, c[0], c[1], c[2]);
+      hit.distance_squared = (hit.point - q).squaredNorm();
+      best_slot = s;
+    }
     struct Pending {
       Index node;
       double distance_squared;
@@ -148,6 +158,10 @@ ClosestPointIndex& ClosestPointIndex::operator=(ClosestPointIndex&&) noexcept = 
 
 ClosestPointIndex::Hit ClosestPointIndex::closest(const Vec3& query) const {
   return impl_->closest(query);
+}
+
+ClosestPointIndex::Hit ClosestPointIndex::closest(const Vec3& query, Index hint) const {
+  return impl_->closest(query, hint);
 }
 
 Index ClosestPointIndex::num_triangles() const {

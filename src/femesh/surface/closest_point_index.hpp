@@ -39,6 +39,12 @@ class ClosestPointIndex {
   ClosestPointIndex& operator=(ClosestPointIndex&&) noexcept;
 
   Hit closest(const Vec3& query) const;
+
+  // The same point and distance (a tie may name another triangle), found faster when `hint` (a
+  // triangle index, e.g. the one a node was on before a small move) is near the answer: the hint's
+  // closest point seeds the pruning bound, so the search only has to look at what could be nearer.
+  // Still exact. An out-of-range hint is ignored.
+  Hit closest(const Vec3& query, Index hint) const;
   Index num_triangles() const;
 
  private:
