@@ -289,26 +289,25 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
     }
   }
 
-  // Node chains of the structure's edges, from key.a to key.b.
+  // Each block's layout by id, and the node chains of the structure's edges
+  // (from key.a to key.b) through the first block the topology lists for them.
+  std::map<BlockId, const BlockLayout*> layout_of;
+  for (const BlockLayout& L : layouts) layout_of[L.id] = &L;
   auto edge_chain = [&](EdgeKey key) {
-    for (const BlockLayout& L : layouts) {
-      for (int e = 0; e < 12; ++e) {
-        if (block_edge(L.block, e) != key) continue;
-        const BlockGrid& g = L.grid;
-        std::vector<Index> chain;
-        const auto& c0 = hex::kCornerUvw[hex::kEdges[e][0]];
-        const int axis = e / 4;
-        std::array<Index, 3> p{};
-        for (int a = 0; a < 3; ++a) p[a] = c0[a] ? g.div[a] : 0;
-        for (Index t = 0; t <= g.div[axis]; ++t) {
-          p[axis] = t;
-          chain.push_back(L.global[g.node(p[0], p[1], p[2])]);
-        }
-        if (!block_edge_forward(L.block, e)) std::reverse(chain.begin(), chain.end());
-        return chain;
-      }
+    const BlockEdge& use = topo.edges[topo.edge_index.at(key)].uses.front();
+    const BlockLayout& L = *layout_of.at(use.block);
+    const int e = use.local_edge, axis = e / 4;
+    const BlockGrid& g = L.grid;
+    const auto& c0 = hex::kCornerUvw[hex::kEdges[e][0]];
+    std::array<Index, 3> p{};
+    for (int a = 0; a < 3; ++a) p[a] = c0[a] ? g.div[a] : 0;
+    std::vector<Index> chain;
+    for (Index t = 0; t <= g.div[axis]; ++t) {
+      p[axis] = t;
+      chain.push_back(L.global[g.node(p[0], p[1], p[2])]);
     }
-    return std::vector<Index>{};
+    if (!block_edge_forward(L.block, e)) std::reverse(chain.begin(), chain.end());
+    return chain;
   };
 
   if (surface != nullptr) {
@@ -348,9 +347,7 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
     // Interior faces: Coons patches of their edges.
     for (const TopologyFace& f : topo.faces) {
       if (f.uses.size() != 2) continue;
-      const BlockLayout& L =
-          *std::find_if(layouts.begin(), layouts.end(),
-                        [&](const BlockLayout& l) { return l.id == f.uses[0].block; });
+      const BlockLayout& L = *layout_of.at(f.uses[0].block);
       const int side = f.uses[0].side, axis = side / 2;
       std::vector<Index> ids;
       std::vector<Vec3> x;
@@ -385,14 +382,15 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
   }
   // The hexes on each exterior block face: block b's hexes start at
   // hex_start[b], numbered i + I (j + J k) like the grid's.
-  std::map<BlockId, std::pair<const BlockLayout*, Index>> block_hexes;
+  std::map<BlockId, Index> first_hex;
   Index start = 0;
   for (const BlockLayout& L : layouts) {
-    block_hexes[L.id] = {&L, start};
+    first_hex[L.id] = start;
     start += L.grid.num_hexes();
   }
   for (ExteriorBlockFace& ef : out.exterior_faces) {
-    const auto [L, first] = block_hexes.at(ef.block);
+    const BlockLayout* L = layout_of.at(ef.block);
+    const Index first = first_hex.at(ef.block);
     const Divisions& D = L->grid.div;
     const int axis = ef.side / 2, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
     std::array<Index, 3> ijk{};
