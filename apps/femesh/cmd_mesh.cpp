@@ -23,7 +23,7 @@ struct MeshArgs {
   bool oriented = false;
   double padding = 0;
   int smooth = SmoothOptions{}.iterations;
-  int interior_smooth = BlockMeshOptions{}.interior_smooth_iterations;
+  int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
   bool untangle = true;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
   CommonFlags flags;
@@ -40,9 +40,9 @@ void run_mesh(const MeshArgs& a) {
   options.seeds.max_hexes = a.max_elements;
   if (!a.divisions.empty()) options.seeds.divisions = parse_divisions(a.divisions);
   if (a.element_size != 0) options.seeds.element_size = a.element_size;
-  options.mesh.smooth.iterations = a.smooth;
-  options.mesh.interior_smooth_iterations = a.interior_smooth;
-  if (!a.untangle) options.untangle.max_sweeps = 0;
+  options.meshing.mesh.smooth.iterations = a.smooth;
+  options.meshing.mesh.interior.max_iterations = a.interior_smooth;
+  if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
 
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   print_warnings(r.warnings);
@@ -83,10 +83,11 @@ void register_mesh(CLI::App& app) {
       ->excludes("--divisions");
   cmd->add_flag("--oriented", args->oriented, "Align the block with the surface's principal axes");
   cmd->add_option("--padding", args->padding, "Grow the block by P on every side (surface units)");
-  cmd->add_option("--smooth", args->smooth, "Laplacian smoothing iterations of the surface nodes")
+  cmd->add_option("--smooth", args->smooth,
+                  "At most N smoothing sweeps of the surface nodes (0: projection only)")
       ->capture_default_str();
   cmd->add_option("--interior-smooth", args->interior_smooth,
-                  "Laplacian iterations of the interior nodes after transfinite interpolation")
+                  "At most N iterations of the interior's harmonic solve (0: transfinite only)")
       ->capture_default_str();
   cmd->add_flag(
       "--untangle,!--no-untangle", args->untangle,

@@ -16,8 +16,8 @@
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/build_project.hpp"
-#include "femesh/mesh/result_json.hpp"
 #include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/mesh/result_json.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
 
@@ -503,7 +503,7 @@ void run_build(const BuildArgs& a) {
   const ProjectFile p = log.run("read project", [&] { return read_project(a.project); });
   const ProjectBuildResult r = build_project(p, a.project, log);
   print_warnings(r.warnings);
-  const HexMesh& m = r.mesh.mesh;
+  const HexMesh& m = r.mesh;
   log.run("write", [&] {
     write_mesh_outputs(a.outputs, m, r.quality, "femesh project build of " + a.project);
   });
@@ -514,7 +514,8 @@ void run_build(const BuildArgs& a) {
     if (r.diagnosis) j["surface"] = to_json(*r.diagnosis);
     j["blocks"] = p.blocks().num_blocks();
     j["mesh"] = mesh_counts_json(m);
-    j["mesh"]["exterior_block_faces"] = r.mesh.exterior_faces.size();
+    j["mesh"]["exterior_block_faces"] = r.exterior_faces.size();
+    j["smoothing"] = smoothing_json(r);
     j["untangle"] = to_json(r.untangle);
     j["quality"] = to_json(r.summary);
     j["warnings"] = r.warnings;

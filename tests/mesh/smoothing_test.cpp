@@ -1,13 +1,16 @@
 // Surface and interior smoothing: nodes stay on the surface, edge nodes stay
 // on their curve, spacing evens out, boundaries stay fixed.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "femesh/core/error.hpp"
+#include "femesh/mesh/block_grid.hpp"
 #include "femesh/mesh/equalize_edge_chain.hpp"
-#include "femesh/mesh/smooth_interior_nodes.hpp"
+#include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 
 namespace femesh {
@@ -100,21 +103,72 @@ TEST(MeshSmoothSurfaceNodes, KeepsNodesOnTheSurfaceAndSpreadsThem) {
                InputError);
 }
 
-TEST(MeshSmoothInteriorNodes, FixesTheBoundaryAndReachesTheHarmonicGrid) {
+// The nodes and hexes of a structured grid, as a mesh.
+std::vector<Hex> grid_hexes(const BlockGrid& g) {
+  std::vector<Hex> hexes;
+  for (Index k = 0; k < g.div[2]; ++k)
+    for (Index j = 0; j < g.div[1]; ++j)
+      for (Index i = 0; i < g.div[0]; ++i) hexes.push_back(g.hex(i, j, k, false));
+  return hexes;
+}
+
+TEST(MeshHarmonicNodes, FixesTheBoundaryAndReachesTheHarmonicGridInFewIterations) {
   // On a straight box, the harmonic grid is the uniform one.
-  const BlockGrid g{{4, 5, 6}};
+  const BlockGrid g{{8, 10, 12}};
   std::vector<Vec3> x(g.num_nodes());
+  std::vector<Index> inner;
   for (Index k = 0; k < g.nk(); ++k)
     for (Index j = 0; j < g.nj(); ++j)
       for (Index i = 0; i < g.ni(); ++i) {
-        const Vec3 exact(i / 4.0, j / 5.0, k / 6.0);
-        x[g.node(i, j, k)] = g.on_boundary(i, j, k) ? exact : Vec3(0.5, 0.5, 0.5);
+        const Vec3 exact(i / 8.0, j / 10.0, k / 12.0);
+        const bool boundary = g.on_boundary(i, j, k);
+        x[g.node(i, j, k)] = boundary ? exact : Vec3(0.5, 0.5, 0.5);
+        if (!boundary) inner.push_back(g.node(i, j, k));
       }
-  smooth_interior_nodes(g, 2000, x);
+  const std::vector<Vec3> before = x;
+  const NodeAdjacency adjacency = hex_edge_adjacency(g.num_nodes(), grid_hexes(g));
+  const HarmonicReport report =
+      harmonic_nodes(adjacency, inner, {.max_iterations = 500, .tolerance = 1e-12}, x);
+  EXPECT_LE(report.relative_residual, 1e-12);
+  // Conjugate gradients: O(n) iterations; Jacobi would need thousands here.
+  EXPECT_LT(report.iterations, 80);
   for (Index k = 0; k < g.nk(); ++k)
     for (Index j = 0; j < g.nj(); ++j)
-      for (Index i = 0; i < g.ni(); ++i)
-        EXPECT_LT((x[g.node(i, j, k)] - Vec3(i / 4.0, j / 5.0, k / 6.0)).norm(), 1e-6);
+      for (Index i = 0; i < g.ni(); ++i) {
+        const Index n = g.node(i, j, k);
+        if (g.on_boundary(i, j, k)) {
+          EXPECT_EQ(x[n], before[n]);
+        } else {
+          // Hex-edge neighbours of a uniform grid: 6 axis neighbours, mean = itself.
+          EXPECT_LT((x[n] - Vec3(i / 8.0, j / 10.0, k / 12.0)).norm(), 1e-9);
+        }
+      }
+  EXPECT_THROW(harmonic_nodes(adjacency, inner, {.max_iterations = -1}, x), InputError);
+}
+
+TEST(MeshSmoothing, IsBitForBitTheSameAtAnyThreadCount) {
+  const TriangleSurface s = uv_sphere(10, 48);
+  const ClosestPointIndex index(s);
+  const SurfaceConstraint surface{s, index};
+  const BlockGrid g{{6, 6, 6}};
+  auto run = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    std::vector<Vec3> x(g.num_nodes());
+    for (Index k = 0; k < g.nk(); ++k)
+      for (Index j = 0; j < g.nj(); ++j)
+        for (Index i = 0; i < g.ni(); ++i) x[g.node(i, j, k)] = Vec3(i - 3.1, j - 2.9, k - 3.0) * 3;
+    const std::vector<Index> boundary = g.boundary_nodes();
+    const NodeAdjacency quads = quad_edge_adjacency(g.num_nodes(), g.boundary_quads());
+    smooth_surface_nodes(surface, quads, boundary, {}, x);
+    std::vector<Index> inner;
+    for (Index n = 0; n < g.num_nodes(); ++n)
+      if (std::find(boundary.begin(), boundary.end(), n) == boundary.end()) inner.push_back(n);
+    harmonic_nodes(hex_edge_adjacency(g.num_nodes(), grid_hexes(g)), inner, {}, x);
+    return x;
+  };
+  const std::vector<Vec3> one = run(1), two = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (size_t n = 0; n < one.size(); ++n) EXPECT_EQ(one[n], two[n]) << "node " << n;
 }
 
 }  // namespace

@@ -7,9 +7,9 @@ target_sources(femesh_lib PRIVATE
   smooth_surface_nodes.cpp
   equalize_edge_chain.cpp
   untangle_hexes.cpp
-  smooth_interior_nodes.cpp
-  generate_block_mesh.cpp
+  harmonic_nodes.cpp
   generate_multiblock_mesh.cpp
+  mesh_block_structure.cpp
   mesh_surface.cpp
   build_project.cpp
   result_json.cpp)

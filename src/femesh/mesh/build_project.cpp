@@ -16,9 +16,8 @@ namespace femesh {
 
 namespace fs = std::filesystem;
 
-ProjectMeshingOptions project_meshing_options(const nlohmann::json& meshing,
-                                              const std::string& where) {
-  ProjectMeshingOptions o;
+MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std::string& where) {
+  MeshingOptions o;
   if (meshing.is_null()) return o;
   if (!meshing.is_object()) throw InputError(where + "#/meshing", "expected an object");
   auto non_negative_int = [&](const std::string& key, const nlohmann::json& v) {
@@ -31,7 +30,7 @@ ProjectMeshingOptions project_meshing_options(const nlohmann::json& meshing,
     if (key == "smooth") {
       o.mesh.smooth.iterations = non_negative_int(key, v);
     } else if (key == "interior_smooth") {
-      o.mesh.interior_smooth_iterations = non_negative_int(key, v);
+      o.mesh.interior.max_iterations = non_negative_int(key, v);
     } else if (key == "untangle") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/untangle", "expected true or false");
       if (!v.get<bool>()) o.untangle.max_sweeps = 0;
@@ -52,49 +51,33 @@ std::optional<fs::path> project_surface_path(const ProjectFile& p, const fs::pat
 
 ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_path,
                                  PhaseLog& log) {
-  const ProjectMeshingOptions options = project_meshing_options(p.meshing, project_path.string());
+  const MeshingOptions options = project_meshing_options(p.meshing, project_path.string());
   const BlockStructure& s = p.blocks();
   if (s.num_blocks() == 0) throw InputError(project_path.string(), "the project has no blocks");
   ProjectBuildResult r;
   const std::optional<fs::path> surface_path = project_surface_path(p, project_path);
   if (!surface_path) {
-    r.mesh = generate_multiblock_mesh(s, nullptr, options.mesh, log);
-  } else {
-    if (!fs::exists(*surface_path)) {
-      throw InputError(surface_path->string(),
-                       "surface file of project " + project_path.string() + " does not exist");
-    }
-    const LoadedSurface loaded =
-        log.run("read surface", [&] { return read_surface(*surface_path, {.scale = p.scale}); });
-    if (loaded.surface.triangles.empty()) {
-      throw InputError(surface_path->string(), "has no triangles");
-    }
-    r.diagnosis = log.run("diagnose surface", [&] { return diagnose_surface(loaded.surface); });
-    for (const std::string& defect : r.diagnosis->defects()) {
-      r.warnings.push_back("surface defect: " + defect + "; meshing it anyway, check the result");
-    }
-    const ClosestPointIndex index =
-        log.run("build closest-point index", [&] { return ClosestPointIndex(loaded.surface); });
-    const SurfaceConstraint constraint{loaded.surface, index};
-    r.mesh = generate_multiblock_mesh(s, &constraint, options.mesh, log);
-    r.untangle = log.run(
-        "untangle", [&] { return untangle_hexes(r.mesh.mesh, &constraint, options.untangle); });
-    if (r.untangle.skipped) {
-      r.warnings.push_back(fmt::format(
-          "untangling skipped: {} of {} hexes are inverted, too many for local repair; the "
-          "blocks do not fit this shape (move or split them)",
-          r.untangle.num_inverted_before, r.mesh.mesh.num_hexes()));
-    }
+    static_cast<MeshingResult&>(r) = mesh_block_structure(s, nullptr, options, log);
+    return r;
   }
-  const HexMesh& m = r.mesh.mesh;
-  r.quality = log.run("quality", [&] { return compute_hex_quality(m.nodes, m.hexes); });
-  r.summary = summarize_quality(r.quality);
-  if (r.summary.num_nonpositive_jacobian > 0) {
-    r.warnings.push_back(fmt::format(
-        "{} of {} elements are invalid (Jacobian <= 0 at a corner); move, split or reseed the "
-        "blocks, or raise the meshing smooth iterations",
-        r.summary.num_nonpositive_jacobian, r.summary.num_hexes));
+  if (!fs::exists(*surface_path)) {
+    throw InputError(surface_path->string(),
+                     "surface file of project " + project_path.string() + " does not exist");
   }
+  const LoadedSurface loaded =
+      log.run("read surface", [&] { return read_surface(*surface_path, {.scale = p.scale}); });
+  if (loaded.surface.triangles.empty())
+    throw InputError(surface_path->string(), "has no triangles");
+  r.diagnosis = log.run("diagnose surface", [&] { return diagnose_surface(loaded.surface); });
+  const ClosestPointIndex index =
+      log.run("build closest-point index", [&] { return ClosestPointIndex(loaded.surface); });
+  const SurfaceConstraint constraint{loaded.surface, index};
+  static_cast<MeshingResult&>(r) = mesh_block_structure(s, &constraint, options, log);
+  std::vector<std::string> defects;
+  for (const std::string& defect : r.diagnosis->defects()) {
+    defects.push_back("surface defect: " + defect + "; meshing it anyway, check the result");
+  }
+  r.warnings.insert(r.warnings.begin(), defects.begin(), defects.end());
   return r;
 }
 

@@ -3,16 +3,14 @@
 // build_project runs the multiblock job on a project (io/project_json.hpp):
 //   with a surface: read it (the project's scale; a relative path is resolved
 //   against the project file's directory) -> diagnosis (defects become
-//   warnings) -> closest-point index -> generate_multiblock_mesh fitted to the
-//   surface -> untangling of folded hexes -> Verdict quality;
-//   without a surface: the blocks meshed as they stand (no projection, no
-//   untangling) -> quality.
-// Invalid elements (a corner Jacobian <= 0) become a warning, not an error.
-// The CLI's `project build` and (later) the server run this one function.
+//   warnings) -> closest-point index -> mesh_block_structure;
+//   without a surface: mesh_block_structure of the blocks as they stand (no
+//   projection, no untangling).
 //
 // Meshing options come from the project's "meshing" object (all optional):
-//   "smooth"          int >= 0, surface-node Laplacian iterations (default 80)
-//   "interior_smooth" int >= 0, interior-node Laplacian iterations (default 50)
+//   "smooth"          int >= 0, at most this many surface smoothing sweeps (default 200)
+//   "interior_smooth" int >= 0, at most this many iterations of the interior's
+//                     harmonic solve (default 200; 0: transfinite interior)
 //   "untangle"        bool, repair folded hexes (default true; surface only)
 // Unknown keys are refused, naming them and the valid ones.
 //
@@ -30,30 +28,18 @@
 #include "femesh/blocks/fit_block.hpp"
 #include "femesh/core/phase_log.hpp"
 #include "femesh/io/project_json.hpp"
-#include "femesh/mesh/generate_multiblock_mesh.hpp"
-#include "femesh/mesh/untangle_hexes.hpp"
-#include "femesh/quality/hex_quality.hpp"
+#include "femesh/mesh/mesh_block_structure.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 
 namespace femesh {
 
-struct ProjectMeshingOptions {
-  MultiblockMeshOptions mesh{};
-  UntangleOptions untangle{};
-};
-
 // Reads the project's "meshing" object; `where` prefixes the JSON pointer in
 // errors (the project file's path).
-ProjectMeshingOptions project_meshing_options(const nlohmann::json& meshing,
-                                              const std::string& where = "");
+MeshingOptions project_meshing_options(const nlohmann::json& meshing,
+                                       const std::string& where = "");
 
-struct ProjectBuildResult {
+struct ProjectBuildResult : MeshingResult {
   std::optional<SurfaceDiagnosis> diagnosis;  // none without a surface
-  MultiblockMesh mesh;
-  UntangleReport untangle;
-  HexQuality quality;
-  QualitySummary summary;
-  std::vector<std::string> warnings;  // surface defects, invalid elements
 };
 
 // The project's surface path resolved against the project file's directory

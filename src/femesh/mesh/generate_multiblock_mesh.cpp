@@ -11,9 +11,9 @@
 #include "femesh/mesh/block_grid.hpp"
 #include "femesh/mesh/equalize_edge_chain.hpp"
 #include "femesh/mesh/fill_transfinite.hpp"
+#include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/project_nodes.hpp"
-#include "femesh/mesh/smooth_interior_nodes.hpp"
 
 namespace femesh {
 namespace {
@@ -329,7 +329,8 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       for (Index n : exterior_nodes)
         if (!fixed[n]) free_nodes.push_back(n);
       const NodeAdjacency adjacency = quad_edge_adjacency(numbering.num_nodes(), quads);
-      smooth_surface_nodes(*surface, adjacency, free_nodes, options.smooth, mesh.nodes);
+      out.surface_smoothing =
+          smooth_surface_nodes(*surface, adjacency, free_nodes, options.smooth, mesh.nodes);
     });
   }
 
@@ -403,13 +404,13 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
   mesh.node_on_surface.assign(mesh.nodes.size(), 0);
   if (surface != nullptr) {
     for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = exterior[n];
-    if (options.interior_smooth_iterations > 0) {
+    if (options.interior.max_iterations > 0) {
       log.run("smooth interior", [&] {
         std::vector<Index> inner;
         for (Index n = 0; n < mesh.num_nodes(); ++n)
           if (!exterior[n]) inner.push_back(n);
-        smooth_interior_nodes(hex_edge_adjacency(mesh.num_nodes(), mesh.hexes), inner,
-                              options.interior_smooth_iterations, mesh.nodes);
+        out.interior_smoothing = harmonic_nodes(hex_edge_adjacency(mesh.num_nodes(), mesh.hexes),
+                                                inner, options.interior, mesh.nodes);
       });
     }
   }

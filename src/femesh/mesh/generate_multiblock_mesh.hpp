@@ -14,17 +14,19 @@
 //   3. edges inside the structure: straight between their end vertices;
 //   4. interior faces: Coons patches (2D transfinite) of their four edges;
 //   5. block interiors: transfinite interpolation of their six faces;
-//   6. with a surface, Laplacian smoothing of every node not on the surface.
+//   6. with a surface, every node not on it to its discrete harmonic position
+//      (converged Laplacian smoothing, harmonic_nodes).
 // Divisions and grading come from the structure's edge seeds (fill_chain_seeds
-// first): graded grid lines are geometric series, used by every level. Hexes are positively oriented
-// for blocks of either handedness.
-// Cost: O(#nodes) plus the smoothing iterations; nodes and hexes are SoA.
+// first): graded grid lines are geometric series, used by every level. Hexes are positively
+// oriented for blocks of either handedness. Cost: O(#nodes) plus the smoothing iterations; nodes
+// and hexes are SoA.
 #pragma once
 
 #include <vector>
 
 #include "femesh/blocks/block_structure.hpp"
 #include "femesh/core/phase_log.hpp"
+#include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/hex_mesh.hpp"
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
@@ -33,7 +35,7 @@ namespace femesh {
 
 struct MultiblockMeshOptions {
   SmoothOptions smooth{};
-  int interior_smooth_iterations = 50;
+  HarmonicOptions interior{.max_iterations = 200, .tolerance = 1e-2};
 };
 
 // An exterior face of a block and the mesh entities on it (for node sets,
@@ -48,6 +50,8 @@ struct ExteriorBlockFace {
 struct MultiblockMesh {
   HexMesh mesh;
   std::vector<ExteriorBlockFace> exterior_faces;
+  SmoothReport surface_smoothing;     // iterations spent, and the last RMS move
+  HarmonicReport interior_smoothing;  // CG iterations, and the final residual
 };
 
 // Throws InputError naming the edge if a block edge has no seed, or the block

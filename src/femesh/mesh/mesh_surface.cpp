@@ -1,41 +1,36 @@
 #include "femesh/mesh/mesh_surface.hpp"
 
-#include <fmt/format.h>
-
+#include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 
 namespace femesh {
+
+BlockStructure one_block_structure(const FittedBlock& block, const Divisions& divisions) {
+  BlockStructure s;
+  Block b;
+  for (int c = 0; c < 8; ++c) b.vertices[c] = s.add_vertex({block.corners[c], false});
+  s.add_block(b);
+  for (int e = 0; e < 12; ++e) s.seeds[block_edge(b, e)] = EdgeSeed{divisions[e / 4], 1.0};
+  return s;
+}
 
 MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurfaceOptions& options,
                                PhaseLog& log) {
   if (surface.triangles.empty()) throw InputError("surface", "has no triangles");
   MeshSurfaceResult r;
   r.diagnosis = log.run("diagnose surface", [&] { return diagnose_surface(surface); });
+  std::vector<std::string> warnings;
   for (const std::string& defect : r.diagnosis.defects()) {
-    r.warnings.push_back("surface defect: " + defect + "; meshing it anyway, check the result");
+    warnings.push_back("surface defect: " + defect + "; meshing it anyway, check the result");
   }
   r.block = fit_block(surface, options.block);
   r.divisions = block_divisions(r.block.corners, options.seeds);
   const ClosestPointIndex index =
       log.run("build closest-point index", [&] { return ClosestPointIndex(surface); });
   const SurfaceConstraint constraint{surface, index};
-  r.mesh = generate_block_mesh(r.block.corners, r.divisions, &constraint, options.mesh, log);
-  r.untangle =
-      log.run("untangle", [&] { return untangle_hexes(r.mesh, &constraint, options.untangle); });
-  r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
-  r.summary = summarize_quality(r.quality);
-  if (r.untangle.skipped) {
-    r.warnings.push_back(fmt::format(
-        "untangling skipped: {} of {} hexes are inverted, too many for local repair; the "
-        "block does not fit this shape (try --oriented or more blocks)",
-        r.untangle.num_inverted_before, r.mesh.num_hexes()));
-  }
-  if (r.summary.num_nonpositive_jacobian > 0) {
-    r.warnings.push_back(
-        fmt::format("{} of {} elements are invalid (Jacobian <= 0 at a corner); try more --smooth "
-                    "iterations, --oriented or other divisions",
-                    r.summary.num_nonpositive_jacobian, r.summary.num_hexes));
-  }
+  static_cast<MeshingResult&>(r) = mesh_block_structure(one_block_structure(r.block, r.divisions),
+                                                        &constraint, options.meshing, log);
+  r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
   return r;
 }
 

@@ -1,18 +1,16 @@
-// The whole single-block job: a surface in, a hex mesh and its quality out.
+// The whole one-block job: a surface in, a hex mesh and its quality out.
 //
-// Surface -> diagnosis (defects become warnings) -> automatic block ->
-// seeds -> closest-point index -> block mesh (project, smooth, interpolate)
-// -> untangling of any folded hexes -> Verdict quality. The CLI's `mesh` and `demo`, the benchmarks
-// and the integration tests all run this one function.
+// Surface -> diagnosis (defects become warnings) -> automatic block (fit_block)
+// -> seeds (block_divisions) -> a one-block structure -> closest-point index ->
+// mesh_block_structure (the multiblock pipeline: project, smooth, interpolate,
+// untangle, quality). The CLI's `mesh` and `demo`, the benchmarks and the
+// integration tests run this one function; `femesh project` starts from the
+// same block (new_project_from_surface).
 #pragma once
 
-#include <string>
-#include <vector>
-
+#include "femesh/blocks/block_divisions.hpp"
 #include "femesh/blocks/fit_block.hpp"
-#include "femesh/mesh/generate_block_mesh.hpp"
-#include "femesh/mesh/untangle_hexes.hpp"
-#include "femesh/quality/hex_quality.hpp"
+#include "femesh/mesh/mesh_block_structure.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 
 namespace femesh {
@@ -20,20 +18,17 @@ namespace femesh {
 struct MeshSurfaceOptions {
   FitBlockOptions block{};
   SeedOptions seeds{};
-  BlockMeshOptions mesh{};
-  UntangleOptions untangle{};
+  MeshingOptions meshing{};
 };
 
-struct MeshSurfaceResult {
+struct MeshSurfaceResult : MeshingResult {
   SurfaceDiagnosis diagnosis;
   FittedBlock block;
   Divisions divisions{};
-  HexMesh mesh;
-  UntangleReport untangle;
-  HexQuality quality;
-  QualitySummary summary;
-  std::vector<std::string> warnings;  // surface defects, invalid elements
 };
+
+// The block structure of one fitted block with its three chains seeded.
+BlockStructure one_block_structure(const FittedBlock& block, const Divisions& divisions);
 
 MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurfaceOptions& options,
                                PhaseLog& log);

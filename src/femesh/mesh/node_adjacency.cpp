@@ -1,5 +1,8 @@
 #include "femesh/mesh/node_adjacency.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 #include "femesh/blocks/hex_convention.hpp"
@@ -8,46 +11,60 @@ namespace femesh {
 
 namespace {
 
-// Compressed rows from directed pairs (sorted and deduplicated here).
-NodeAdjacency adjacency_from_pairs(Index num_nodes, std::vector<std::pair<Index, Index>>& pairs) {
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-
+// Compressed rows from the cell edges (a, b) that `for_each_edge` visits, each
+// in both directions. Rows are filled by counting (no global sort of the
+// #cells x edges pairs, which dominated rebuilds), then sorted and deduplicated
+// row by row in parallel: rows hold a few dozen entries at most.
+template <class ForEachEdge>
+NodeAdjacency adjacency_from_edges(Index num_nodes, ForEachEdge&& for_each_edge) {
+  std::vector<Index> count(static_cast<size_t>(num_nodes) + 1, 0);
+  for_each_edge([&](Index a, Index b) {
+    ++count[a + 1];
+    ++count[b + 1];
+  });
+  for (Index n = 0; n < num_nodes; ++n) count[n + 1] += count[n];
+  std::vector<Index> raw(count.back());
+  std::vector<Index> fill(count.begin(), count.end() - 1);
+  for_each_edge([&](Index a, Index b) {
+    raw[fill[a]++] = b;
+    raw[fill[b]++] = a;
+  });
+  // Sort and deduplicate each row in place; `fill[n]` becomes its new length.
+  tbb::parallel_for(tbb::blocked_range<Index>(0, num_nodes, 4096),
+                    [&](const tbb::blocked_range<Index>& r) {
+                      for (Index n = r.begin(); n != r.end(); ++n) {
+                        auto* first = raw.data() + count[n];
+                        auto* last = raw.data() + count[n + 1];
+                        std::sort(first, last);
+                        fill[n] = static_cast<Index>(std::unique(first, last) - first);
+                      }
+                    });
   NodeAdjacency adj;
   adj.offsets.assign(static_cast<size_t>(num_nodes) + 1, 0);
-  for (const auto& [a, b] : pairs) ++adj.offsets[a + 1];
-  for (Index n = 0; n < num_nodes; ++n) adj.offsets[n + 1] += adj.offsets[n];
-  adj.neighbours.resize(pairs.size());
-  for (size_t p = 0; p < pairs.size(); ++p) adj.neighbours[p] = pairs[p].second;
+  for (Index n = 0; n < num_nodes; ++n) adj.offsets[n + 1] = adj.offsets[n] + fill[n];
+  adj.neighbours.resize(adj.offsets.back());
+  tbb::parallel_for(
+      tbb::blocked_range<Index>(0, num_nodes, 4096), [&](const tbb::blocked_range<Index>& r) {
+        for (Index n = r.begin(); n != r.end(); ++n)
+          std::copy_n(raw.data() + count[n], fill[n], adj.neighbours.data() + adj.offsets[n]);
+      });
   return adj;
 }
 
 }  // namespace
 
 NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads) {
-  // Each quad edge in both directions.
-  std::vector<std::pair<Index, Index>> pairs;
-  pairs.reserve(quads.size() * 8);
-  for (const auto& q : quads) {
-    for (int e = 0; e < 4; ++e) {
-      const Index a = q[e], b = q[(e + 1) % 4];
-      pairs.emplace_back(a, b);
-      pairs.emplace_back(b, a);
-    }
-  }
-  return adjacency_from_pairs(num_nodes, pairs);
+  return adjacency_from_edges(num_nodes, [&](auto&& edge) {
+    for (const auto& q : quads)
+      for (int e = 0; e < 4; ++e) edge(q[e], q[(e + 1) % 4]);
+  });
 }
 
 NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes) {
-  std::vector<std::pair<Index, Index>> pairs;
-  pairs.reserve(hexes.size() * 24);
-  for (const Hex& h : hexes) {
-    for (const auto& e : hex::kEdges) {
-      pairs.emplace_back(h[e[0]], h[e[1]]);
-      pairs.emplace_back(h[e[1]], h[e[0]]);
-    }
-  }
-  return adjacency_from_pairs(num_nodes, pairs);
+  return adjacency_from_edges(num_nodes, [&](auto&& edge) {
+    for (const Hex& h : hexes)
+      for (const auto& e : hex::kEdges) edge(h[e[0]], h[e[1]]);
+  });
 }
 
 }  // namespace femesh

@@ -3,7 +3,7 @@
 // Input: quads (#Q x 4 node indices into a mesh of num_nodes nodes). Output: for
 // every node n, neighbours[offsets[n] .. offsets[n+1]) are the distinct nodes
 // joined to n by a quad edge (none for nodes not on the quads).
-// Cost: O(#Q log) time, O(#Q) memory.
+// Cost: O(#Q) time and memory (rows are filled by counting).
 #pragma once
 
 #include <array>

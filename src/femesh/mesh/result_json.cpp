@@ -24,6 +24,13 @@ nlohmann::json to_json(const UntangleReport& r) {
           {"skipped", r.skipped}};
 }
 
+nlohmann::json smoothing_json(const MultiblockMesh& m) {
+  return {{"surface_iterations", m.surface_smoothing.iterations},
+          {"surface_rms_move", m.surface_smoothing.rms_move},
+          {"interior_iterations", m.interior_smoothing.iterations},
+          {"interior_residual", m.interior_smoothing.relative_residual}};
+}
+
 nlohmann::json result_json(const MeshSurfaceResult& r) {
   nlohmann::json j;
   j["surface"] = to_json(r.diagnosis);
@@ -36,6 +43,7 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
                 {"extent", vec_json(r.block.extent)},
                 {"divisions", {r.divisions[0], r.divisions[1], r.divisions[2]}}};
   j["mesh"] = mesh_counts_json(r.mesh);
+  j["smoothing"] = smoothing_json(r);
   j["untangle"] = to_json(r.untangle);
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;

@@ -10,6 +10,9 @@ namespace femesh {
 
 nlohmann::json result_json(const MeshSurfaceResult& r);
 
+// Iterations the surface and interior smoothing took, and where they stopped.
+nlohmann::json smoothing_json(const MultiblockMesh& m);
+
 // Pieces shared by every command that meshes: node, hex and surface-node
 // counts, and the untangling report.
 nlohmann::json mesh_counts_json(const HexMesh& mesh);

@@ -1,55 +1,35 @@
 #include "femesh/mesh/untangle_hexes.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "femesh/blocks/hex_convention.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
 namespace {
 
-double corner_det(const std::vector<Vec3>& x, const Hex& h, int c) {
-  const auto& f = hex::kCornerFrames[c];
-  const Vec3& o = x[h[c]];
-  return (x[h[f[0]]] - o).cross(x[h[f[1]]] - o).dot(x[h[f[2]]] - o);
+HexCorners hex_corners(const std::vector<Vec3>& x, const Hex& h) {
+  HexCorners c;
+  for (int k = 0; k < 8; ++k) c[k] = x[h[k]];
+  return c;
 }
 
-// Smallest corner determinant divided by the product of its 3 edge lengths.
-double min_scaled_det(const std::vector<Vec3>& x, const Hex& h) {
-  double m = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 8; ++c) {
-    const auto& f = hex::kCornerFrames[c];
-    const Vec3& o = x[h[c]];
-    const Vec3 a = x[h[f[0]]] - o, b = x[h[f[1]]] - o, d = x[h[f[2]]] - o;
-    const double norm = a.norm() * b.norm() * d.norm();
-    m = std::min(m, norm > 0 ? a.cross(b).dot(d) / norm : -1.0);
-  }
-  return m;
+// 1 / size^3 of a hex (size: its mean edge length), so hexes of all sizes weigh alike.
+double inverse_volume_scale(const HexCorners& x) {
+  double edge_sum = 0;
+  for (const auto& e : hex::kEdges) edge_sum += (x[e[1]] - x[e[0]]).norm();
+  const double size = edge_sum / 12;
+  return size > 0 ? 1.0 / (size * size * size) : 1.0;
 }
 
-// The Jacobian determinant at the hex's centre, with node `n` at `xn`:
-// det[du, dv, dw] of the mean edge vectors along the three axes (Verdict's
-// hex Jacobian also looks at the centre, where a twisted hex can fold even
-// with 8 positive corners). Also its gradient with respect to xn.
-double centre_det(const std::vector<Vec3>& x, const Hex& h, Index n, const Vec3& xn, Vec3* grad) {
-  auto at = [&](int c) -> const Vec3& { return h[c] == n ? xn : x[h[c]]; };
-  Vec3 axis[3];
-  Vec3 coeff = Vec3::Zero();  // d(axis a)/d(xn) = coeff[a] * identity
-  for (int a = 0; a < 3; ++a) {
-    axis[a] = Vec3::Zero();
-    for (int e = 4 * a; e < 4 * a + 4; ++e) {
-      const int c0 = hex::kEdges[e][0], c1 = hex::kEdges[e][1];
-      axis[a] += 0.25 * (at(c1) - at(c0));
-      if (h[c1] == n) coeff[a] += 0.25;
-      if (h[c0] == n) coeff[a] -= 0.25;
-    }
-  }
-  if (grad != nullptr) {
-    *grad = coeff[0] * axis[1].cross(axis[2]) + coeff[1] * axis[2].cross(axis[0]) +
-            coeff[2] * axis[0].cross(axis[1]);
-  }
-  return axis[0].cross(axis[1]).dot(axis[2]);
+// The smallest Bernstein coefficient of det J, relative to the hex's size^3.
+double scaled_jacobian_bound(const HexCorners& x) {
+  return min_jacobian_bound(x) * inverse_volume_scale(x);
 }
 
 // Node-to-hex incidence in compressed rows.
@@ -127,43 +107,28 @@ class NodeOptimizer {
  private:
   void gather(Index n) {
     dets_.clear();
-    centres_.clear();
-    node_ = n;
-    x0_ = mesh_.nodes[n];
     const std::vector<Vec3>& x = mesh_.nodes;
     double incident_sum = 0;
     int num_incident = 0;
     for (Index a = inc_.offsets[n]; a < inc_.offsets[n + 1]; ++a) {
       const Hex& h = mesh_.hexes[inc_.hexes[a]];
-      double edge_sum = 0;
+      const HexCorners corners = hex_corners(x, h);
+      const int local = static_cast<int>(std::find(h.begin(), h.end(), n) - h.begin());
       for (const auto& e : hex::kEdges) {
-        const double len = (x[h[e[1]]] - x[h[e[0]]]).norm();
-        edge_sum += len;
-        if (h[e[0]] == n || h[e[1]] == n) {
-          incident_sum += len;
+        if (e[0] == local || e[1] == local) {
+          incident_sum += (corners[e[1]] - corners[e[0]]).norm();
           ++num_incident;
         }
       }
-      const double size = edge_sum / 12;
-      const double inv_scale = size > 0 ? 1.0 / (size * size * size) : 1.0;
-      centres_.push_back({inc_.hexes[a], inv_scale});
-      for (int c = 0; c < 8; ++c) {
-        const auto& f = hex::kCornerFrames[c];
-        const Vec3& o = x[h[c]];
-        const Vec3 p = x[h[f[0]]] - o, q = x[h[f[1]]] - o, r = x[h[f[2]]] - o;
-        Vec3 grad;
-        if (h[c] == n) {
-          grad = -(q.cross(r) + r.cross(p) + p.cross(q));
-        } else if (h[f[0]] == n) {
-          grad = q.cross(r);
-        } else if (h[f[1]] == n) {
-          grad = r.cross(p);
-        } else if (h[f[2]] == n) {
-          grad = p.cross(q);
-        } else {
-          continue;
-        }
-        dets_.push_back({p.cross(q).dot(r), grad, inv_scale});
+      const double inv_scale = inverse_volume_scale(corners);
+      jacobian_bernstein(corners, local, value_, gradient_);
+      double largest = 0;
+      for (const Vec3& g : gradient_) largest = std::max(largest, g.squaredNorm());
+      for (int q = 0; q < 27; ++q) {
+        // Coefficients this node cannot change (its shape function vanishes
+        // there) would only pin the minimum.
+        if (gradient_[q].squaredNorm() <= 1e-24 * largest) continue;
+        dets_.push_back({value_[q], gradient_[q], inv_scale});
       }
     }
     // Trust radius: a fraction of the mean incident edge, not of the shortest,
@@ -190,9 +155,6 @@ class NodeOptimizer {
       if (!(v > 0)) ++s.num_nonpositive;
     };
     for (const AffineDet& a : dets_) add(a.eval(d));
-    for (const Centre& c : centres_) {
-      add(centre_det(mesh_.nodes, mesh_.hexes[c.hex], node_, x0_ + d, nullptr) * c.inv_scale);
-    }
     return s;
   }
 
@@ -207,16 +169,6 @@ class NodeOptimizer {
     for (const AffineDet& a : dets_) {
       if (a.eval(d) <= current_min + band) {
         Vec3 g = a.inv_scale * a.grad;
-        g -= g.dot(normal) * normal;
-        active_.push_back(g);
-      }
-    }
-    for (const Centre& c : centres_) {
-      Vec3 g;
-      const double v =
-          centre_det(mesh_.nodes, mesh_.hexes[c.hex], node_, x0_ + d, &g) * c.inv_scale;
-      if (v <= current_min + band) {
-        g *= c.inv_scale;
         g -= g.dot(normal) * normal;
         active_.push_back(g);
       }
@@ -246,18 +198,13 @@ class NodeOptimizer {
   }
 
   std::vector<Vec3> active_;
-  struct Centre {
-    Index hex;
-    double inv_scale;
-  };
-  std::vector<Centre> centres_;
-  Index node_ = 0;
-  Vec3 x0_ = Vec3::Zero();
   HexMesh& mesh_;
   const SurfaceConstraint* surface_;
   const Incidence& inc_;
   double target_;
   std::vector<AffineDet> dets_;
+  JacobianCoefficients value_{};
+  std::array<Vec3, 27> gradient_{};
   double radius_ = 0;
 };
 
@@ -266,60 +213,83 @@ class NodeOptimizer {
 UntangleReport untangle_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
                               const UntangleOptions& options) {
   UntangleReport report;
-  auto inverted = [&](const Hex& h) {
-    for (int c = 0; c < 8; ++c)
-      if (corner_det(mesh.nodes, h, c) <= 0) return true;
-    return centre_det(mesh.nodes, h, -1, Vec3::Zero(), nullptr) <= 0;
+  // Each hex's state: inverted (a corner or the centre <= 0), below the
+  // target, or fine. Only hexes around moved nodes change state, so after one
+  // parallel pass over the mesh each sweep re-examines just those.
+  enum : std::uint8_t { kFine = 0, kBelowTarget = 1, kInverted = 2 };
+  auto classify = [&](const Hex& h) -> std::uint8_t {
+    const double bound = scaled_jacobian_bound(hex_corners(mesh.nodes, h));
+    return !(bound > 0) ? kInverted : (bound < options.target_scaled_det ? kBelowTarget : kFine);
   };
+  const Index num_hexes = mesh.num_hexes();
+  std::vector<std::uint8_t> state(static_cast<size_t>(num_hexes));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, num_hexes, 4096),
+                    [&](const tbb::blocked_range<Index>& r) {
+                      for (Index h = r.begin(); h != r.end(); ++h)
+                        state[h] = classify(mesh.hexes[h]);
+                    });
   auto count_inverted = [&] {
-    return static_cast<Index>(std::count_if(mesh.hexes.begin(), mesh.hexes.end(), inverted));
+    return static_cast<Index>(std::count(state.begin(), state.end(), kInverted));
   };
   report.num_inverted_before = count_inverted();
   report.num_inverted_after = report.num_inverted_before;
   if (report.num_inverted_before == 0 || options.max_sweeps <= 0) return report;
-  if (report.num_inverted_before > options.max_inverted_fraction * mesh.num_hexes()) {
+  if (report.num_inverted_before > options.max_inverted_fraction * num_hexes) {
     report.skipped = true;  // folded too widely for local repair
     return report;
   }
 
   const Incidence inc = node_hexes(mesh.num_nodes(), mesh.hexes);
   NodeOptimizer optimizer(mesh, surface, inc, options.target_scaled_det);
-  std::vector<std::uint8_t> queued(mesh.nodes.size(), 0);
-  std::vector<Index> queue;
-  Index best_count = report.num_inverted_before;
+  std::vector<std::uint8_t> queued(mesh.nodes.size(), 0), touched(state.size(), 0);
+  std::vector<Index> queue, moved, changed;
+  // Progress is judged over windows of sweeps: a window must cut the count
+  // by a fixed fraction, so a mesh that improves by a percent a sweep (folded
+  // beyond local repair) stops early instead of running for minutes.
+  Index window_start_count = report.num_inverted_before;
   double visits = 0;
-  int stagnant = 0;
   for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
-    // The nodes of inverted and nearly inverted hexes (below the target):
-    // lifting the near ones too leaves room to repair the inverted ones.
+    const Index count = count_inverted();
+    if (count == 0) break;
+    if (sweep > 0 && sweep % options.progress_window == 0) {
+      if (count > options.min_window_reduction * window_start_count) break;
+      window_start_count = count;
+    }
+    // The nodes of inverted and nearly inverted hexes (below the target), in
+    // mesh order: lifting the near ones too leaves room to repair the others.
     queue.clear();
-    std::fill(queued.begin(), queued.end(), 0);
-    Index count = 0;
-    for (const Hex& h : mesh.hexes) {
-      const bool bad = inverted(h);
-      count += bad ? 1 : 0;
-      if (!bad && min_scaled_det(mesh.nodes, h) >= options.target_scaled_det) continue;
-      for (Index n : h) {
+    for (Index h = 0; h < num_hexes; ++h) {
+      if (state[h] == kFine) continue;
+      for (Index n : mesh.hexes[h]) {
         if (!queued[n]) {
           queued[n] = 1;
           queue.push_back(n);
         }
       }
     }
-    if (count == 0) break;
-    if (count < best_count) {
-      best_count = count;
-      stagnant = 0;
-    } else if (++stagnant >= options.max_stagnant_sweeps) {
-      break;
-    }
+    for (Index n : queue) queued[n] = 0;
     if (queue.empty()) break;
     report.num_sweeps = sweep + 1;
-    Index moves = 0;
-    for (Index n : queue) moves += optimizer.optimize(n) ? 1 : 0;
-    report.num_node_moves += moves;
+    moved.clear();
+    for (Index n : queue)
+      if (optimizer.optimize(n)) moved.push_back(n);
+    report.num_node_moves += static_cast<Index>(moved.size());
     visits += static_cast<double>(queue.size());
-    if (moves == 0 || visits > options.max_moves_per_node * mesh.num_nodes()) break;
+    changed.clear();
+    for (Index n : moved) {
+      for (Index a = inc.offsets[n]; a < inc.offsets[n + 1]; ++a) {
+        const Index h = inc.hexes[a];
+        if (!touched[h]) {
+          touched[h] = 1;
+          changed.push_back(h);
+        }
+      }
+    }
+    for (Index h : changed) {
+      touched[h] = 0;
+      state[h] = classify(mesh.hexes[h]);
+    }
+    if (moved.empty() || visits > options.max_moves_per_node * mesh.num_nodes()) break;
   }
   report.num_inverted_after = count_inverted();
   return report;
