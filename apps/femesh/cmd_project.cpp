@@ -15,6 +15,7 @@
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/io/project_description.hpp"
 #include "femesh/mesh/build_project.hpp"
 #include "femesh/mesh/hex_mesh.hpp"
 #include "femesh/mesh/result_json.hpp"
@@ -166,16 +167,6 @@ ChainTarget chain_target(const EditArgs& a) {
   return AllChains{};
 }
 
-nlohmann::json diagnostics_json(const std::vector<Diagnostic>& ds) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const Diagnostic& d : ds) {
-    j.push_back({{"severity", d.severity == Severity::error ? "error" : "warning"},
-                 {"item", d.item},
-                 {"message", d.message}});
-  }
-  return j;
-}
-
 void run_edit(const EditArgs& a) {
   if (!a.edit && a.history_move.empty()) {
     const std::string valid =
@@ -210,7 +201,7 @@ void run_edit(const EditArgs& a) {
     j["blocks"] = s.num_blocks();
     j["vertices"] = s.num_vertices();
     j["hexes"] = num_hexes(s);
-    j["diagnostics"] = diagnostics_json(ds);
+    j["diagnostics"] = to_json(ds);
     std::cout << j.dump(2) << "\n";
   } else {
     fmt::print("{}: {} (step {} of {}): {} blocks, {} vertices, {} hexes\n", a.project, what,
@@ -400,8 +391,6 @@ struct ShowArgs {
   CommonFlags flags;
 };
 
-nlohmann::json vec_json(const Vec3& v) { return {v[0], v[1], v[2]}; }
-
 void run_show(const ShowArgs& a) {
   const ProjectFile p = read_project(a.project);
   const BlockStructure& s = p.blocks();
@@ -412,46 +401,8 @@ void run_show(const ShowArgs& a) {
     return it == s.seeds.end() ? EdgeSeed{0, 1.0} : it->second;
   };
   if (a.flags.json) {
-    nlohmann::json j;
-    j["command"] = "project show";
-    j["project"] = a.project;
-    j["surface"] = p.surface ? nlohmann::json(*p.surface) : nlohmann::json(nullptr);
-    j["scale"] = p.scale;
-    j["meshing"] = p.meshing;
-    nlohmann::json vs = nlohmann::json::array();
-    for (VertexId id : s.vertex_ids()) {
-      const Vertex& v = s.vertex(id);
-      vs.push_back({{"id", id.value}, {"position", vec_json(v.position)}, {"locked", v.locked}});
-    }
-    j["vertices"] = vs;
-    nlohmann::json bs = nlohmann::json::array();
-    for (BlockId id : s.block_ids()) {
-      nlohmann::json ids = nlohmann::json::array();
-      for (VertexId v : s.block(id).vertices) ids.push_back(v.value);
-      const BlockSeeds seeds = block_seeds(s, id);
-      bs.push_back({{"id", id.value},
-                    {"vertices", ids},
-                    {"divisions", {seeds.divisions[0], seeds.divisions[1], seeds.divisions[2]}}});
-    }
-    j["blocks"] = bs;
-    nlohmann::json cs = nlohmann::json::array();
-    for (const EdgeChain& c : chains.chains) {
-      const EdgeKey e = c.edges.front().edge;
-      const EdgeSeed seed = seed_of(e);
-      cs.push_back({{"edge", {e.a.value, e.b.value}},
-                    {"divisions", seed.divisions},
-                    {"grading", seed.grading},
-                    {"num_edges", c.edges.size()},
-                    {"orientable", c.orientable}});
-    }
-    j["chains"] = cs;
-    j["diagnostics"] = diagnostics_json(ds);
-    j["valid"] = is_valid(ds);
-    j["hexes"] = num_hexes(s);
-    j["history"] = {{"cursor", p.history.cursor()},
-                    {"num_states", p.history.states().size()},
-                    {"can_undo", p.history.can_undo()},
-                    {"can_redo", p.history.can_redo()}};
+    nlohmann::json j = {{"command", "project show"}, {"project", a.project}};
+    j.update(describe_project(p));
     std::cout << j.dump(2) << "\n";
     return;
   }

@@ -1,6 +1,7 @@
 femesh_add_test_exe(test_io
   format_inp_number_test.cpp
   iafemesh_blocks_test.cpp
+  project_description_test.cpp
   project_json_test.cpp
   read_hex_mesh_test.cpp
   read_inp_test.cpp

@@ -2,6 +2,7 @@
 target_sources(femesh_lib PRIVATE
   format_inp_number.cpp
   iafemesh_blocks.cpp
+  project_description.cpp
   project_json.cpp
   read_hex_mesh.cpp
   read_inp.cpp

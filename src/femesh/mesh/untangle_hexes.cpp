@@ -50,14 +50,52 @@ Incidence node_hexes(Index num_nodes, const std::vector<Hex>& hexes) {
   return inc;
 }
 
-// A corner determinant as an affine function of one node's displacement d:
-// det(d) = value + grad . d (exact, since det is linear in each of its nodes).
-struct AffineDet {
-  double value;
-  Vec3 grad;
-  double inv_scale;  // 1 / size^3 of the hex, so hexes of all sizes weigh alike
-  double eval(const Vec3& d) const { return (value + grad.dot(d)) * inv_scale; }
+// The Bernstein coefficients around one node as affine functions of its
+// displacement d: b(d) = value + grad . d, already divided by their hex's
+// size^3 so hexes of all sizes weigh alike. Structure of arrays: scoring a
+// trial position is one vectorized pass.
+struct AffineSet {
+  std::vector<double> value, gx, gy, gz;
+  size_t size() const { return value.size(); }
+  bool empty() const { return value.empty(); }
+  void clear() {
+    value.clear();
+    gx.clear();
+    gy.clear();
+    gz.clear();
+  }
+  void add(double v, const Vec3& g) {
+    value.push_back(v);
+    gx.push_back(g.x());
+    gy.push_back(g.y());
+    gz.push_back(g.z());
+  }
+  double eval(size_t i, const Vec3& d) const {
+    return value[i] + gx[i] * d.x() + gy[i] * d.y() + gz[i] * d.z();
+  }
+  Vec3 grad(size_t i) const { return {gx[i], gy[i], gz[i]}; }
+  // Keeps the entries with keep(i), in order.
+  template <class F>
+  void filter(F&& keep) {
+    size_t out = 0;
+    for (size_t i = 0; i < size(); ++i) {
+      if (!keep(i)) continue;
+      value[out] = value[i];
+      gx[out] = gx[i];
+      gy[out] = gy[i];
+      gz[out] = gz[i];
+      ++out;
+    }
+    value.resize(out);
+    gx.resize(out);
+    gy.resize(out);
+    gz.resize(out);
+  }
 };
+
+// Ascent steps per visit: sweeps revisit a node, so a few steps each time
+// spend the work where the neighbours have moved too.
+constexpr int kAscentSteps = 8;
 
 class NodeOptimizer {
  public:
@@ -78,7 +116,7 @@ class NodeOptimizer {
     Score best = score(d);
     if (best.min >= target_) return false;
     double step = 0.25 * radius_;
-    for (int it = 0; it < 40; ++it) {
+    for (int it = 0; it < kAscentSteps; ++it) {
       Vec3 g = ascent_direction(d, best.min, normal);
       const double gn = g.norm();
       if (!(gn > 1e-14)) break;
@@ -87,7 +125,10 @@ class NodeOptimizer {
       for (double t = step; t > 1e-4 * radius_; t *= 0.5) {
         Vec3 trial = d + t * g;
         if (trial.norm() > radius_) trial *= radius_ / trial.norm();
-        if (on_surface) trial = surface_->closest(x0 + trial) - x0;
+        if (on_surface) {
+          trial = surface_->closest(x0 + trial) - x0;
+          if (trial.norm() > radius_) continue;  // outside the range the culling assumed
+        }
         const Score m = score(trial);
         if (m.better_than(best)) {
           best = m;
@@ -128,12 +169,22 @@ class NodeOptimizer {
         // Coefficients this node cannot change (its shape function vanishes
         // there) would only pin the minimum.
         if (gradient_[q].squaredNorm() <= 1e-24 * largest) continue;
-        dets_.push_back({value_[q], gradient_[q], inv_scale});
+        dets_.add(value_[q] * inv_scale, gradient_[q] * inv_scale);
       }
     }
     // Trust radius: a fraction of the mean incident edge, not of the shortest,
     // which is zero when projection has collapsed two nodes onto one point.
     radius_ = num_incident > 0 ? 0.3 * incident_sum / num_incident : 0.0;
+    // Within the trust radius a coefficient ranges over value +- |grad| r.
+    // One whose lowest value is above 0 and above the highest value the
+    // minimum can take can never be non-positive or the minimum: drop it
+    // (exact, and most of the 27 per hex go).
+    double upper = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < dets_.size(); ++i)
+      upper = std::min(upper, dets_.value[i] + dets_.grad(i).norm() * radius_);
+    const double floor = std::max(0.0, upper);
+    dets_.filter(
+        [&](size_t i) { return dets_.value[i] - dets_.grad(i).norm() * radius_ <= floor; });
   }
 
   // The worst determinant and how many are <= 0, with the node displaced by d.
@@ -149,13 +200,19 @@ class NodeOptimizer {
   };
 
   Score score(const Vec3& d) const {
-    Score s;
-    auto add = [&s](double v) {
-      s.min = std::min(s.min, v);
-      if (!(v > 0)) ++s.num_nonpositive;
-    };
-    for (const AffineDet& a : dets_) add(a.eval(d));
-    return s;
+    const double dx = d.x(), dy = d.y(), dz = d.z();
+    const double* v = dets_.value.data();
+    const double* gx = dets_.gx.data();
+    const double* gy = dets_.gy.data();
+    const double* gz = dets_.gz.data();
+    double lowest = std::numeric_limits<double>::infinity();
+    Index nonpositive = 0;
+    for (size_t i = 0; i < dets_.size(); ++i) {
+      const double b = v[i] + gx[i] * dx + gy[i] * dy + gz[i] * dz;
+      lowest = std::min(lowest, b);
+      nonpositive += b > 0 ? 0 : 1;
+    }
+    return {nonpositive, lowest};
   }
 
   // Steepest ascent of the minimum at d: the point of smallest norm in the
@@ -166,9 +223,9 @@ class NodeOptimizer {
   Vec3 ascent_direction(const Vec3& d, double current_min, const Vec3& normal) {
     active_.clear();
     const double band = 0.1 * std::max(std::abs(current_min), 1e-3) + 1e-3;
-    for (const AffineDet& a : dets_) {
-      if (a.eval(d) <= current_min + band) {
-        Vec3 g = a.inv_scale * a.grad;
+    for (size_t i = 0; i < dets_.size(); ++i) {
+      if (dets_.eval(i, d) <= current_min + band) {
+        Vec3 g = dets_.grad(i);
         g -= g.dot(normal) * normal;
         active_.push_back(g);
       }
@@ -202,7 +259,7 @@ class NodeOptimizer {
   const SurfaceConstraint* surface_;
   const Incidence& inc_;
   double target_;
-  std::vector<AffineDet> dets_;
+  AffineSet dets_;
   JacobianCoefficients value_{};
   std::array<Vec3, 27> gradient_{};
   double radius_ = 0;
