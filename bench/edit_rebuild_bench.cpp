@@ -50,7 +50,7 @@ void edit_and_rebuild(benchmark::State& state) {
   const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
   const ClosestPointIndex index(loaded.surface);
   const SurfaceConstraint surface{loaded.surface, index};
-  BlockStructure s = three_blocks(loaded.surface, 0.45);
+  BlockStructure s = three_blocks(loaded.surface, 0.38);  // 101 088 hexes
   Index hexes = 0;
   double step = 0.01;
   for (auto _ : state) {
@@ -65,7 +65,7 @@ void edit_and_rebuild(benchmark::State& state) {
   }
   state.counters["hexes"] = static_cast<double>(hexes);
 }
-BENCHMARK(edit_and_rebuild)->Unit(benchmark::kMillisecond);
+BENCHMARK(edit_and_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();  // wall: TBB threads
 
 // A 10 x 10 x 10 grid of blocks: move an interior vertex and check.
 void edit_and_check_1000_blocks(benchmark::State& state) {

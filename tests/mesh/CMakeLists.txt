@@ -3,4 +3,5 @@ femesh_add_test_exe(test_mesh
   fill_transfinite_test.cpp
   smoothing_test.cpp
   untangle_hexes_test.cpp
+  mesh_surface_test.cpp
   multiblock_grading_test.cpp)

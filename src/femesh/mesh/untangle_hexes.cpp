@@ -205,14 +205,25 @@ class NodeOptimizer {
     const double* gx = dets_.gx.data();
     const double* gy = dets_.gy.data();
     const double* gz = dets_.gz.data();
-    double lowest = std::numeric_limits<double>::infinity();
-    Index nonpositive = 0;
-    for (size_t i = 0; i < dets_.size(); ++i) {
-      const double b = v[i] + gx[i] * dx + gy[i] * dy + gz[i] * dz;
-      lowest = std::min(lowest, b);
-      nonpositive += b > 0 ? 0 : 1;
+    // Four independent accumulators: the min is a dependency chain otherwise.
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lo[4] = {inf, inf, inf, inf};
+    Index bad[4] = {0, 0, 0, 0};
+    const size_t n = dets_.size();
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      for (int l = 0; l < 4; ++l) {
+        const double b = v[i + l] + gx[i + l] * dx + gy[i + l] * dy + gz[i + l] * dz;
+        lo[l] = b < lo[l] ? b : lo[l];
+        bad[l] += b > 0 ? 0 : 1;
+      }
     }
-    return {nonpositive, lowest};
+    for (; i < n; ++i) {
+      const double b = v[i] + gx[i] * dx + gy[i] * dy + gz[i] * dz;
+      lo[0] = b < lo[0] ? b : lo[0];
+      bad[0] += b > 0 ? 0 : 1;
+    }
+    return {bad[0] + bad[1] + bad[2] + bad[3], std::min({lo[0], lo[1], lo[2], lo[3]})};
   }
 
   // Steepest ascent of the minimum at d: the point of smallest norm in the
@@ -309,7 +320,10 @@ UntangleReport untangle_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
     const Index count = count_inverted();
     if (count == 0) break;
     if (sweep > 0 && sweep % options.progress_window == 0) {
-      if (count > options.min_window_reduction * window_start_count) break;
+      const double keep = window_start_count > options.many_inverted
+                              ? options.min_window_reduction_many
+                              : options.min_window_reduction;
+      if (count > keep * window_start_count) break;
       window_start_count = count;
     }
     // The nodes of inverted and nearly inverted hexes (below the target), in

@@ -34,10 +34,15 @@ namespace femesh {
 
 struct UntangleOptions {
   int max_sweeps = 200;  // 0 disables untangling
-  // Stop unless every `progress_window` sweeps leave at most
-  // min_window_reduction times the inverted hexes of the window's start.
+  // Stop unless every `progress_window` sweeps leave at most this fraction of
+  // the inverted hexes of the window's start: `min_window_reduction` while
+  // few are left (sweeps are cheap and a stubborn fold is worth finishing),
+  // `min_window_reduction_many` above `many_inverted` (a mesh folded in
+  // thousands of places that improves slowly does not fit its blocks).
   int progress_window = 4;
   double min_window_reduction = 0.8;
+  double min_window_reduction_many = 0.5;
+  Index many_inverted = 1000;
   // Stop once this many node optimizations per mesh node have been spent: a
   // mesh folded everywhere is beyond local repair and must not take minutes.
   double max_moves_per_node = 2.0;

@@ -72,28 +72,34 @@ struct HexEdges {
   }
 };
 
-// The shape function of corner `c` differentiated along `axis`, at t/2.
-inline double shape_derivative(int c, int axis, const int t[3]) {
-  double r = 1.0;
-  for (int a = 0; a < 3; ++a) {
-    const int bit = hex::kCornerUvw[c][a];
-    const double s = 0.5 * t[a];
-    r *= a == axis ? (bit ? 1.0 : -1.0) : (bit ? s : 1.0 - s);
+}  // namespace detail
+
+namespace detail {
+
+// The columns of J at the 27 points: column a at (t1, t2) of the other two
+// axes, [a][t1 + 3 t2], 27 blends instead of 81.
+struct JacobianColumns {
+  Vec3 c[3][9];
+  explicit JacobianColumns(const HexCorners& x) {
+    const HexEdges E(x);
+    for (int a = 0; a < 3; ++a)
+      for (int t2 = 0; t2 < 3; ++t2)
+        for (int t1 = 0; t1 < 3; ++t1) c[a][t1 + 3 * t2] = E.column(a, t1, t2);
   }
-  return r;
-}
+  const Vec3& u(int, int j, int k) const { return c[0][j + 3 * k]; }
+  const Vec3& v(int i, int, int k) const { return c[1][k + 3 * i]; }
+  const Vec3& w(int i, int j, int) const { return c[2][i + 3 * j]; }
+};
 
 }  // namespace detail
 
 inline JacobianCoefficients jacobian_bernstein(const HexCorners& x) {
-  const detail::HexEdges E(x);
+  const detail::JacobianColumns C(x);
   JacobianCoefficients f;
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) {
-        const Vec3 ju = E.column(0, j, k), jv = E.column(1, k, i), jw = E.column(2, i, j);
-        f[i + 3 * j + 9 * k] = ju.dot(jv.cross(jw));
-      }
+      for (int i = 0; i < 3; ++i)
+        f[i + 3 * j + 9 * k] = C.u(i, j, k).dot(C.v(i, j, k).cross(C.w(i, j, k)));
   detail::lagrange_to_bernstein(f);
   return f;
 }
@@ -101,18 +107,25 @@ inline JacobianCoefficients jacobian_bernstein(const HexCorners& x) {
 // The coefficients and their gradients with respect to corner `c`'s position.
 inline void jacobian_bernstein(const HexCorners& x, int c, JacobianCoefficients& value,
                                std::array<Vec3, 27>& gradient) {
-  const detail::HexEdges E(x);
+  const detail::JacobianColumns C(x);
+  // The corner's shape function derivatives factor by axis: along axis a it
+  // is (+-1) times the other two 1D factors at t/2.
+  double phi[3][3], dphi[3];
+  for (int a = 0; a < 3; ++a) {
+    const int bit = hex::kCornerUvw[c][a];
+    for (int t = 0; t < 3; ++t) phi[a][t] = bit ? 0.5 * t : 1.0 - 0.5 * t;
+    dphi[a] = bit ? 1.0 : -1.0;
+  }
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i) {
-        const int t[3] = {i, j, k};
-        const Vec3 ju = E.column(0, j, k), jv = E.column(1, k, i), jw = E.column(2, i, j);
-        const Vec3 vw = jv.cross(jw), wu = jw.cross(ju), uv = ju.cross(jv);
+        const Vec3 &ju = C.u(i, j, k), &jv = C.v(i, j, k), &jw = C.w(i, j, k);
+        const Vec3 vw = jv.cross(jw);
         const int at = i + 3 * j + 9 * k;
         value[at] = ju.dot(vw);
-        gradient[at] = detail::shape_derivative(c, 0, t) * vw +
-                       detail::shape_derivative(c, 1, t) * wu +
-                       detail::shape_derivative(c, 2, t) * uv;
+        gradient[at] = (dphi[0] * phi[1][j] * phi[2][k]) * vw +
+                       (phi[0][i] * dphi[1] * phi[2][k]) * jw.cross(ju) +
+                       (phi[0][i] * phi[1][j] * dphi[2]) * ju.cross(jv);
       }
   detail::lagrange_to_bernstein(value);
   detail::lagrange_to_bernstein(gradient);
