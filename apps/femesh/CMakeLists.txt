@@ -2,6 +2,7 @@ add_executable(femesh
   main.cpp
   cli_common.cpp
   mesh_outputs.cpp
+  option_values.cpp
   cmd_mesh.cpp
   cmd_info.cpp
   cmd_quality.cpp

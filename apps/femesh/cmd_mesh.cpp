@@ -10,6 +10,7 @@
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "mesh_outputs.hpp"
+#include "option_values.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -25,6 +26,9 @@ struct MeshArgs {
   int smooth = SmoothOptions{}.iterations;
   int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
   bool untangle = true;
+  bool ogrid = false;
+  double ogrid_core = OGrid{}.core;
+  std::string ogrid_axis;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
   CommonFlags flags;
 };
@@ -43,6 +47,12 @@ void run_mesh(const MeshArgs& a) {
   options.meshing.mesh.smooth.iterations = a.smooth;
   options.meshing.mesh.interior.max_iterations = a.interior_smooth;
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
+  if (a.ogrid) {
+    OGrid o;
+    o.core = a.ogrid_core;
+    if (!a.ogrid_axis.empty()) o.axis = parse_axis(a.ogrid_axis, "--ogrid-axis");
+    options.ogrid = o;
+  }
 
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   print_warnings(r.warnings);
@@ -92,6 +102,16 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag(
       "--untangle,!--no-untangle", args->untangle,
       "Repair folded hexes by moving their nodes (default on; surface nodes stay on the surface)");
+  CLI::Option* ogrid = cmd->add_flag(
+      "--ogrid", args->ogrid,
+      "Mesh an O-grid of the block: a core and a layer of 6 blocks, so no block edge lies on "
+      "the surface");
+  cmd->add_option("--ogrid-core", args->ogrid_core, "Core size as a fraction of the block, (0, 1)")
+      ->needs(ogrid)
+      ->capture_default_str();
+  cmd->add_option("--ogrid-axis", args->ogrid_axis,
+                  "Leave the faces normal to block axis u, v or w open (a 5-block butterfly)")
+      ->needs(ogrid);
   cmd->add_option("--max-elements", args->max_elements, "Refuse meshes with more hexes than this")
       ->capture_default_str();
   add_common_flags(*cmd, args->flags);

@@ -21,67 +21,12 @@
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
+#include "option_values.hpp"
 
 namespace femesh::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// ---- parsing of option values ----------------------------------------------
-
-std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      size_t used = 0;
-      values.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw InputError(option, "\"" + text + "\" is not a comma-separated list of numbers");
-    }
-  }
-  return values;
-}
-
-Vec3 parse_vec3(const std::string& text, const std::string& option) {
-  const std::vector<double> v = parse_numbers(text, option);
-  if (v.size() != 3) throw InputError(option, "expected X,Y,Z, got \"" + text + "\"");
-  return {v[0], v[1], v[2]};
-}
-
-EdgeKey parse_edge(const std::string& text, const std::string& option) {
-  const std::vector<double> v = parse_numbers(text, option);
-  if (v.size() != 2 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) {
-    throw InputError(option, "expected two vertex ids A,B, got \"" + text + "\"");
-  }
-  return {VertexId{static_cast<std::int32_t>(v[0])}, VertexId{static_cast<std::int32_t>(v[1])}};
-}
-
-std::vector<BlockId> parse_block_ids(const std::string& text, const std::string& option) {
-  std::vector<BlockId> ids;
-  if (text.empty()) return ids;
-  for (double x : parse_numbers(text, option)) {
-    if (x != std::floor(x)) throw InputError(option, "expected block ids, got \"" + text + "\"");
-    ids.push_back(BlockId{static_cast<std::int32_t>(x)});
-  }
-  return ids;
-}
-
-int parse_axis(const std::string& text, const std::string& option) {
-  if (text == "u" || text == "i" || text == "0") return 0;
-  if (text == "v" || text == "j" || text == "1") return 1;
-  if (text == "w" || text == "k" || text == "2") return 2;
-  throw InputError(option, "unknown axis \"" + text + "\"; valid: u, v, w");
-}
-
-int parse_plane(const std::string& text) {
-  if (text == "x") return 0;
-  if (text == "y") return 1;
-  if (text == "z") return 2;
-  throw InputError("--plane", "unknown plane \"" + text + "\"; valid: x, y, z");
-}
 
 // ---- project new -----------------------------------------------------------
 
@@ -150,8 +95,8 @@ struct EditArgs {
   std::int32_t vertex = -1, vertex_b = -1, block = -1;
   int side = -1;
   std::string by, to, axis, edge, blocks, plane, point, normal;
-  double offset = 0, t = 0.5, distance = 0, tolerance = 0, size = 0, ratio = 1;
-  Index count = 0;
+  double offset = 0, t = 0.5, distance = 0, tolerance = 0, size = 0, ratio = 1, core = 0.5;
+  Index count = 0, layer = 0;
   bool all = false;
   std::string json;
 };
@@ -331,6 +276,23 @@ void register_edit(CLI::App& project) {
   v->add_option("--point", args->point, "A point X,Y,Z of the plane");
   v->add_option("--normal", args->normal, "The plane's normal X,Y,Z");
   v->add_option("--tolerance", args->tolerance, "Merge radius (default 1e-3 x mean edge)");
+
+  v = add_verb(*cmd, args, "ogrid",
+               "Replace blocks by a core and a layer of blocks around it (an O-grid)",
+               [](const EditArgs& a) -> Edit {
+                 OGrid e;
+                 e.blocks = parse_block_ids(a.blocks, "--blocks");
+                 e.core = a.core;
+                 if (!a.axis.empty()) e.axis = parse_axis(a.axis, "--axis");
+                 if (a.layer > 0) e.layer_divisions = a.layer;
+                 return e;
+               });
+  v->add_option("--blocks", args->blocks, "Block ids B1,B2,... (default: all)");
+  v->add_option("--core", args->core, "Core size as a fraction of the blocks, (0, 1)")
+      ->capture_default_str();
+  v->add_option("--axis", args->axis,
+                "Leave the faces normal to this block axis (u, v, w) open: a 5-block butterfly");
+  v->add_option("--layer", args->layer, "Elements across the layer (default: by element size)");
 
   auto add_target = [&](CLI::App* verb) {
     verb->add_option("--edge", args->edge, "The chain of edge A,B");

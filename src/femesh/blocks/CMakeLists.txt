@@ -9,6 +9,7 @@ target_sources(femesh_lib PRIVATE
   split_block.cpp
   extrude_face.cpp
   mirror_blocks.cpp
+  ogrid.cpp
   set_chain_seeds.cpp
   apply_edit.cpp
   history.cpp

@@ -6,6 +6,7 @@
 #include "femesh/blocks/extrude_face.hpp"
 #include "femesh/blocks/mirror_blocks.hpp"
 #include "femesh/blocks/move_edits.hpp"
+#include "femesh/blocks/ogrid.hpp"
 #include "femesh/blocks/set_chain_seeds.hpp"
 #include "femesh/blocks/split_block.hpp"
 #include "femesh/core/error.hpp"
@@ -14,8 +15,8 @@ namespace femesh {
 
 std::string edit_type_name(const Edit& edit) {
   static constexpr const char* kNames[] = {
-      "move_vertex",  "move_edge",    "move_face", "lock_vertex",   "unlock_vertex", "split_block",
-      "extrude_face", "delete_block", "mirror",    "set_divisions", "set_grading"};
+      "move_vertex",  "move_edge",    "move_face", "lock_vertex", "unlock_vertex", "split_block",
+      "extrude_face", "delete_block", "mirror",    "ogrid",       "set_divisions", "set_grading"};
   static_assert(std::size(kNames) == std::variant_size_v<Edit>);
   return kNames[edit.index()];
 }

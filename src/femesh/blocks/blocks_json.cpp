@@ -141,6 +141,14 @@ struct EditToJson {
     j["normal"] = vec3_json(e.normal);
     if (e.tolerance) j["tolerance"] = *e.tolerance;
   }
+  void operator()(const OGrid& e) const {
+    json blocks = json::array();
+    for (const BlockId b : e.blocks) blocks.push_back(b.value);
+    j["blocks"] = blocks;
+    j["core"] = e.core;
+    if (e.axis) j["axis"] = *e.axis;
+    if (e.layer_divisions) j["layer_divisions"] = *e.layer_divisions;
+  }
   void operator()(const SetDivisions& e) const {
     target_to_json(e.target, j);
     if (e.count) j["count"] = *e.count;
@@ -164,13 +172,18 @@ std::optional<double> optional_double(const json& j, const std::string& p, const
   return v ? std::optional<double>(as_double(*v, sub(p, key))) : std::nullopt;
 }
 
-Edit mirror_from_json(const json& j, const std::string& p) {
+std::vector<BlockId> optional_blocks(const json& j, const std::string& p) {
   std::vector<BlockId> blocks;
   if (const json* b = optional_field(j, p, "blocks")) {
     as_array(*b, sub(p, "blocks"));
     for (size_t i = 0; i < b->size(); ++i)
       blocks.push_back(as_block((*b)[i], sub(sub(p, "blocks"), i)));
   }
+  return blocks;
+}
+
+Edit mirror_from_json(const json& j, const std::string& p) {
+  const std::vector<BlockId> blocks = optional_blocks(j, p);
   Mirror m;
   if (const json* plane = optional_field(j, p, "plane")) {
     static const std::map<std::string, int> kAxes = {{"x", 0}, {"y", 1}, {"z", 2}};
@@ -231,6 +244,16 @@ Edit edit_from_json(const json& j, const std::string& p) {
   }
   if (type == "delete_block") return DeleteBlock{as_block(field(j, p, "block"), sub(p, "block"))};
   if (type == "mirror") return mirror_from_json(j, p);
+  if (type == "ogrid") {
+    OGrid o;
+    o.blocks = optional_blocks(j, p);
+    o.core = optional_double(j, p, "core").value_or(0.5);
+    if (const json* a = optional_field(j, p, "axis"))
+      o.axis = static_cast<int>(as_int(*a, sub(p, "axis"), 0, 2));
+    if (const json* n = optional_field(j, p, "layer_divisions"))
+      o.layer_divisions = static_cast<Index>(as_int(*n, sub(p, "layer_divisions"), 1, 1'000'000));
+    return o;
+  }
   if (type == "set_divisions") {
     SetDivisions s;
     s.target = target_from_json(j, p);
@@ -246,7 +269,7 @@ Edit edit_from_json(const json& j, const std::string& p) {
   fail(sub(p, "type"), "unknown edit type \"" + type +
                            "\"; valid types: move_vertex, move_edge, move_face, lock_vertex, "
                            "unlock_vertex, split_block, extrude_face, delete_block, mirror, "
-                           "set_divisions, set_grading");
+                           "ogrid, set_divisions, set_grading");
 }
 
 json to_json(const BlockStructure& s) {

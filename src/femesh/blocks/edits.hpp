@@ -98,6 +98,20 @@ struct Mirror {
 // The plane x (axis 0), y (1) or z (2) = offset.
 Mirror mirror_about_coordinate_plane(std::vector<BlockId> blocks, int axis, double offset);
 
+// Replaces the selected blocks (all if empty) by an O-grid: a core and a layer
+// of blocks on the region's boundary faces, except the faces normal to the
+// block axis `axis` if given (one box: 7 blocks, or a 5-block butterfly around
+// `axis`). `core` in (0, 1) is the core's size as a fraction of the block
+// along each layered axis; `layer_divisions` the elements across the layer
+// (default: its thickness over the faces' element size). See ogrid.hpp.
+struct OGrid {
+  std::vector<BlockId> blocks;
+  double core = 0.5;
+  std::optional<int> axis;
+  std::optional<Index> layer_divisions;
+  bool operator==(const OGrid&) const = default;
+};
+
 // Which chains an edit of divisions or grading applies to.
 struct EdgeChainRef {
   EdgeKey edge;
@@ -133,7 +147,7 @@ struct SetGrading {
 };
 
 using Edit = std::variant<MoveVertex, MoveEdge, MoveFace, LockVertex, UnlockVertex, SplitBlock,
-                          ExtrudeFace, DeleteBlock, Mirror, SetDivisions, SetGrading>;
+                          ExtrudeFace, DeleteBlock, Mirror, OGrid, SetDivisions, SetGrading>;
 
 // "move_vertex", "split_block", ...: the edit's JSON "type" and CLI verb.
 std::string edit_type_name(const Edit& edit);

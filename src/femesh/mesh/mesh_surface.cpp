@@ -1,5 +1,6 @@
 #include "femesh/mesh/mesh_surface.hpp"
 
+#include "femesh/blocks/apply_edit.hpp"
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 
@@ -28,8 +29,10 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
   const ClosestPointIndex index =
       log.run("build closest-point index", [&] { return ClosestPointIndex(surface); });
   const SurfaceConstraint constraint{surface, index};
-  static_cast<MeshingResult&>(r) = mesh_block_structure(one_block_structure(r.block, r.divisions),
-                                                        &constraint, options.meshing, log);
+  BlockStructure structure = one_block_structure(r.block, r.divisions);
+  if (options.ogrid) structure = apply(structure, *options.ogrid);
+  static_cast<MeshingResult&>(r) =
+      mesh_block_structure(structure, &constraint, options.meshing, log);
   r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
   return r;
 }
