@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "femesh/core/error.hpp"
 #include "commands.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
@@ -26,6 +27,8 @@ struct MeshArgs {
   int smooth = SmoothOptions{}.iterations;
   int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
   bool untangle = true;
+  std::string interior = "harmonic";
+  int guarded = 0;
   bool ogrid = false;
   double ogrid_core = OGrid{}.core;
   std::string ogrid_axis;
@@ -46,7 +49,17 @@ void run_mesh(const MeshArgs& a) {
   if (a.element_size != 0) options.seeds.element_size = a.element_size;
   options.meshing.mesh.smooth.iterations = a.smooth;
   options.meshing.mesh.interior.max_iterations = a.interior_smooth;
+  if (a.interior == "elliptic") {
+    options.meshing.mesh.interior_method = InteriorMethod::elliptic;
+  } else if (a.interior == "transfinite") {
+    options.meshing.mesh.interior_method = InteriorMethod::transfinite;
+  } else if (a.interior != "harmonic") {
+    throw InputError("--interior", "unknown method \"" + a.interior +
+                                       "\"; valid: harmonic, elliptic, transfinite");
+  }
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
+  if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
+  options.meshing.guarded.sweeps = a.guarded;
   if (a.ogrid) {
     OGrid o;
     o.core = a.ogrid_core;
@@ -98,6 +111,14 @@ void register_mesh(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--interior-smooth", args->interior_smooth,
                   "At most N iterations of the interior's harmonic solve (0: transfinite only)")
+      ->capture_default_str();
+  cmd->add_option("--interior", args->interior,
+                  "Interior nodes: harmonic (converged Laplacian), elliptic (then Winslow), or "
+                  "transfinite (as interpolated)")
+      ->capture_default_str();
+  cmd->add_option("--guarded-smooth", args->guarded,
+                  "Sweeps of quality-guarded smoothing of the finished mesh (a move is kept only "
+                  "if it does not lower the local minimum scaled Jacobian)")
       ->capture_default_str();
   cmd->add_flag(
       "--untangle,!--no-untangle", args->untangle,

@@ -157,6 +157,29 @@ class GoodInput(unittest.TestCase):
                 self.assertAlmostEqual(q["quality"]["metrics"]["scaled_jacobian"]["min"],
                                        m["quality"]["metrics"]["scaled_jacobian"]["min"], places=6)
 
+    def test_ogrid_and_elliptic_interior(self):
+        with tempfile.TemporaryDirectory() as d:
+            femesh("demo", "-o", d, "--quiet")
+            stl = os.path.join(d, "sample_phalanx.stl")
+            out = os.path.join(d, "o.vtu")
+            p = femesh("mesh", stl, "--divisions", "6,6,20", "--ogrid", "--interior", "elliptic",
+                       "--guarded-smooth", "2", "-o", out, "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            m = json.loads(p.stdout)
+            # 6 x 6 x 20 core plus a layer of 6 blocks: more than the box alone.
+            self.assertGreater(m["mesh"]["hexes"], 720)
+            self.assertGreater(m["smoothing"]["elliptic_iterations"], 0)
+            self.assertEqual(m["guarded_smoothing"]["sweeps"], 2)
+            self.assertGreaterEqual(m["guarded_smoothing"]["min_scaled_jacobian_after"],
+                                    m["guarded_smoothing"]["min_scaled_jacobian_before"])
+            for bad, where in ((["--ogrid-core", "1.5"], "ogrid core"), (["--ogrid-axis", "q"], "--ogrid-axis")):
+                p = femesh("mesh", stl, "--ogrid", *bad, "-o", out)
+                self.assertNotEqual(p.returncode, 0)
+                self.assertIn(where, p.stderr)
+            p = femesh("mesh", stl, "--interior", "magic", "-o", out)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("--interior", p.stderr)
+
     def test_open_surface_warns_naming_the_defect(self):
         surface = os.path.join(DATA, "surfaces", "phalanx_index_proximal_lowres_open.vtp")
         if not os.path.exists(surface):

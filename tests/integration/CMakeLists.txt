@@ -1,3 +1,4 @@
 femesh_add_test_exe(test_integration
   mesh_bones_test.cpp
-  multiblock_test.cpp)
+  multiblock_test.cpp
+  sphere_ogrid_test.cpp)

@@ -10,6 +10,7 @@
 
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/read_surface.hpp"
 
@@ -38,10 +39,11 @@ struct BoneCase {
   std::string file;
   double scale;
   double element_size;  // mm
+  bool ogrid = false;   // the block as an O-grid (a core and a layer of 6 blocks)
 };
 
 void PrintTo(const BoneCase& c, std::ostream* os) {
-  *os << c.file << " at " << c.element_size << " mm";
+  *os << c.file << " at " << c.element_size << " mm" << (c.ogrid ? " as an O-grid" : "");
 }
 
 class MeshBone : public ::testing::TestWithParam<BoneCase> {};
@@ -54,7 +56,11 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
   MeshSurfaceOptions options;
   options.block.oriented = true;
   options.seeds.element_size = GetParam().element_size;
+  if (GetParam().ogrid) options.ogrid = OGrid{};
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
+  // Every hex proven valid everywhere (27 Bernstein coefficients), not only at corners.
+  EXPECT_EQ(r.untangle.num_inverted_after, 0);
+  if (GetParam().ogrid) EXPECT_EQ(r.exterior_faces.size(), 6u);  // the layer's outer faces
   ASSERT_TRUE(r.diagnosis.closed());
   ASSERT_GT(r.mesh.num_hexes(), 500);
 
@@ -71,8 +77,12 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
   const double diag = loaded.surface.bounds().diagonal();
   EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
   // Volume of the mesh within 3 % of the enclosed volume.
-  double volume = 0;
-  for (double v : r.quality[HexMetric::volume]) volume += v;
+  double volume = 0;  // exact (the integral of det J), not Verdict's hex volume
+  for (const Hex& h : r.mesh.hexes) {
+    HexCorners x;
+    for (int c = 0; c < 8; ++c) x[c] = r.mesh.nodes[h[c]];
+    volume += exact_hex_volume(x);
+  }
   EXPECT_NEAR(volume / r.diagnosis.enclosed_volume, 1.0, 0.03);
   std::cout << fmt::format(
       "{}: {} hexes, min scaled Jacobian {:.3f}, mean {:.3f}, volume ratio {:.4f}\n",
@@ -84,10 +94,13 @@ INSTANTIATE_TEST_SUITE_P(Bones, MeshBone,
                          ::testing::Values(BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.0},
                                            BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5},
                                            BoneCase{"lunate.vtp", 1000.0, 1.0},
-                                           BoneCase{"lunate.vtp", 1000.0, 1.5}),
+                                           BoneCase{"lunate.vtp", 1000.0, 1.5},
+                                           BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5, true},
+                                           BoneCase{"lunate.vtp", 1000.0, 1.5, true}),
                          [](const auto& info) {
                            return std::filesystem::path(info.param.file).stem().string() + "_h" +
-                                  std::to_string(static_cast<int>(info.param.element_size * 10));
+                                  std::to_string(static_cast<int>(info.param.element_size * 10)) +
+                                  (info.param.ogrid ? "_ogrid" : "");
                          });
 
 // The whole femur with its head and neck is a hard shape for one block: the

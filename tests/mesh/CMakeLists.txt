@@ -4,4 +4,6 @@ femesh_add_test_exe(test_mesh
   smoothing_test.cpp
   untangle_hexes_test.cpp
   mesh_surface_test.cpp
+  guarded_smoothing_test.cpp
+  winslow_nodes_test.cpp
   multiblock_grading_test.cpp)

@@ -80,6 +80,20 @@ TEST(QualityJacobianBernstein, ReproducesTheJacobianAndBoundsIt) {
   }
 }
 
+TEST(QualityJacobianBernstein, ExactVolumeOfATaperedHex) {
+  // A frustum: bottom 2 x 2, top 1 x 1, height 1: volume (4 + 1 + 2) / 3.
+  HexCorners x = unit_cube();
+  for (int c = 0; c < 4; ++c) x[c] = Vec3(2 * x[c].x() - 0.5, 2 * x[c].y() - 0.5, 0);
+  EXPECT_NEAR(exact_hex_volume(x), 7.0 / 3.0, 1e-12);
+  // And the integral of det J by a fine midpoint rule.
+  double sum = 0;
+  const int n = 40;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) sum += det_at(x, (i + 0.5) / n, (j + 0.5) / n, (k + 0.5) / n);
+  EXPECT_NEAR(exact_hex_volume(x), sum / (n * n * n), 1e-4);
+}
+
 TEST(QualityJacobianBernstein, FindsAHexFoldedInsideWithPositiveCorners) {
   // Two nodes of the unit cube moved: all 8 corner determinants are >= 0.1,
   // yet det J < 0 inside (the element a solver rejects at a Gauss point).

@@ -8,8 +8,12 @@ target_sources(femesh_lib PRIVATE
   equalize_edge_chain.cpp
   untangle_hexes.cpp
   harmonic_nodes.cpp
+  guarded_smoothing.cpp
+  winslow_nodes.cpp
   generate_multiblock_mesh.cpp
   mesh_block_structure.cpp
   mesh_surface.cpp
   build_project.cpp
   result_json.cpp)
+target_sources(femesh_lib PRIVATE
+  node_hex_incidence.cpp)

@@ -31,12 +31,26 @@ MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std:
       o.mesh.smooth.iterations = non_negative_int(key, v);
     } else if (key == "interior_smooth") {
       o.mesh.interior.max_iterations = non_negative_int(key, v);
+    } else if (key == "guarded_smooth") {
+      o.guarded.sweeps = non_negative_int(key, v);
+    } else if (key == "interior") {
+      const std::string m = v.is_string() ? v.get<std::string>() : "";
+      if (m == "harmonic") {
+        o.mesh.interior_method = InteriorMethod::harmonic;
+      } else if (m == "elliptic") {
+        o.mesh.interior_method = InteriorMethod::elliptic;
+      } else if (m == "transfinite") {
+        o.mesh.interior_method = InteriorMethod::transfinite;
+      } else {
+        throw InputError(where + "#/meshing/interior",
+                         "expected \"harmonic\", \"elliptic\" or \"transfinite\"");
+      }
     } else if (key == "untangle") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/untangle", "expected true or false");
       if (!v.get<bool>()) o.untangle.max_sweeps = 0;
     } else {
       throw InputError(where + "#/meshing/" + key,
-                       "unknown meshing option; valid: smooth, interior_smooth, untangle");
+                       "unknown meshing option; valid: smooth, interior, interior_smooth, untangle, guarded_smooth");
     }
   }
   return o;

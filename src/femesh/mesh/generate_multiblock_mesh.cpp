@@ -12,6 +12,7 @@
 #include "femesh/mesh/equalize_edge_chain.hpp"
 #include "femesh/mesh/fill_transfinite.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
+#include "femesh/mesh/winslow_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/project_nodes.hpp"
 
@@ -325,6 +326,15 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
         equalize_edge_chain(surface->index, chain, 5, mesh.nodes);
         for (Index n : chain) fixed[n] = 1;
       }
+      // Structure vertices stay where projection put them, seams' ends
+      // included: they anchor the grid. A closed grid smoothed freely (an
+      // O-grid has no feature edges) slides off the bone's protrusions: the
+      // phalanx's O-grid lost 26 % of its volume that way.
+      for (const auto& [key, blocks] : exterior_edge_faces) {
+        const std::vector<Index> chain = edge_chain(key);
+        fixed[chain.front()] = fixed[chain.back()] = 1;
+      }
+      out.feature_node = fixed;
       std::vector<Index> free_nodes;
       for (Index n : exterior_nodes)
         if (!fixed[n]) free_nodes.push_back(n);
@@ -404,13 +414,22 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
   mesh.node_on_surface.assign(mesh.nodes.size(), 0);
   if (surface != nullptr) {
     for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = exterior[n];
-    if (options.interior.max_iterations > 0) {
+    if (options.interior_method != InteriorMethod::transfinite &&
+        options.interior.max_iterations > 0) {
       log.run("smooth interior", [&] {
         std::vector<Index> inner;
         for (Index n = 0; n < mesh.num_nodes(); ++n)
           if (!exterior[n]) inner.push_back(n);
         out.interior_smoothing = harmonic_nodes(hex_edge_adjacency(mesh.num_nodes(), mesh.hexes),
                                                 inner, options.interior, mesh.nodes);
+      });
+    }
+    if (options.interior_method == InteriorMethod::elliptic) {
+      log.run("elliptic interior", [&] {
+        std::vector<Index> inner;
+        for (Index n = 0; n < mesh.num_nodes(); ++n)
+          if (!exterior[n]) inner.push_back(n);
+        out.elliptic = winslow_nodes(mesh.hexes, inner, options.winslow, mesh.nodes);
       });
     }
   }

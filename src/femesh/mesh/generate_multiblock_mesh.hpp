@@ -15,27 +15,39 @@
 //   4. interior faces: Coons patches (2D transfinite) of their four edges;
 //   5. block interiors: transfinite interpolation of their six faces;
 //   6. with a surface, every node not on it to its discrete harmonic position
-//      (converged Laplacian smoothing, harmonic_nodes).
+//      (converged Laplacian smoothing, harmonic_nodes), then with
+//      InteriorMethod::elliptic to Winslow's elliptic grid (winslow_nodes).
 // Divisions and grading come from the structure's edge seeds (fill_chain_seeds
 // first): graded grid lines are geometric series, used by every level. Hexes are positively
 // oriented for blocks of either handedness. Cost: O(#nodes) plus the smoothing iterations; nodes
 // and hexes are SoA.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "femesh/blocks/block_structure.hpp"
 #include "femesh/core/phase_log.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
+#include "femesh/mesh/winslow_nodes.hpp"
 #include "femesh/mesh/hex_mesh.hpp"
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 
 namespace femesh {
 
+// How interior nodes are placed after transfinite interpolation (with a surface).
+enum class InteriorMethod {
+  transfinite,  // as interpolated
+  harmonic,     // discrete harmonic positions (converged Laplacian), the default
+  elliptic,     // harmonic, then Winslow's elliptic equations (winslow_nodes.hpp)
+};
+
 struct MultiblockMeshOptions {
   SmoothOptions smooth{};
+  InteriorMethod interior_method = InteriorMethod::harmonic;
   HarmonicOptions interior{.max_iterations = 200, .tolerance = 1e-2};
+  WinslowOptions winslow{};
 };
 
 // An exterior face of a block and the mesh entities on it (for node sets,
@@ -52,6 +64,11 @@ struct MultiblockMesh {
   std::vector<ExteriorBlockFace> exterior_faces;
   SmoothReport surface_smoothing;     // iterations spent, and the last RMS move
   HarmonicReport interior_smoothing;  // CG iterations, and the final residual
+  WinslowReport elliptic;             // with InteriorMethod::elliptic
+  // With a surface, #N: 1 for the nodes smoothing kept in place (feature
+  // edges evened out along their curves, structure vertices); later stages
+  // that move surface nodes should keep them too. Empty without a surface.
+  std::vector<std::uint8_t> feature_node;
 };
 
 // Throws InputError naming the edge if a block edge has no seed, or the block

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstddef>
 
 #include "femesh/blocks/hex_convention.hpp"
 
@@ -64,6 +65,34 @@ NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes)
   return adjacency_from_edges(num_nodes, [&](auto&& edge) {
     for (const Hex& h : hexes)
       for (const auto& e : hex::kEdges) edge(h[e[0]], h[e[1]]);
+  });
+}
+
+std::vector<std::vector<size_t>> colour_classes(const NodeAdjacency& adjacency,
+                                                const std::vector<Index>& which) {
+  std::vector<int> colour(adjacency.offsets.size() - 1, -1);
+  std::vector<std::vector<size_t>> classes;
+  std::vector<char> used;
+  for (size_t s = 0; s < which.size(); ++s) {
+    const Index n = which[s];
+    used.assign(classes.size() + 1, 0);
+    for (Index a = adjacency.offsets[n]; a < adjacency.offsets[n + 1]; ++a) {
+      const int c = colour[adjacency.neighbours[a]];
+      if (c >= 0) used[c] = 1;
+    }
+    const int c = static_cast<int>(std::find(used.begin(), used.end(), 0) - used.begin());
+    if (c == static_cast<int>(classes.size())) classes.emplace_back();
+    classes[c].push_back(s);
+    colour[n] = c;
+  }
+  return classes;
+}
+
+NodeAdjacency hex_node_adjacency(Index num_nodes, const std::vector<Hex>& hexes) {
+  return adjacency_from_edges(num_nodes, [&](auto&& edge) {
+    for (const Hex& h : hexes)
+      for (int a = 0; a < 8; ++a)
+        for (int b = a + 1; b < 8; ++b) edge(h[a], h[b]);
   });
 }
 

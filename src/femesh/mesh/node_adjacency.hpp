@@ -25,4 +25,17 @@ NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<
 // The same along the 12 edges of every hex.
 NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes);
 
+// Nodes that share a hex (up to 26 for a structured grid): the nodes whose
+// moves change a common element.
+NodeAdjacency hex_node_adjacency(Index num_nodes, const std::vector<Hex>& hexes);
+
+// Greedy colouring of the nodes in `which` (in their order, so it is
+// deterministic): no two neighbours share a colour. Returns, per colour, the
+// positions in `which` of its nodes. A structured quad grid needs two colours,
+// a hex grid's hex_node_adjacency eight; irregular vertices add a few. Nodes of
+// one colour can move in parallel, each from its neighbours' newest positions
+// (Gauss-Seidel), with a result independent of the thread count.
+std::vector<std::vector<size_t>> colour_classes(const NodeAdjacency& adjacency,
+                                                const std::vector<Index>& which);
+
 }  // namespace femesh

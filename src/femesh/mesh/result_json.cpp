@@ -28,7 +28,17 @@ nlohmann::json smoothing_json(const MultiblockMesh& m) {
   return {{"surface_iterations", m.surface_smoothing.iterations},
           {"surface_rms_move", m.surface_smoothing.rms_move},
           {"interior_iterations", m.interior_smoothing.iterations},
-          {"interior_residual", m.interior_smoothing.relative_residual}};
+          {"interior_residual", m.interior_smoothing.relative_residual},
+          {"elliptic_iterations", m.elliptic.iterations},
+          {"elliptic_residual", m.elliptic.relative_residual},
+          {"elliptic_irregular_nodes", m.elliptic.irregular_nodes}};
+}
+
+nlohmann::json to_json(const GuardedSmoothReport& g) {
+  return {{"sweeps", g.sweeps},
+          {"moves", g.moves},
+          {"min_scaled_jacobian_before", g.min_scaled_jacobian_before},
+          {"min_scaled_jacobian_after", g.min_scaled_jacobian_after}};
 }
 
 nlohmann::json result_json(const MeshSurfaceResult& r) {
@@ -45,6 +55,7 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   j["mesh"] = mesh_counts_json(r.mesh);
   j["smoothing"] = smoothing_json(r);
   j["untangle"] = to_json(r.untangle);
+  j["guarded_smoothing"] = to_json(r.guarded);
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
   return j;

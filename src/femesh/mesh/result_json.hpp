@@ -17,5 +17,6 @@ nlohmann::json smoothing_json(const MultiblockMesh& m);
 // counts, and the untangling report.
 nlohmann::json mesh_counts_json(const HexMesh& mesh);
 nlohmann::json to_json(const UntangleReport& r);
+nlohmann::json to_json(const GuardedSmoothReport& g);
 
 }  // namespace femesh

@@ -9,32 +9,6 @@
 #include "femesh/core/error.hpp"
 
 namespace femesh {
-namespace {
-
-// Greedy colouring of the nodes in `which` (in their order, so it is
-// deterministic): no two neighbours share a colour. A structured quad grid
-// needs two colours; vertices of valence 3 or 5 add a few.
-std::vector<std::vector<size_t>> colour_classes(const NodeAdjacency& adjacency,
-                                                const std::vector<Index>& which) {
-  std::vector<int> colour(adjacency.offsets.size() - 1, -1);
-  std::vector<std::vector<size_t>> classes;
-  std::vector<char> used;
-  for (size_t s = 0; s < which.size(); ++s) {
-    const Index n = which[s];
-    used.assign(classes.size() + 1, 0);
-    for (Index a = adjacency.offsets[n]; a < adjacency.offsets[n + 1]; ++a) {
-      const int c = colour[adjacency.neighbours[a]];
-      if (c >= 0) used[c] = 1;
-    }
-    const int c = static_cast<int>(std::find(used.begin(), used.end(), 0) - used.begin());
-    if (c == static_cast<int>(classes.size())) classes.emplace_back();
-    classes[c].push_back(s);
-    colour[n] = c;
-  }
-  return classes;
-}
-
-}  // namespace
 
 SmoothReport smooth_surface_nodes(const SurfaceConstraint& surface, const NodeAdjacency& adjacency,
                                   const std::vector<Index>& which, const SmoothOptions& options,

@@ -131,6 +131,16 @@ inline void jacobian_bernstein(const HexCorners& x, int c, JacobianCoefficients&
   detail::lagrange_to_bernstein(gradient);
 }
 
+// The exact volume of the trilinear hex, the integral of det J over the unit
+// cube: every Bernstein polynomial of degree 2 integrates to 1/3 on [0, 1],
+// so it is the mean of the 27 coefficients. (Verdict's hex volume of VTK 9.1
+// is not this for tapered hexes, such as an O-grid's layer.)
+inline double exact_hex_volume(const HexCorners& x) {
+  double sum = 0;
+  for (double b : jacobian_bernstein(x)) sum += b;
+  return sum / 27.0;
+}
+
 // A lower bound of det J over the element (exact at a corner when it is there).
 inline double min_jacobian_bound(const HexCorners& x) {
   const JacobianCoefficients b = jacobian_bernstein(x);

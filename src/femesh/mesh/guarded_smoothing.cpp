@@ -1,0 +1,142 @@
+#include "femesh/mesh/guarded_smoothing.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/error.hpp"
+#include "femesh/mesh/node_adjacency.hpp"
+#include "femesh/mesh/node_hex_incidence.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
+
+namespace femesh {
+
+double hex_scaled_jacobian(const std::vector<Vec3>& x, const Hex& h) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c) {
+    const auto& f = hex::kCornerFrames[c];
+    const Vec3& o = x[h[c]];
+    const Vec3 a = x[h[f[0]]] - o, b = x[h[f[1]]] - o, d = x[h[f[2]]] - o;
+    const double norm = a.norm() * b.norm() * d.norm();
+    m = std::min(m, norm > 0 ? a.cross(b).dot(d) / norm : -1.0);
+  }
+  return m;
+}
+
+namespace {
+
+bool proven_valid(const std::vector<Vec3>& x, const Hex& h) {
+  HexCorners c;
+  for (int k = 0; k < 8; ++k) c[k] = x[h[k]];
+  return min_jacobian_bound(c) > 0;
+}
+
+double mesh_min_scaled_jacobian(const HexMesh& mesh) {
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
+      std::numeric_limits<double>::infinity(),
+      [&](const tbb::blocked_range<size_t>& r, double m) {
+        for (size_t h = r.begin(); h != r.end(); ++h)
+          m = std::min(m, hex_scaled_jacobian(mesh.nodes, mesh.hexes[h]));
+        return m;
+      },
+      [](double a, double b) { return std::min(a, b); });
+}
+
+}  // namespace
+
+GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surface,
+                                   const std::vector<std::uint8_t>& fixed,
+                                   const GuardedSmoothOptions& options) {
+  if (options.sweeps < 0) throw InputError("guarded smoothing", "sweeps must be >= 0");
+  GuardedSmoothReport report;
+  report.min_scaled_jacobian_before = report.min_scaled_jacobian_after =
+      mesh.hexes.empty() ? 0.0 : mesh_min_scaled_jacobian(mesh);
+  if (options.sweeps == 0 || mesh.hexes.empty()) return report;
+  const Index num_nodes = mesh.num_nodes();
+  auto on_surface = [&](Index n) {
+    return !mesh.node_on_surface.empty() && mesh.node_on_surface[n] != 0;
+  };
+  std::vector<Index> free_nodes;
+  for (Index n = 0; n < num_nodes; ++n) {
+    if (!fixed.empty() && fixed[n]) continue;
+    if (on_surface(n) && surface == nullptr) continue;
+    free_nodes.push_back(n);
+  }
+  const NodeAdjacency edges = hex_edge_adjacency(num_nodes, mesh.hexes);
+  const NodeHexIncidence incidence = node_hex_incidence(num_nodes, mesh.hexes);
+  const auto classes = colour_classes(hex_node_adjacency(num_nodes, mesh.hexes), free_nodes);
+  std::vector<std::uint8_t> moved_flag(free_nodes.size(), 0);
+
+  // The worst scaled Jacobian around node n, and whether a hex there that is
+  // in `was_valid` order stays proven valid.
+  auto local_min = [&](Index n) {
+    double m = std::numeric_limits<double>::infinity();
+    for (Index s = incidence.offsets[n]; s < incidence.offsets[n + 1]; ++s)
+      m = std::min(m, hex_scaled_jacobian(mesh.nodes, mesh.hexes[incidence.slots[s] / 8]));
+    return m;
+  };
+  auto validity = [&](Index n, std::uint32_t& mask) {
+    mask = 0;
+    int k = 0;
+    for (Index s = incidence.offsets[n]; s < incidence.offsets[n + 1]; ++s, ++k)
+      if (k < 32 && proven_valid(mesh.nodes, mesh.hexes[incidence.slots[s] / 8])) mask |= 1u << k;
+  };
+
+  for (int sweep = 0; sweep < options.sweeps; ++sweep) {
+    for (const std::vector<size_t>& cls : classes) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, cls.size(), 64),
+                        [&](const tbb::blocked_range<size_t>& r) {
+                          for (size_t q = r.begin(); q != r.end(); ++q) {
+                            const size_t s = cls[q];
+                            const Index n = free_nodes[s];
+                            const bool slide = on_surface(n);
+                            Vec3 mean = Vec3::Zero();
+                            int count = 0;
+                            for (Index a = edges.offsets[n]; a < edges.offsets[n + 1]; ++a) {
+                              const Index m = edges.neighbours[a];
+                              if (slide && !on_surface(m)) continue;
+                              mean += mesh.nodes[m];
+                              ++count;
+                            }
+                            moved_flag[s] = 0;
+                            if (count == 0) continue;
+                            const Vec3 x0 = mesh.nodes[n];
+                            Vec3 move = mean / count - x0;
+                            Vec3 normal = Vec3::Zero();
+                            if (slide) {
+                              normal = surface->normal_at(x0);
+                              move -= move.dot(normal) * normal;
+                            }
+                            const double before = local_min(n);
+                            std::uint32_t valid_before = 0, valid_after = 0;
+                            validity(n, valid_before);
+                            for (double t : {1.0, 0.5, 0.25}) {
+                              Vec3 trial = x0 + t * move;
+                              if (slide) trial = surface->closest(trial);
+                              mesh.nodes[n] = trial;
+                              validity(n, valid_after);
+                              if ((valid_after & valid_before) == valid_before &&
+                                  local_min(n) >= before) {
+                                moved_flag[s] = trial != x0;
+                                break;
+                              }
+                              mesh.nodes[n] = x0;
+                            }
+                          }
+                        });
+    }
+    report.sweeps = sweep + 1;
+    const Index moves = static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 1));
+    report.moves += moves;
+    if (moves == 0) break;
+  }
+  report.min_scaled_jacobian_after = mesh_min_scaled_jacobian(mesh);
+  return report;
+}
+
+}  // namespace femesh

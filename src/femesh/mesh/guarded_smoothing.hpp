@@ -1,0 +1,50 @@
+// Quality-guarded smoothing of a hex mesh: a Laplacian move is kept only if it
+// does not lower the local minimum scaled Jacobian.
+//
+// Plain Laplacian smoothing improves most elements and wrecks a few: near a
+// concave stretch of the surface it can pull a node past its neighbours. Here
+// every free node (Freitag's "smart" Laplacian) tries the move to the mean of
+// its hex-edge neighbours (surface nodes: the mean of their neighbours on the
+// surface, restricted to the tangent plane and projected back exactly), then
+// half of it; a trial is kept only if the worst scaled Jacobian of the hexes
+// around the node does not fall and no hex that was proven valid (27 positive
+// Bernstein coefficients of its Jacobian) stops being so. So the mesh's
+// minimum scaled Jacobian never decreases and a valid mesh stays valid.
+//
+// Sweeps are Gauss-Seidel by colour (nodes sharing a hex never move together),
+// deterministic at any thread count. The scaled Jacobian here is Verdict's
+// hex definition: the minimum over the 8 corners of det / (product of the
+// three edge lengths).
+// Cost: O(sweeps * #free * 8 hexes * 27), parallel.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/mesh/surface_constraint.hpp"
+
+namespace femesh {
+
+struct GuardedSmoothOptions {
+  int sweeps = 10;  // 0 disables
+};
+
+struct GuardedSmoothReport {
+  int sweeps = 0;
+  Index moves = 0;                        // accepted moves, all sweeps
+  double min_scaled_jacobian_before = 0;  // over the mesh
+  double min_scaled_jacobian_after = 0;
+};
+
+// Nodes with fixed[n] != 0 stay (fixed may be empty); nodes with
+// mesh.node_on_surface[n] slide on `surface` (they stay if it is null).
+GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surface,
+                                   const std::vector<std::uint8_t>& fixed,
+                                   const GuardedSmoothOptions& options = {});
+
+// Verdict's hex scaled Jacobian of one hex (the minimum corner value, -1 for
+// a collapsed corner).
+double hex_scaled_jacobian(const std::vector<Vec3>& nodes, const Hex& h);
+
+}  // namespace femesh

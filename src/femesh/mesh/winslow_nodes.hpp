@@ -1,0 +1,48 @@
+// The elliptic (Winslow) interior: free nodes moved until the mesh is a
+// discrete solution of the inverse Laplace equations.
+//
+// Winslow (1967) and Thompson, Thames & Mastin (1974) generate a structured
+// grid x(xi) whose computational coordinates xi are harmonic functions of x.
+// Inverted, that is, for x:   sum_ij g^ij d2x / (dxi_i dxi_j) = 0,
+// with g^ij the contravariant metric (the inverse of g_ij = x_xi_i . x_xi_j).
+// Unlike the plain Laplacian (harmonic x), its solutions do not fold for
+// convex-enough boundaries and stay smooth and orthogonal-ish near curved ones,
+// the standard interior of structured and multiblock meshers.
+//
+// Discretized with central differences on each free node's 3 x 3 x 3 logical
+// stencil. The stencil comes from the hex connectivity, not from a block's
+// (i, j, k), so it runs across shared block faces: a node with 8 hexes around
+// it whose 6 edge neighbours pair up into 3 opposite pairs is regular, and its
+// 8 hexes place the 26 neighbours. Other nodes (along block edges shared by 3
+// or 5 blocks, at structure vertices) are irregular and take the mean of their
+// hex-edge neighbours. The scaled cofactor matrix of g_ij stands in for g^ij
+// (the equation is homogeneous). Point iterations, Gauss-Seidel by colour
+// (deterministic at any thread count), from the nodes' current positions
+// (the pipeline starts from the harmonic interior); they stop when the RMS
+// update falls below tolerance mean edge lengths or after max_iterations.
+// Cost: O(iterations * #which * 27), parallel.
+#pragma once
+
+#include <vector>
+
+#include "femesh/core/types.hpp"
+
+namespace femesh {
+
+struct WinslowOptions {
+  int max_iterations = 300;
+  double tolerance = 1e-4;
+  double relax = 1.0;  // in (0, 2)
+};
+
+struct WinslowReport {
+  int iterations = 0;
+  double relative_residual = 0.0;  // the last RMS update / mean edge length
+  Index regular_nodes = 0;         // with a full 27-node stencil
+  Index irregular_nodes = 0;       // Laplacian instead
+};
+
+WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Index>& which,
+                            const WinslowOptions& options, std::vector<Vec3>& nodes);
+
+}  // namespace femesh

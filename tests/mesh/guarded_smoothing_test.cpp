@@ -1,0 +1,101 @@
+// Quality-guarded smoothing never lowers the minimum scaled Jacobian, keeps
+// a valid mesh valid, keeps surface nodes on the surface and fixed nodes put.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/guarded_smoothing.hpp"
+#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
+#include "femesh/surface/read_surface.hpp"
+
+namespace femesh {
+namespace {
+
+const std::filesystem::path kData = FEMESH_SHARED_DATA;
+
+HexMesh jittered_grid(int n, double amount, unsigned seed) {
+  const BlockGrid g{{n, n, n}};
+  HexMesh m;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(-amount, amount);
+  m.nodes.resize(g.num_nodes());
+  for (Index k = 0; k < g.nk(); ++k)
+    for (Index j = 0; j < g.nj(); ++j)
+      for (Index i = 0; i < g.ni(); ++i) {
+        Vec3 x(i, j, k);
+        if (!g.on_boundary(i, j, k)) x += Vec3(d(rng), d(rng), d(rng));
+        m.nodes[g.node(i, j, k)] = x;
+      }
+  for (Index k = 0; k < n; ++k)
+    for (Index j = 0; j < n; ++j)
+      for (Index i = 0; i < n; ++i) m.hexes.push_back(g.hex(i, j, k, false));
+  m.node_on_surface.assign(m.nodes.size(), 0);
+  return m;
+}
+
+double mean_scaled_jacobian(const HexMesh& m) {
+  double s = 0;
+  for (const Hex& h : m.hexes) s += hex_scaled_jacobian(m.nodes, h);
+  return s / m.num_hexes();
+}
+
+TEST(MeshGuardedSmoothing, NeverLowersTheMinimumAndImprovesTheMean) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    HexMesh m = jittered_grid(8, 0.3, seed);  // every node free
+    const double mean_before = mean_scaled_jacobian(m);
+    const GuardedSmoothReport r = guarded_smooth(m, nullptr, {}, {.sweeps = 20});
+    EXPECT_GE(r.min_scaled_jacobian_after, r.min_scaled_jacobian_before);
+    EXPECT_GT(mean_scaled_jacobian(m), mean_before);
+    EXPECT_GT(r.moves, 0);
+  }
+}
+
+TEST(MeshGuardedSmoothing, FixedNodesStayAndAValidMeshStaysValid) {
+  HexMesh m = jittered_grid(6, 0.25, 7);
+  std::vector<std::uint8_t> fixed(m.nodes.size(), 0);
+  const BlockGrid g{{6, 6, 6}};
+  for (Index n : g.boundary_nodes()) fixed[n] = 1;
+  const std::vector<Vec3> before = m.nodes;
+  auto valid = [&] {
+    for (const Hex& h : m.hexes) {
+      HexCorners c;
+      for (int k = 0; k < 8; ++k) c[k] = m.nodes[h[k]];
+      if (!(min_jacobian_bound(c) > 0)) return false;
+    }
+    return true;
+  };
+  ASSERT_TRUE(valid());
+  const GuardedSmoothReport r = guarded_smooth(m, nullptr, fixed, {.sweeps = 10});
+  EXPECT_TRUE(valid());
+  EXPECT_GE(r.min_scaled_jacobian_after, r.min_scaled_jacobian_before);
+  for (Index n : g.boundary_nodes()) EXPECT_EQ(m.nodes[n], before[n]);
+}
+
+TEST(MeshGuardedSmoothing, RaisesTheWorstElementOfABoneMeshOnItsSurface) {
+  const auto path = kData / "surfaces" / "lunate.vtp";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
+  PhaseLog log;
+  MeshSurfaceOptions options;
+  options.block.oriented = true;
+  options.seeds.element_size = 1.5;
+  MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
+  const ClosestPointIndex index(loaded.surface);
+  const SurfaceConstraint surface{loaded.surface, index};
+  const GuardedSmoothReport g = guarded_smooth(r.mesh, &surface, {}, {.sweeps = 10});
+  EXPECT_GE(g.min_scaled_jacobian_after, g.min_scaled_jacobian_before);
+  EXPECT_GT(g.moves, 0);
+  for (Index n = 0; n < r.mesh.num_nodes(); ++n) {
+    if (r.mesh.node_on_surface[n]) {
+      ASSERT_LT(index.closest(r.mesh.nodes[n]).distance_squared, 1e-18);
+    }
+  }
+  std::cout << "lunate: min scaled Jacobian " << g.min_scaled_jacobian_before << " -> "
+            << g.min_scaled_jacobian_after << ", " << g.moves << " moves\n";
+}
+
+}  // namespace
+}  // namespace femesh

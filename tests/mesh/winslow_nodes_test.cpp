@@ -1,0 +1,136 @@
+// The elliptic (Winslow) interior: its fixed point on a straight box is the
+// uniform grid, its stencils run across shared block faces, and on a curved
+// domain it keeps every element valid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/harmonic_nodes.hpp"
+#include "femesh/mesh/node_adjacency.hpp"
+#include "femesh/mesh/winslow_nodes.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
+
+namespace femesh {
+namespace {
+
+struct Grid {
+  BlockGrid g;
+  std::vector<Vec3> x;
+  std::vector<Hex> hexes;
+  std::vector<Index> inner;
+};
+
+// An n x n x n grid on the unit cube, interior nodes jittered; `map` bends it.
+template <class Map>
+Grid make_grid(int n, double jitter, Map&& map) {
+  Grid G{BlockGrid{{n, n, n}}, {}, {}, {}};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-jitter, jitter);
+  G.x.resize(G.g.num_nodes());
+  for (Index k = 0; k < G.g.nk(); ++k)
+    for (Index j = 0; j < G.g.nj(); ++j)
+      for (Index i = 0; i < G.g.ni(); ++i) {
+        Vec3 p(double(i) / n, double(j) / n, double(k) / n);
+        const bool boundary = G.g.on_boundary(i, j, k);
+        if (!boundary) {
+          p += Vec3(d(rng), d(rng), d(rng)) / n;
+          G.inner.push_back(G.g.node(i, j, k));
+        }
+        G.x[G.g.node(i, j, k)] = map(p, boundary);
+      }
+  for (Index k = 0; k < n; ++k)
+    for (Index j = 0; j < n; ++j)
+      for (Index i = 0; i < n; ++i) G.hexes.push_back(G.g.hex(i, j, k, false));
+  return G;
+}
+
+double min_bound(const Grid& G) {
+  double m = 1e30;
+  for (const Hex& h : G.hexes) {
+    HexCorners c;
+    for (int k = 0; k < 8; ++k) c[k] = G.x[h[k]];
+    m = std::min(m, min_jacobian_bound(c));
+  }
+  return m;
+}
+
+TEST(MeshWinslow, UniformGridIsItsFixedPointAndEveryInteriorNodeIsRegular) {
+  Grid G = make_grid(8, 0.3, [](const Vec3& p, bool) { return p; });
+  const WinslowReport r = winslow_nodes(G.hexes, G.inner, {.max_iterations = 2000, .tolerance = 1e-12}, G.x);
+  EXPECT_EQ(r.regular_nodes, 7 * 7 * 7);
+  EXPECT_EQ(r.irregular_nodes, 0);
+  EXPECT_LT(r.relative_residual, 1e-12);
+  for (Index k = 0; k < G.g.nk(); ++k)
+    for (Index j = 0; j < G.g.nj(); ++j)
+      for (Index i = 0; i < G.g.ni(); ++i)
+        EXPECT_LT((G.x[G.g.node(i, j, k)] - Vec3(i / 8.0, j / 8.0, k / 8.0)).norm(), 1e-8);
+}
+
+TEST(MeshWinslow, StencilsRunAcrossASharedBlockFace) {
+  // Two 4^3 blocks side by side along x, numbered apart and joined by a
+  // shared face: the face's inner nodes are regular too.
+  Grid G = make_grid(4, 0.0, [](const Vec3& p, bool) { return p; });
+  const Index n0 = G.g.num_nodes();
+  std::vector<Index> second(n0);
+  for (Index k = 0; k < G.g.nk(); ++k)
+    for (Index j = 0; j < G.g.nj(); ++j)
+      for (Index i = 0; i < G.g.ni(); ++i) {
+        const Index local = G.g.node(i, j, k);
+        if (i == 0) {
+          second[local] = G.g.node(4, j, k);  // the shared face
+        } else {
+          second[local] = static_cast<Index>(G.x.size());
+          G.x.push_back(G.x[local] + Vec3(1, 0, 0));
+        }
+      }
+  const size_t first_hexes = G.hexes.size();
+  for (size_t h = 0; h < first_hexes; ++h) {
+    Hex hx = G.hexes[h];
+    for (Index& v : hx) v = second[v];
+    G.hexes.push_back(hx);
+  }
+  std::vector<Index> face_inner;
+  for (Index k = 1; k < 4; ++k)
+    for (Index j = 1; j < 4; ++j) face_inner.push_back(G.g.node(4, j, k));
+  const WinslowReport r = winslow_nodes(G.hexes, face_inner, {.max_iterations = 5}, G.x);
+  EXPECT_EQ(r.regular_nodes, 9);
+  EXPECT_LT(r.relative_residual, 1e-12);  // the uniform grid does not move
+}
+
+TEST(MeshWinslow, KeepsAGridInABentDomainValid) {
+  // The cube bent into a quarter of a thick ring (inner radius 1, outer 2):
+  // strongly curved, concave on the inside.
+  auto ring = [](const Vec3& p, bool) {
+    const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
+    return Vec3(r * std::cos(a), r * std::sin(a), p.z());
+  };
+  Grid G = make_grid(10, 0.0, ring);
+  // Start from a poor interior: the straight (transfinite-like) blend of
+  // the boundary is replaced by the harmonic one, then Winslow.
+  harmonic_nodes(hex_edge_adjacency(static_cast<Index>(G.x.size()), G.hexes), G.inner,
+                 {.max_iterations = 500, .tolerance = 1e-10}, G.x);
+  const double harmonic = min_bound(G);
+  const WinslowReport r = winslow_nodes(G.hexes, G.inner, {.max_iterations = 500, .tolerance = 1e-8}, G.x);
+  EXPECT_GT(min_bound(G), 0);
+  EXPECT_LT(r.relative_residual, 1e-8);
+  // Winslow's grid is better than the harmonic one here (the Laplacian
+  // crowds nodes towards the concave inner wall), and close to the polar grid
+  // (which is not its exact solution: Winslow spaces the radius like log r).
+  EXPECT_GT(min_bound(G), 2 * harmonic);
+  double worst = 0;
+  for (Index k = 1; k < 10; ++k)
+    for (Index j = 1; j < 10; ++j)
+      for (Index i = 1; i < 10; ++i) {
+        const Vec3 exact = ring(Vec3(i / 10.0, j / 10.0, k / 10.0), false);
+        worst = std::max(worst, (G.x[G.g.node(i, j, k)] - exact).norm());
+      }
+  std::cout << "ring: min Jacobian bound harmonic " << harmonic << ", Winslow " << min_bound(G)
+            << ", distance from the polar grid " << worst << ", " << r.iterations
+            << " iterations\n";
+  EXPECT_LT(worst, 0.1);
+}
+
+}  // namespace
+}  // namespace femesh
