@@ -5,6 +5,7 @@
 #include "femesh/blocks/apply_edit.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/io/iafemesh_blocks.hpp"
+#include "../blocks/block_test_support.hpp"
 #include "io_test_support.hpp"
 
 namespace femesh {
@@ -12,7 +13,8 @@ namespace {
 
 ProjectFile sample_project() {
   const auto path = std::filesystem::path(FEMESH_SHARED_DATA) / "blocks" / "iafemesh_BBox6.vtk";
-  BlockStructure s;
+  // The IA-FEMesh file where the shared data is present, else two unit blocks.
+  BlockStructure s = test::block_grid(2, 1, 1, 3);
   if (std::filesystem::exists(path)) s = read_iafemesh_blocks(path);
   ProjectFile p;
   p.surface = "bones/phalanx.vtp";
