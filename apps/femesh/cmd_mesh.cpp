@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "femesh/core/error.hpp"
 #include "commands.hpp"
+#include "femesh/core/error.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/surface/read_surface.hpp"

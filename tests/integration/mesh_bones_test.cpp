@@ -90,18 +90,18 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
       r.summary[HexMetric::scaled_jacobian].mean, volume / r.diagnosis.enclosed_volume);
 }
 
-INSTANTIATE_TEST_SUITE_P(Bones, MeshBone,
-                         ::testing::Values(BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.0},
-                                           BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5},
-                                           BoneCase{"lunate.vtp", 1000.0, 1.0},
-                                           BoneCase{"lunate.vtp", 1000.0, 1.5},
-                                           BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5, true},
-                                           BoneCase{"lunate.vtp", 1000.0, 1.5, true}),
-                         [](const auto& info) {
-                           return std::filesystem::path(info.param.file).stem().string() + "_h" +
-                                  std::to_string(static_cast<int>(info.param.element_size * 10)) +
-                                  (info.param.ogrid ? "_ogrid" : "");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Bones, MeshBone,
+    ::testing::Values(BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.0},
+                      BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5},
+                      BoneCase{"lunate.vtp", 1000.0, 1.0}, BoneCase{"lunate.vtp", 1000.0, 1.5},
+                      BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5, true},
+                      BoneCase{"lunate.vtp", 1000.0, 1.5, true}),
+    [](const auto& info) {
+      return std::filesystem::path(info.param.file).stem().string() + "_h" +
+             std::to_string(static_cast<int>(info.param.element_size * 10)) +
+             (info.param.ogrid ? "_ogrid" : "");
+    });
 
 // The whole femur with its head and neck is a hard shape for one block: the
 // figures are reported, and validity is left to the optimization / O-grid work.

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "../blocks/block_test_support.hpp"
 #include "femesh/blocks/apply_edit.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/io/iafemesh_blocks.hpp"
-#include "../blocks/block_test_support.hpp"
 #include "io_test_support.hpp"
 
 namespace femesh {

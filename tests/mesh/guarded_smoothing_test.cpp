@@ -1,12 +1,13 @@
 // Quality-guarded smoothing never lowers the minimum scaled Jacobian, keeps
 // a valid mesh valid, keeps surface nodes on the surface and fixed nodes put.
+#include "femesh/mesh/guarded_smoothing.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
 
 #include "femesh/mesh/block_grid.hpp"
-#include "femesh/mesh/guarded_smoothing.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/read_surface.hpp"

@@ -1,6 +1,8 @@
 // The elliptic (Winslow) interior: its fixed point on a straight box is the
 // uniform grid, its stencils run across shared block faces, and on a curved
 // domain it keeps every element valid.
+#include "femesh/mesh/winslow_nodes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "femesh/mesh/block_grid.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
-#include "femesh/mesh/winslow_nodes.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
@@ -58,7 +59,8 @@ double min_bound(const Grid& G) {
 
 TEST(MeshWinslow, UniformGridIsItsFixedPointAndEveryInteriorNodeIsRegular) {
   Grid G = make_grid(8, 0.3, [](const Vec3& p, bool) { return p; });
-  const WinslowReport r = winslow_nodes(G.hexes, G.inner, {.max_iterations = 2000, .tolerance = 1e-12}, G.x);
+  const WinslowReport r =
+      winslow_nodes(G.hexes, G.inner, {.max_iterations = 2000, .tolerance = 1e-12}, G.x);
   EXPECT_EQ(r.regular_nodes, 7 * 7 * 7);
   EXPECT_EQ(r.irregular_nodes, 0);
   EXPECT_LT(r.relative_residual, 1e-12);
@@ -112,7 +114,8 @@ TEST(MeshWinslow, KeepsAGridInABentDomainValid) {
   harmonic_nodes(hex_edge_adjacency(static_cast<Index>(G.x.size()), G.hexes), G.inner,
                  {.max_iterations = 500, .tolerance = 1e-10}, G.x);
   const double harmonic = min_bound(G);
-  const WinslowReport r = winslow_nodes(G.hexes, G.inner, {.max_iterations = 500, .tolerance = 1e-8}, G.x);
+  const WinslowReport r =
+      winslow_nodes(G.hexes, G.inner, {.max_iterations = 500, .tolerance = 1e-8}, G.x);
   EXPECT_GT(min_bound(G), 0);
   EXPECT_LT(r.relative_residual, 1e-8);
   // Winslow's grid is better than the harmonic one here (the Laplacian

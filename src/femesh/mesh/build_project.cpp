@@ -50,7 +50,8 @@ MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std:
       if (!v.get<bool>()) o.untangle.max_sweeps = 0;
     } else {
       throw InputError(where + "#/meshing/" + key,
-                       "unknown meshing option; valid: smooth, interior, interior_smooth, untangle, guarded_smooth");
+                       "unknown meshing option; valid: smooth, interior, interior_smooth, "
+                       "untangle, guarded_smooth");
     }
   }
   return o;

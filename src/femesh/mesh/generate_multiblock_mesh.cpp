@@ -12,9 +12,9 @@
 #include "femesh/mesh/equalize_edge_chain.hpp"
 #include "femesh/mesh/fill_transfinite.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
-#include "femesh/mesh/winslow_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/project_nodes.hpp"
+#include "femesh/mesh/winslow_nodes.hpp"
 
 namespace femesh {
 namespace {

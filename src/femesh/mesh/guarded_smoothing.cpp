@@ -89,46 +89,45 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
 
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     for (const std::vector<size_t>& cls : classes) {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, cls.size(), 64),
-                        [&](const tbb::blocked_range<size_t>& r) {
-                          for (size_t q = r.begin(); q != r.end(); ++q) {
-                            const size_t s = cls[q];
-                            const Index n = free_nodes[s];
-                            const bool slide = on_surface(n);
-                            Vec3 mean = Vec3::Zero();
-                            int count = 0;
-                            for (Index a = edges.offsets[n]; a < edges.offsets[n + 1]; ++a) {
-                              const Index m = edges.neighbours[a];
-                              if (slide && !on_surface(m)) continue;
-                              mean += mesh.nodes[m];
-                              ++count;
-                            }
-                            moved_flag[s] = 0;
-                            if (count == 0) continue;
-                            const Vec3 x0 = mesh.nodes[n];
-                            Vec3 move = mean / count - x0;
-                            Vec3 normal = Vec3::Zero();
-                            if (slide) {
-                              normal = surface->normal_at(x0);
-                              move -= move.dot(normal) * normal;
-                            }
-                            const double before = local_min(n);
-                            std::uint32_t valid_before = 0, valid_after = 0;
-                            validity(n, valid_before);
-                            for (double t : {1.0, 0.5, 0.25}) {
-                              Vec3 trial = x0 + t * move;
-                              if (slide) trial = surface->closest(trial);
-                              mesh.nodes[n] = trial;
-                              validity(n, valid_after);
-                              if ((valid_after & valid_before) == valid_before &&
-                                  local_min(n) >= before) {
-                                moved_flag[s] = trial != x0;
-                                break;
-                              }
-                              mesh.nodes[n] = x0;
-                            }
-                          }
-                        });
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, cls.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
+            for (size_t q = r.begin(); q != r.end(); ++q) {
+              const size_t s = cls[q];
+              const Index n = free_nodes[s];
+              const bool slide = on_surface(n);
+              Vec3 mean = Vec3::Zero();
+              int count = 0;
+              for (Index a = edges.offsets[n]; a < edges.offsets[n + 1]; ++a) {
+                const Index m = edges.neighbours[a];
+                if (slide && !on_surface(m)) continue;
+                mean += mesh.nodes[m];
+                ++count;
+              }
+              moved_flag[s] = 0;
+              if (count == 0) continue;
+              const Vec3 x0 = mesh.nodes[n];
+              Vec3 move = mean / count - x0;
+              Vec3 normal = Vec3::Zero();
+              if (slide) {
+                normal = surface->normal_at(x0);
+                move -= move.dot(normal) * normal;
+              }
+              const double before = local_min(n);
+              std::uint32_t valid_before = 0, valid_after = 0;
+              validity(n, valid_before);
+              for (double t : {1.0, 0.5, 0.25}) {
+                Vec3 trial = x0 + t * move;
+                if (slide) trial = surface->closest(trial);
+                mesh.nodes[n] = trial;
+                validity(n, valid_after);
+                if ((valid_after & valid_before) == valid_before && local_min(n) >= before) {
+                  moved_flag[s] = trial != x0;
+                  break;
+                }
+                mesh.nodes[n] = x0;
+              }
+            }
+          });
     }
     report.sweeps = sweep + 1;
     const Index moves = static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 1));

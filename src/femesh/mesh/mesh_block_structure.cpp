@@ -20,8 +20,9 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
     }
   }
   if (surface != nullptr && options.guarded.sweeps > 0) {
-    r.guarded = log.run("guarded smoothing",
-                        [&] { return guarded_smooth(r.mesh, surface, r.feature_node, options.guarded); });
+    r.guarded = log.run("guarded smoothing", [&] {
+      return guarded_smooth(r.mesh, surface, r.feature_node, options.guarded);
+    });
   }
   r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
   r.summary = summarize_quality(r.quality);

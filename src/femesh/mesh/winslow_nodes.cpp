@@ -126,10 +126,10 @@ Vec3 winslow_point(const Stencil& st, const std::vector<Vec3>& x) {
                    X(-d1[0] + d2[0], -d1[1] + d2[1], -d1[2] + d2[2]) +
                    X(-d1[0] - d2[0], -d1[1] - d2[1], -d1[2] - d2[2]));
   };
-  const Vec3 sum = a(0, 0) * (X(1, 0, 0) + X(-1, 0, 0)) + a(1, 1) * (X(0, 1, 0) + X(0, -1, 0)) +
-                   a(2, 2) * (X(0, 0, 1) + X(0, 0, -1)) +
-                   2 * (a(0, 1) * cross_term(0, 1) + a(0, 2) * cross_term(0, 2) +
-                        a(1, 2) * cross_term(1, 2));
+  const Vec3 sum =
+      a(0, 0) * (X(1, 0, 0) + X(-1, 0, 0)) + a(1, 1) * (X(0, 1, 0) + X(0, -1, 0)) +
+      a(2, 2) * (X(0, 0, 1) + X(0, 0, -1)) +
+      2 * (a(0, 1) * cross_term(0, 1) + a(0, 2) * cross_term(0, 2) + a(1, 2) * cross_term(1, 2));
   return sum / (2 * diag);
 }
 
