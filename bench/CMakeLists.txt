@@ -10,3 +10,6 @@ endforeach()
 # CGAL's AABB tree is the peer the closest-point benchmark compares against;
 # the library itself uses its own BVH.
 target_link_libraries(closest_point_bench PRIVATE CGAL::CGAL)
+# vtkMeshQuality is the peer the quality benchmark compares against, through
+# the tests' helper (tests/quality/vtk_mesh_quality.hpp).
+target_link_libraries(quality_metrics_bench PRIVATE VTK::FiltersVerdict VTK::CommonDataModel)

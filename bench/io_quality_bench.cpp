@@ -6,15 +6,23 @@
 // Measured (Release, g++ 12, Debian 12, VTK 9.1, oneTBB 2021.8; 2
 // cores shared with other builds, load average 1-2; median of 5 runs, wall
 // time; MB = size of the file written):
-//   compute_hex_quality           0.58 s
+//   compute_hex_quality           0.58 s   (6 metrics then; 20 now: see below)
 //   check_hex_topology            1.16 s
 //   write_inp                     0.76 s   128 MB
-//   write_vtu zlib level 1        2.33 s    87 MB   <- default: smallest, meshio reads it
-//   write_vtu no compression      0.19 s   135 MB
+//   write_vtu zlib level 1        2.33 s    87 MB   (6 metrics; meshio reads it as is)
+//   write_vtu no compression      0.19 s   135 MB   (6 metrics)
 //   write_vtu LZ4 level 1         0.22 s   118 MB   (meshio needs the python lz4 module)
 //   read_hex_mesh .inp            1.98 s
 //   read_hex_mesh .vtu (zlib)     1.30 s
 // Under heavier load (average 4-5) the wall times were up to 1.5x longer.
+// With every Verdict metric (20, plus min_corner_det and min_jacobian_bound;
+// load average 4-5, median of 5):
+//   compute_hex_quality           1.85 s   (0.60 s CPU on the calling thread;
+//                                           bench/quality_metrics_bench.cpp)
+//   write_vtu zlib level 1        6.51 s   199 MB
+//   write_vtu no compression      0.31 s   255 MB   <- default
+//   write_vtu LZ4 level 1         0.51 s   238 MB
+//   read_hex_mesh .vtu (none)     1.81 s
 // Run: build/bench/io_quality_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 

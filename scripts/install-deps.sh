@@ -11,6 +11,8 @@ packages=(
   libcgal-dev libgtest-dev libgmock-dev libbenchmark-dev
   # real tools used by the tests and benchmarks
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
+  # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)
+  chromium
 )
 
 missing=()

@@ -5,6 +5,8 @@
 
 #include <cstdio>
 
+#include "femesh/quality/quality_format.hpp"
+
 namespace femesh::cli {
 
 void add_common_flags(CLI::App& app, CommonFlags& flags) {
@@ -38,15 +40,24 @@ nlohmann::json clean_json(const SurfaceCleanReport& c) {
 }
 
 std::string quality_table(const QualitySummary& s) {
-  std::string out = fmt::format("{:<24}{:>14}{:>14}{:>14}\n", "metric", "min", "mean", "max");
-  for (HexMetric m : kHexMetrics) {
-    const MetricSummary& v = s[m];
-    out += fmt::format("{:<24}{:>14.6g}{:>14.6g}{:>14.6g}\n", metric_name(m), v.min, v.mean, v.max);
-  }
-  out += fmt::format("{:<24}{:>14.6g}{:>14.6g}{:>14.6g}\n", "min_corner_det", s.min_corner_det.min,
-                     s.min_corner_det.mean, s.min_corner_det.max);
-  out += fmt::format("hexes {}, invalid (Jacobian <= 0) {}, scaled Jacobian < 0.2: {}\n",
-                     s.num_hexes, s.num_nonpositive_jacobian, s.num_scaled_jacobian_below_0_2);
+  // One line per metric: min / mean / max, Verdict's acceptable range and how
+  // many hexes fall outside it (undefined 1e30 values show as infinity).
+  constexpr const char* kRow = "{:<22}{:>11}{:>11}{:>11}  {:<13}{:>9}\n";
+  std::string out = fmt::format(kRow, "metric", "min", "mean", "max", "acceptable", "outside");
+  auto row = [&](std::string_view name, const MetricSummary& v, const HexMetricInfo* info) {
+    const bool ranged = info != nullptr && info->has_acceptable;
+    out += fmt::format(kRow, name, format_quality_number(v.min), format_quality_number(v.mean),
+                       format_quality_number(v.max), ranged ? format_range(info->acceptable) : "-",
+                       ranged ? std::to_string(v.num_outside_acceptable) : "-");
+  };
+  for (const HexMetricInfo& info : kHexMetricInfo) row(info.name, s[info.metric], &info);
+  row("min_corner_det", s.min_corner_det, nullptr);
+  row("min_jacobian_bound", s.min_jacobian_bound, nullptr);
+  out += fmt::format(
+      "hexes {}, invalid {} (Jacobian <= 0 at a corner {}, not proven positive inside {}), "
+      "scaled Jacobian < 0.2: {}\n",
+      s.num_hexes, s.num_invalid, s.num_invalid_at_corners,
+      s.num_invalid - s.num_invalid_at_corners, s.num_scaled_jacobian_below_0_2);
   return out;
 }
 

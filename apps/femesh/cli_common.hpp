@@ -30,7 +30,8 @@ nlohmann::json phases_json(const PhaseLog& log);
 
 nlohmann::json clean_json(const SurfaceCleanReport& c);
 
-// Quality summary as a human table.
+// Quality summary as a human table: per metric min / mean / max, Verdict's
+// acceptable range and the count outside it; then the validity counts.
 std::string quality_table(const QualitySummary& s);
 
 }  // namespace femesh::cli

@@ -7,3 +7,8 @@ add_test(NAME Cli.Project
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/project_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Project PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.QualityReport
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/quality_report_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.QualityReport PROPERTIES TIMEOUT 600)

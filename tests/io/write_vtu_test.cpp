@@ -70,6 +70,13 @@ TEST(IoWriteVtu, ArraysAsVtkSeesThem) {
   vtkDataArray* det = g->GetCellData()->GetArray("min_corner_det");
   ASSERT_NE(det, nullptr);
   EXPECT_EQ(det->GetComponent(5, 0), q.min_corner_det[5]);
+  vtkDataArray* bound = g->GetCellData()->GetArray("min_jacobian_bound");
+  ASSERT_NE(bound, nullptr);
+  EXPECT_EQ(bound->GetDataType(), VTK_DOUBLE);
+  for (vtkIdType h = 0; h < 27; ++h)
+    EXPECT_EQ(bound->GetComponent(h, 0), q.min_jacobian_bound[static_cast<size_t>(h)]);
+  // Every metric, the two determinants and the two block arrays: nothing else.
+  EXPECT_EQ(g->GetCellData()->GetNumberOfArrays(), static_cast<int>(kHexMetrics.size()) + 4);
   vtkDataArray* block = g->GetCellData()->GetArray("block_id");
   ASSERT_NE(block, nullptr);
   EXPECT_EQ(block->GetDataType(), VTK_INT);
@@ -97,8 +104,9 @@ TEST(IoWriteVtu, MeshioReadsIt) {
             "assert list(m.cells[0].data[0]) == [0, 1, 5, 4, 16, 17, 21, 20]\n"
             "names = sorted(m.cell_data)\n"
             "for n in ['volume', 'jacobian', 'scaled_jacobian', 'edge_ratio',\n"
-            "          'max_aspect_frobenius', 'mean_aspect_frobenius', 'min_corner_det',\n"
-            "          'block_id', 'block_ijk']:\n"
+            "          'max_aspect_frobenius', 'mean_aspect_frobenius', 'skew', 'taper',\n"
+            "          'oddy', 'distortion', 'relative_size_squared', 'min_corner_det',\n"
+            "          'min_jacobian_bound', 'block_id', 'block_ijk']:\n"
             "    assert n in names, (n, names)\n"
             "assert 'on_surface' in m.point_data, list(m.point_data)\n"
             "assert int(m.point_data['on_surface'].sum()) == 56\n"
@@ -131,6 +139,9 @@ TEST(IoWriteVtu, MismatchedArraysThrow) {
   HexMesh m = perturbed_grid(2, 1);
   HexQuality q = compute_hex_quality(m.nodes, m.hexes);
   q.min_corner_det.pop_back();
+  EXPECT_THROW(write_vtu(dir / "m.vtu", m, &q), InputError);
+  q = compute_hex_quality(m.nodes, m.hexes);
+  q.min_jacobian_bound.pop_back();
   EXPECT_THROW(write_vtu(dir / "m.vtu", m, &q), InputError);
   m.hex_block.pop_back();
   EXPECT_THROW(write_vtu(dir / "m.vtu", m), InputError);

@@ -31,6 +31,7 @@ TEST(QualityIafemesh, FingerVtkHasFourInvertedCorners) {
   EXPECT_EQ(negative_corner, 4);
   const QualitySummary s = summarize_quality(q);
   EXPECT_EQ(s.num_nonpositive_jacobian, 4);
+  EXPECT_EQ(s.num_invalid_at_corners, 4);
   EXPECT_NEAR(s[HexMetric::scaled_jacobian].min, -0.10, 0.005);  // -0.0970 by vtkMeshQuality
   EXPECT_TRUE(check_hex_topology(mesh).boundary_closed());
 }
@@ -54,7 +55,10 @@ TEST(QualityIafemesh, FullMeshHasHundredsOfInvalidElements) {
   ASSERT_EQ(mesh.num_hexes(), 3500);
   const HexQuality q = compute_hex_quality(mesh.nodes, mesh.hexes);
   const QualitySummary s = summarize_quality(q);
-  EXPECT_EQ(s.num_nonpositive_jacobian, 424);
+  EXPECT_EQ(s.num_invalid_at_corners, 424);
+  // One more has positive corners but a Bernstein coefficient <= 0 inside.
+  EXPECT_EQ(s.num_invalid, 425);
+  EXPECT_EQ(s.num_nonpositive_jacobian, 425);
   int undefined = 0;
   for (double v : q[HexMetric::scaled_jacobian]) undefined += v >= 1e30 ? 1 : 0;
   EXPECT_EQ(undefined, 2);  // degenerate: Verdict's 1e30, summarized as -1

@@ -62,6 +62,7 @@ void check_mesh(const std::string& where, const HexMesh& mesh, const HexQuality*
       check_size(where, std::string(metric_name(m)).c_str(), (*quality)[m].size(), num_hexes);
     }
     check_size(where, "min_corner_det", quality->min_corner_det.size(), num_hexes);
+    check_size(where, "min_jacobian_bound", quality->min_jacobian_bound.size(), num_hexes);
   }
   for (size_t h = 0; h < num_hexes; ++h) {
     for (Index n : mesh.hexes[h]) {
@@ -100,6 +101,8 @@ vtkSmartPointer<vtkUnstructuredGrid> make_grid(const HexMesh& mesh, const HexQua
     }
     grid->GetCellData()->AddArray(
         view_array<vtkDoubleArray>("min_corner_det", quality->min_corner_det.data(), num_hexes, 1));
+    grid->GetCellData()->AddArray(view_array<vtkDoubleArray>(
+        "min_jacobian_bound", quality->min_jacobian_bound.data(), num_hexes, 1));
   }
   if (!mesh.hex_block.empty()) {
     grid->GetCellData()->AddArray(

@@ -4,18 +4,22 @@
 // 64-bit headers, 32-bit connectivity; ParaView, VTK and meshio read it. It holds
 //   points                 #N float64
 //   cells                  #H VTK_HEXAHEDRON
-//   cell data              every quality metric by metric_name (float64) and
-//                          "min_corner_det", when `quality` is given;
+//   cell data              every quality metric of kHexMetrics by metric_name
+//                          (float64), "min_corner_det" and "min_jacobian_bound"
+//                          (the smallest Bernstein coefficient of det J: > 0
+//                          proves the element valid), when `quality` is given;
 //                          "block_id" (int32) and "block_ijk" (3 x int32) when
 //                          mesh.hex_block / mesh.hex_ijk are not empty
 //   point data             "on_surface" (uint8) when mesh.node_on_surface is not empty
 // read_hex_mesh reads block_id, block_ijk and on_surface back.
 //
-// Compression, measured on 10^6 hexes with quality (bench/io_quality_bench.cpp):
-//   zlib level 1  87 MB in 2.3 s   (default: smallest; meshio reads it as is)
-//   none         135 MB in 0.19 s
-//   LZ4 level 1  118 MB in 0.22 s  (meshio needs the python lz4 module)
-// Choose none where write time matters more than size.
+// Compression, measured on 10^6 hexes with quality (bench/io_quality_bench.cpp;
+// 22 quality arrays since every Verdict metric is written, 8 MB each raw):
+//   zlib level 1  199 MB in 6.5 s   (smallest; meshio reads it as is)
+//   none          255 MB in 0.31 s  (the default)
+//   LZ4 level 1   238 MB in 0.51 s  (meshio needs the python lz4 module)
+// With the 6 metrics of earlier versions: 87 MB / 2.3 s, 135 MB / 0.19 s,
+// 118 MB / 0.22 s. Choose none where write time matters more than size.
 //
 // Input: mesh (arrays of #N / #H entries or empty), quality (arrays of #H) or
 // null. Throws InputError naming `path` for mismatched sizes or when VTK fails
@@ -34,8 +38,8 @@ namespace femesh {
 enum class VtuCompression { none, zlib, lz4 };
 
 struct VtuWriteOptions {
-  // None by default: measured on 10^6 hexes, raw binary writes in 0.19 s
-  // (135 MB) where zlib level 1 takes 2.3 s (87 MB); LZ4 (0.22 s, 118 MB)
+  // None by default: measured on 10^6 hexes, raw binary writes in 0.31 s
+  // (255 MB) where zlib level 1 takes 6.5 s (199 MB); LZ4 (0.51 s, 238 MB)
   // needs the python lz4 module for meshio to read it.
   VtuCompression compression = VtuCompression::none;
   int compression_level = 1;  // 1 (fast) .. 9 (small), for zlib and lz4

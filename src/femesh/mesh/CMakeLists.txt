@@ -16,4 +16,9 @@ target_sources(femesh_lib PRIVATE
   build_project.cpp
   result_json.cpp)
 target_sources(femesh_lib PRIVATE
-  node_hex_incidence.cpp)
+  node_hex_incidence.cpp
+  hexes_within_rings.cpp
+  hex_barrier_energy.cpp
+  minimize_lbfgs.cpp
+  hex_region_energy.cpp
+  optimize_hexes.cpp)

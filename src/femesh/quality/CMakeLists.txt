@@ -1,6 +1,13 @@
 # sources of femesh/quality
 target_sources(femesh_lib PRIVATE
   check_hex_topology.cpp
-  hex_quality.cpp)
-# Verdict's C functions are called directly (see verdict_api.hpp).
-target_link_libraries(femesh_lib PRIVATE VTK::verdict)
+  hex_element_quality.cpp
+  hex_quality.cpp
+  histogram_svg.cpp
+  quality_format.cpp
+  quality_histogram.cpp
+  quality_report.cpp
+  quality_report_html.cpp
+  worst_elements.cpp)
+# Verdict itself (verdict_api.hpp) is linked only by the tests and benchmarks
+# that compare with it: the library evaluates the metrics itself.

@@ -1,4 +1,4 @@
-// Verdict quality of hexahedra and its summary; see hex_quality.hpp.
+// Quality of every hex of a mesh and its summary; see hex_quality.hpp.
 #include "femesh/quality/hex_quality.hpp"
 
 #include <tbb/blocked_range.h>
@@ -6,176 +6,224 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
-#include "femesh/blocks/hex_convention.hpp"
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "femesh/core/error.hpp"
-#include "femesh/quality/verdict_api.hpp"
+#include "femesh/quality/hex_element_quality.hpp"
 
 namespace femesh {
 namespace {
 
-constexpr size_t index_of(HexMetric m) { return static_cast<size_t>(m); }
+constexpr size_t kGrain = 1024;
 
-// Smallest of the 8 corner determinants det[e1 e2 e3], e_k = x[frame[k]] - x[c].
-double min_corner_determinant(const double x[8][3]) {
-  double smallest = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 8; ++c) {
-    const auto& f = hex::kCornerFrames[static_cast<size_t>(c)];
-    double e[3][3];
-    for (int k = 0; k < 3; ++k) {
-      for (int d = 0; d < 3; ++d) e[k][d] = x[f[static_cast<size_t>(k)]][d] - x[c][d];
+void check_node_indices(const std::vector<Vec3>& nodes, const std::vector<Hex>& hexes) {
+  const auto num_nodes = static_cast<Index>(nodes.size());
+  for (size_t h = 0; h < hexes.size(); ++h) {
+    for (Index n : hexes[h]) {
+      if (n < 0 || n >= num_nodes) {
+        throw InputError("hex " + std::to_string(h), "node index " + std::to_string(n) +
+                                                         " is outside the " +
+                                                         std::to_string(num_nodes) + " nodes");
+      }
     }
-    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                       e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    smallest = std::min(smallest, det);
   }
-  return smallest;
 }
 
-// Longest over shortest of the 12 edges, Verdict's definition; 1e30 when an
-// edge has zero length. Computed here because VTK 9.1's v_hex_edge_ratio takes
-// its maximum over edges 0-1, 1-2, 2-3, 3-0, 4-5 and 5-6 only (a bug of that
-// Verdict version: a hex stretched along 0-4 gets edge ratio 1).
-double edge_ratio_of(const double x[8][3]) {
-  double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
-  for (const auto& e : hex::kEdges) {
-    double l2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const double t = x[e[1]][d] - x[e[0]][d];
-      l2 += t * t;
-    }
-    shortest = std::min(shortest, l2);
-    longest = std::max(longest, l2);
+HexCorners corners_of(const std::vector<Vec3>& nodes, const Hex& hex) {
+  HexCorners x;
+  for (size_t c = 0; c < 8; ++c) x[c] = nodes[static_cast<size_t>(hex[c])];
+  return x;
+}
+
+bool undefined(double x) { return !(std::abs(x) < verdict::kUndefined); }  // NaN too
+
+// Sizes v to n zeros, asking Linux to back the large buffer with 2 MB pages.
+// Why: the 22 arrays are 176 MB at 10^6 hexes, and on this project's 2-core
+// VM first touching fresh memory 4 KB at a time costs 0.5 to 0.9 s for them (a
+// page fault each), as much as computing every metric; with transparent huge
+// pages (the kernel's "madvise" mode, Debian's default) 0.45 s on the first
+// call in a process, 0.16 to 0.19 s on later ones. Only the 2 MB-aligned
+// interior of the buffer can use them; the advice changes nothing else, and
+// nothing where it is not supported.
+void resize_zeroed(std::vector<double>& v, size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  if (n * sizeof(double) >= 2 * kHugePage) {
+    v.reserve(n);  // allocated, not yet touched
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t end = begin + n * sizeof(double);
+    const std::uintptr_t lo = (begin + kHugePage - 1) / kHugePage * kHugePage;
+    const std::uintptr_t hi = end / kHugePage * kHugePage;
+    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
   }
-  if (shortest < 1e-30) return verdict::kUndefined;  // VERDICT_DBL_MIN
-  return std::sqrt(longest / shortest);
+#endif
+  v.resize(n);
 }
 
 }  // namespace
 
-std::string_view metric_name(HexMetric m) {
-  switch (m) {
-    case HexMetric::volume:
-      return "volume";
-    case HexMetric::jacobian:
-      return "jacobian";
-    case HexMetric::scaled_jacobian:
-      return "scaled_jacobian";
-    case HexMetric::edge_ratio:
-      return "edge_ratio";
-    case HexMetric::max_aspect_frobenius:
-      return "max_aspect_frobenius";
-    case HexMetric::mean_aspect_frobenius:
-      return "mean_aspect_frobenius";
-  }
-  return "unknown";
+bool HexQuality::valid(size_t h) const {
+  // Written as x > 0 so that a NaN (from a non-finite coordinate) is invalid.
+  return values[index_of(HexMetric::jacobian)][h] > 0.0 && min_corner_det[h] > 0.0 &&
+         min_jacobian_bound[h] > 0.0;
 }
 
-HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector<Hex>& hexes) {
+HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector<Hex>& hexes,
+                               const HexQualityOptions& options) {
+  check_node_indices(nodes, hexes);
   const size_t num_hexes = hexes.size();
   HexQuality q;
-  for (auto& v : q.values) v.resize(num_hexes);
-  q.min_corner_det.resize(num_hexes);
+  // 22 arrays of #H doubles (176 MB at 10^6 hexes): zeroed by both threads.
+  tbb::parallel_for(size_t{0}, kHexMetrics.size() + 2, [&](size_t i) {
+    if (i < kHexMetrics.size()) {
+      resize_zeroed(q.values[i], num_hexes);
+    } else {
+      resize_zeroed(i == kHexMetrics.size() ? q.min_corner_det : q.min_jacobian_bound, num_hexes);
+    }
+  });
 
-  const auto num_nodes = static_cast<Index>(nodes.size());
-  double* volume = q.values[index_of(HexMetric::volume)].data();
-  double* jacobian = q.values[index_of(HexMetric::jacobian)].data();
-  double* scaled_jacobian = q.values[index_of(HexMetric::scaled_jacobian)].data();
-  double* edge_ratio = q.values[index_of(HexMetric::edge_ratio)].data();
-  double* max_aspect = q.values[index_of(HexMetric::max_aspect_frobenius)].data();
-  double* mean_aspect = q.values[index_of(HexMetric::mean_aspect_frobenius)].data();
+  if (options.reference_volume) {
+    q.reference_volume = *options.reference_volume;
+  } else {
+    // vtkMeshQuality's average hex size: the mean of Verdict's volumes, summed
+    // in hex order so that the result does not depend on the thread count.
+    std::vector<double>& volume = q.values[index_of(HexMetric::volume)];
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, kGrain),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        for (size_t h = range.begin(); h != range.end(); ++h) {
+                          volume[h] = hex_verdict_volume(corners_of(nodes, hexes[h]));
+                        }
+                      });
+    double sum = 0.0;
+    for (double v : volume) sum += v;
+    q.reference_volume = num_hexes > 0 ? sum / static_cast<double>(num_hexes) : 0.0;
+  }
+
+  std::array<double*, kHexMetrics.size()> out;
+  for (size_t m = 0; m < out.size(); ++m) out[m] = q.values[m].data();
   double* min_corner_det = q.min_corner_det.data();
-
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, num_hexes, 1024), [&](const tbb::blocked_range<size_t>& range) {
-        double x[8][3];
-        for (size_t h = range.begin(); h != range.end(); ++h) {
-          for (int c = 0; c < 8; ++c) {
-            const Index n = hexes[h][static_cast<size_t>(c)];
-            if (n < 0 || n >= num_nodes) {
-              throw InputError("hex " + std::to_string(h),
-                               "node index " + std::to_string(n) + " is outside the " +
-                                   std::to_string(num_nodes) + " nodes");
-            }
-            const Vec3& p = nodes[static_cast<size_t>(n)];
-            x[c][0] = p[0];
-            x[c][1] = p[1];
-            x[c][2] = p[2];
-          }
-          volume[h] = vtkverdict__v_hex_volume(8, x);
-          jacobian[h] = vtkverdict__v_hex_jacobian(8, x);
-          scaled_jacobian[h] = vtkverdict__v_hex_scaled_jacobian(8, x);
-          edge_ratio[h] = edge_ratio_of(x);
-          max_aspect[h] = vtkverdict__v_hex_max_aspect_frobenius(8, x);
-          mean_aspect[h] = vtkverdict__v_hex_med_aspect_frobenius(8, x);
-          min_corner_det[h] = min_corner_determinant(x);
-        }
-      });
+  double* min_jacobian_bound = q.min_jacobian_bound.data();
+  const double reference_volume = q.reference_volume;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, kGrain),
+                    [&](const tbb::blocked_range<size_t>& range) {
+                      for (size_t h = range.begin(); h != range.end(); ++h) {
+                        const HexElementQuality e =
+                            hex_element_quality(corners_of(nodes, hexes[h]), reference_volume);
+                        for (size_t m = 0; m < out.size(); ++m) out[m][h] = e.values[m];
+                        min_corner_det[h] = e.min_corner_det;
+                        min_jacobian_bound[h] = e.min_jacobian_bound;
+                      }
+                    });
   return q;
 }
+
+namespace {
+
+// min / mean / max and counts of one array; value_of maps a raw value to the
+// one summarized (the scaled Jacobian's 1e30 to -1).
+template <class ValueOf>
+MetricSummary summarize(const std::vector<double>& v, const MetricRange* acceptable,
+                        ValueOf&& value_of) {
+  MetricSummary m{std::numeric_limits<double>::infinity(), 0.0,
+                  -std::numeric_limits<double>::infinity()};
+  double sum = 0.0;
+  size_t num_defined = 0;
+  for (double raw : v) {
+    const double x = value_of(raw);
+    m.min = std::min(m.min, x);
+    m.max = std::max(m.max, x);
+    if (undefined(raw)) ++m.num_undefined;
+    if (acceptable != nullptr && !acceptable->contains(x)) ++m.num_outside_acceptable;
+    // Verdict's 1e30 ("undefined", a degenerate hex) shows in the maximum
+    // but would swamp the mean, which is over the defined values.
+    if (!undefined(x)) {
+      sum += x;
+      ++num_defined;
+    }
+  }
+  m.mean = num_defined > 0 ? sum / static_cast<double>(num_defined) : verdict::kUndefined;
+  return m;
+}
+
+// Verdict's "undefined" scaled Jacobian belongs to a degenerate, invalid hex.
+double scaled_jacobian_value(double x) { return x >= verdict::kUndefined ? -1.0 : x; }
+
+}  // namespace
 
 QualitySummary summarize_quality(const HexQuality& q) {
   QualitySummary s;
   const size_t num_hexes = q.min_corner_det.size();
   s.num_hexes = static_cast<Index>(num_hexes);
-  if (num_hexes == 0) return s;
-
-  auto summarize = [num_hexes](const std::vector<double>& v, auto&& value_of) {
-    MetricSummary m{std::numeric_limits<double>::infinity(), 0.0,
-                    -std::numeric_limits<double>::infinity()};
-    double sum = 0.0;
-    size_t num_defined = 0;
-    for (size_t h = 0; h < num_hexes; ++h) {
-      const double x = value_of(v[h]);
-      m.min = std::min(m.min, x);
-      m.max = std::max(m.max, x);
-      // Verdict's 1e30 ("undefined", a degenerate hex) shows in the maximum
-      // but would swamp the mean, which is over the defined values.
-      if (x < verdict::kUndefined) {
-        sum += x;
-        ++num_defined;
-      }
-    }
-    m.mean = num_defined > 0 ? sum / static_cast<double>(num_defined) : verdict::kUndefined;
-    return m;
-  };
-  auto identity = [](double x) { return x; };
-  // Verdict's "undefined" scaled Jacobian belongs to a degenerate, invalid hex.
-  auto scaled_jacobian_value = [](double x) { return x >= verdict::kUndefined ? -1.0 : x; };
-
+  s.reference_volume = q.reference_volume;
+  if (q.min_jacobian_bound.size() != num_hexes) {
+    throw InputError("min_jacobian_bound", "quality arrays have different lengths");
+  }
   for (HexMetric m : kHexMetrics) {
-    const std::vector<double>& v = q[m];
-    if (v.size() != num_hexes) {
+    if (q[m].size() != num_hexes) {
       throw InputError(std::string(metric_name(m)), "quality arrays have different lengths");
     }
-    s.metrics[index_of(m)] = m == HexMetric::scaled_jacobian ? summarize(v, scaled_jacobian_value)
-                                                             : summarize(v, identity);
   }
-  s.min_corner_det = summarize(q.min_corner_det, identity);
+  if (num_hexes == 0) return s;
+
+  // One array per task; each is summed in order, so the result is deterministic.
+  auto identity = [](double x) { return x; };
+  tbb::parallel_for(size_t{0}, kHexMetrics.size() + 2, [&](size_t i) {
+    if (i == kHexMetrics.size()) {
+      s.min_corner_det = summarize(q.min_corner_det, nullptr, identity);
+    } else if (i == kHexMetrics.size() + 1) {
+      s.min_jacobian_bound = summarize(q.min_jacobian_bound, nullptr, identity);
+    } else {
+      const HexMetricInfo& info = kHexMetricInfo[i];
+      const MetricRange* acceptable = info.has_acceptable ? &info.acceptable : nullptr;
+      s.metrics[i] = info.metric == HexMetric::scaled_jacobian
+                         ? summarize(q.values[i], acceptable, scaled_jacobian_value)
+                         : summarize(q.values[i], acceptable, identity);
+    }
+  });
 
   const std::vector<double>& jacobian = q[HexMetric::jacobian];
   const std::vector<double>& scaled_jacobian = q[HexMetric::scaled_jacobian];
   for (size_t h = 0; h < num_hexes; ++h) {
-    // Written as !(x > 0) so that a NaN (from a non-finite coordinate) counts as invalid.
-    if (!(jacobian[h] > 0.0) || !(q.min_corner_det[h] > 0.0)) ++s.num_nonpositive_jacobian;
+    if (!q.valid(h)) ++s.num_invalid;
+    if (!(jacobian[h] > 0.0) || !(q.min_corner_det[h] > 0.0)) ++s.num_invalid_at_corners;
     if (scaled_jacobian_value(scaled_jacobian[h]) < 0.2) ++s.num_scaled_jacobian_below_0_2;
   }
+  s.num_nonpositive_jacobian = s.num_invalid;
   return s;
 }
 
 nlohmann::json to_json(const QualitySummary& s) {
-  auto summary_json = [](const MetricSummary& m) {
-    return nlohmann::json{{"min", m.min}, {"mean", m.mean}, {"max", m.max}};
+  auto summary_json = [](const MetricSummary& m, const HexMetricInfo* info) {
+    nlohmann::json j{{"min", m.min},
+                     {"mean", m.mean},
+                     {"max", m.max},
+                     {"num_undefined", m.num_undefined},
+                     {"num_outside_acceptable", m.num_outside_acceptable}};
+    if (info != nullptr && info->has_acceptable) {
+      j["acceptable"] = {info->acceptable.lo, info->acceptable.hi};
+    } else {
+      j["acceptable"] = nullptr;
+    }
+    return j;
   };
   nlohmann::json metrics = nlohmann::json::object();
-  for (HexMetric m : kHexMetrics) metrics[std::string(metric_name(m))] = summary_json(s[m]);
-  metrics["min_corner_det"] = summary_json(s.min_corner_det);
+  for (HexMetric m : kHexMetrics) {
+    metrics[std::string(metric_name(m))] = summary_json(s[m], &metric_info(m));
+  }
+  metrics["min_corner_det"] = summary_json(s.min_corner_det, nullptr);
+  metrics["min_jacobian_bound"] = summary_json(s.min_jacobian_bound, nullptr);
   return {{"num_hexes", s.num_hexes},
+          {"num_invalid", s.num_invalid},
           {"num_nonpositive_jacobian", s.num_nonpositive_jacobian},
+          {"num_invalid_at_corners", s.num_invalid_at_corners},
           {"num_scaled_jacobian_below_0_2", s.num_scaled_jacobian_below_0_2},
+          {"reference_volume", s.reference_volume},
           {"metrics", metrics}};
 }
 

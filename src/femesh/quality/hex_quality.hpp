@@ -1,86 +1,106 @@
-// Per-element quality of hexahedra, computed by Verdict as VTK ships it.
+// Per-element quality of hexahedra: every Verdict metric, validity, a summary.
 //
-// Metrics are those of vtkMeshQuality / Verdict with their usual meanings:
-//   volume, jacobian (minimum corner Jacobian determinant, Verdict's hex
-//   Jacobian), scaled_jacobian (in [-1, 1]; Verdict returns 1e30 for a
-//   degenerate hex), edge_ratio, max_aspect_frobenius, mean_aspect_frobenius
-//   (Verdict's "med" aspect Frobenius: the mean over the 8 corners).
-// All but edge_ratio come from Verdict's C functions (verdict_api.hpp).
-// edge_ratio (longest / shortest of the 12 edges, 1e30 for a zero-length edge)
-// is computed by femesh: VTK 9.1's Verdict takes the longest of only 6 edges
-// (0-1, 1-2, 2-3, 3-0, 4-5, 5-6), so vtkMeshQuality::HexEdgeRatio of VTK 9.1
-// can be smaller than femesh's (newer Verdict releases agree with femesh).
-// min_corner_det is femesh's own: the smallest determinant of the 8 corner
-// Jacobians (the three edges at each corner), which is what decides validity.
-// An element is invalid if jacobian <= 0 or min_corner_det <= 0; the scaled
-// Jacobian alone never decides (1e30 for a degenerate hex).
+// compute_hex_quality(nodes, hexes) evaluates, for every hex, the 20 metrics
+// of kHexMetrics (hex_metric.hpp: names, Verdict's acceptable and full ranges,
+// meanings) by the definitions of the Verdict manual, as VTK 9.1's Verdict
+// evaluates them except where that code contradicts its own definition
+// (edge_ratio, max/mean_aspect_frobenius, condition: hex_element_quality.hpp
+// lists each case and why femesh does not call Verdict per element), and
+//   min_corner_det      the smallest of the 8 corner determinants;
+//   min_jacobian_bound  the smallest of the 27 Bernstein coefficients of det J
+//                       (jacobian_bernstein.hpp), a lower bound of det J over
+//                       the whole element.
+// Verdict returns 1e30 where a metric is undefined (verdict::kUndefined), e.g.
+// the scaled Jacobian of a hex with a zero-length edge.
 //
-// Cost: O(#H), parallel over hexes with oneTBB, no allocation per element.
+// The size metrics (relative_size_squared, shape_and_size, shear_and_size)
+// need Verdict's "average hex size". Verdict keeps it in a global
+// (v_set_hex_size), which a parallel loop, or two meshes measured at once,
+// cannot share; femesh passes it to each element instead: by default the mean
+// Verdict volume of the hexes, as vtkMeshQuality computes it, or
+// options.reference_volume. HexQuality::reference_volume records the value used.
+//
+// Validity: an element is invalid unless Verdict's jacobian (corners and
+// centre), min_corner_det and min_jacobian_bound are all > 0, i.e. unless its
+// det J is proven positive everywhere. Eight positive corners do not prove it
+// (a twisted hex can fold inside, where the solver's Gauss points are); the
+// bound is conservative (a coefficient <= 0 does not prove a fold, but is
+// where the untangler works until none is left). The scaled Jacobian alone
+// never decides (1e30 for a degenerate hex). NaN coordinates make a hex invalid.
+//
+// Cost: O(#H), parallel over hexes with oneTBB, no allocation per element,
+// deterministic (the mean volume is summed in hex order).
 #pragma once
 
 #include <array>
 #include <nlohmann/json.hpp>
-#include <string_view>
+#include <optional>
 #include <vector>
 
 #include "femesh/core/types.hpp"
+#include "femesh/quality/hex_metric.hpp"
 
 namespace femesh {
 
-enum class HexMetric {
-  volume,
-  jacobian,
-  scaled_jacobian,
-  edge_ratio,
-  max_aspect_frobenius,
-  mean_aspect_frobenius,
+struct HexQualityOptions {
+  // Verdict's average hex size for the size metrics; empty: the mean Verdict
+  // volume of the hexes measured (vtkMeshQuality's choice).
+  std::optional<double> reference_volume;
 };
-inline constexpr std::array<HexMetric, 6> kHexMetrics = {HexMetric::volume,
-                                                         HexMetric::jacobian,
-                                                         HexMetric::scaled_jacobian,
-                                                         HexMetric::edge_ratio,
-                                                         HexMetric::max_aspect_frobenius,
-                                                         HexMetric::mean_aspect_frobenius};
-
-// snake_case name used in JSON, VTU arrays and reports ("scaled_jacobian").
-std::string_view metric_name(HexMetric m);
 
 struct HexQuality {
-  // values[m][h]: metric m (index into kHexMetrics) of hex h.
+  // values[index_of(m)][h]: metric m of hex h.
   std::array<std::vector<double>, kHexMetrics.size()> values;
-  std::vector<double> min_corner_det;  // #H
+  std::vector<double> min_corner_det;      // #H
+  std::vector<double> min_jacobian_bound;  // #H
+  double reference_volume = 0.0;           // the average size the size metrics used
 
-  const std::vector<double>& operator[](HexMetric m) const {
-    return values[static_cast<size_t>(m)];
-  }
+  const std::vector<double>& operator[](HexMetric m) const { return values[index_of(m)]; }
+  size_t num_hexes() const { return min_corner_det.size(); }
+  // det J of hex h is proven positive everywhere (see the header comment).
+  bool valid(size_t h) const;
 };
 
 // nodes: #N coordinates; hexes: #H hexes in VTK order. Returns every metric of
-// every hex. Throws InputError if a hex refers to a node index outside [0, #N).
-HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector<Hex>& hexes);
+// every hex. Throws InputError naming the first hex that refers to a node
+// index outside [0, #N).
+HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector<Hex>& hexes,
+                               const HexQualityOptions& options = {});
 
 struct MetricSummary {
   double min = 0, mean = 0, max = 0;
+  // Values Verdict leaves undefined (|value| >= 1e30) or NaN: not in the mean.
+  Index num_undefined = 0;
+  // Values outside the metric's acceptable range (undefined ones included);
+  // 0 for a metric without one (edge_ratio, dimension, the two determinants).
+  Index num_outside_acceptable = 0;
 };
 
 struct QualitySummary {
   Index num_hexes = 0;
   std::array<MetricSummary, kHexMetrics.size()> metrics;
   MetricSummary min_corner_det;
-  Index num_nonpositive_jacobian = 0;       // jacobian <= 0 or min_corner_det <= 0
+  MetricSummary min_jacobian_bound;
+  double reference_volume = 0.0;
+  Index num_invalid = 0;                    // not proven valid: HexQuality::valid is false
+  Index num_nonpositive_jacobian = 0;       // the same count, by its older name
+  Index num_invalid_at_corners = 0;         // jacobian <= 0 or min_corner_det <= 0 (a subset)
   Index num_scaled_jacobian_below_0_2 = 0;  // among all hexes, invalid ones included
 
-  const MetricSummary& operator[](HexMetric m) const { return metrics[static_cast<size_t>(m)]; }
+  const MetricSummary& operator[](HexMetric m) const { return metrics[index_of(m)]; }
 };
 
 // Summary over all hexes; means are over the values Verdict defines (a 1e30
 // shows in the maximum only). For the scaled Jacobian, Verdict's 1e30 of a
 // degenerate hex is counted as -1 (it is invalid), so min/mean stay meaningful.
+// Throws InputError if the arrays of q have different lengths.
 QualitySummary summarize_quality(const HexQuality& q);
 
-// The summary as JSON: {"num_hexes", "num_nonpositive_jacobian",
-// "num_scaled_jacobian_below_0_2", "metrics": {"<metric_name>": {"min", "mean",
-// "max"}, ..., "min_corner_det": {...}}}.
+// The summary as JSON: {"num_hexes", "num_invalid", "num_nonpositive_jacobian",
+// "num_invalid_at_corners", "num_scaled_jacobian_below_0_2", "reference_volume",
+// "metrics": {"<metric_name>": {"min", "mean", "max", "num_undefined",
+// "num_outside_acceptable", "acceptable": [lo, hi] or null}, ...,
+// "min_corner_det": {...}, "min_jacobian_bound": {...}}}.
 nlohmann::json to_json(const QualitySummary& s);
 
 }  // namespace femesh

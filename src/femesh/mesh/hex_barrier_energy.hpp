@@ -1,0 +1,76 @@
+// The foldover-free barrier energy of one trilinear hex, and its gradient.
+//
+// After Garanzha, Kaporin, Kudryavtseva, Protais, Ray & Sokolov 2021
+// ("Foldover-free maps in 50 lines of code"), with femesh's strict validity
+// (quality/jacobian_bernstein.hpp): the determinant terms are the 27
+// Bernstein coefficients of det J, not only the corners, so that the barrier
+// keeps det J > 0 in the whole element, not just at 8 points.
+//
+// With J the Jacobian matrix divided by the hex's reference size h (so that a
+// cube of edge h has J = I), d = det J, and chi(d, eps) = (d + sqrt(eps^2 +
+// d^2)) / 2 (a smooth positive stand-in for d, equal to d when eps = 0 and
+// d > 0):
+//   shape at point p:   s_p = |J_p|_F^2 / (3 chi(d_p, eps)^(2/3))
+//                       (>= 1, = 1 iff J_p is a scaled rotation; 1 / Verdict's
+//                       hex shape metric at the corners),
+//   volume at coefficient q: v_q = (b_q^2 + 1) / (2 chi(b_q, eps))
+//                       (>= 1, = 1 iff b_q = 1: the reference volume h^3),
+//   E = (1/9) sum over the 8 corners and the centre of s_p
+//     + volume_weight (1/27) sum over the 27 Bernstein coefficients of v_q.
+// An ideal cube of edge h has E = 1 + volume_weight. The 9 shape points are
+// those of Verdict's scaled Jacobian.
+// With `wall` (always when eps = 0) the energy is +infinity unless every
+// coefficient is positive: a line search on it never accepts an invalid hex,
+// while eps > 0 keeps the energy and its gradient bounded near the wall.
+//
+// The gradient is exact: each d_p is a triple product of the columns of J_p,
+// the coefficients are a fixed linear map of the 27 d_p (applied transposed),
+// and the columns are fixed blends of the 12 edge vectors.
+// Cost: about 3000 flops a hex with the gradient, no allocation.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "femesh/quality/jacobian_bernstein.hpp"
+
+namespace femesh {
+
+struct HexBarrierParams {
+  // Regularisation of the determinants, relative to h^3. 0: the pure barrier.
+  double eps = 0.0;
+  // Weight of the volume terms against the shape terms.
+  double volume_weight = 0.5;
+  // +infinity unless every coefficient is > 0 (implied by eps = 0).
+  bool wall = false;
+};
+
+struct HexBarrierValue {
+  double energy = 0;           // +infinity behind the wall (a coefficient <= 0)
+  double min_coefficient = 0;  // smallest Bernstein coefficient of det J / h^3
+  // Verdict's: over the 8 corners and the centre; -1 if degenerate. Only
+  // from hex_validity (hex_barrier_energy leaves it 0: it costs 9 roots).
+  double min_scaled_jacobian = 0;
+};
+
+using HexGradient = std::array<Vec3, 8>;
+
+// x: the 8 corners (VTK order); inverse_size: 1 / h (h > 0, e.g. the mean edge
+// length of the hex in a reference state). If gradient is not null it is
+// overwritten with dE/dx (zero when the energy is infinite).
+HexBarrierValue hex_barrier_energy(const HexCorners& x, double inverse_size,
+                                   const HexBarrierParams& params, HexGradient* gradient);
+// The same for the hex of a mesh: corners nodes[hex[c]] (read in place).
+HexBarrierValue hex_barrier_energy(const std::vector<Vec3>& nodes, const Hex& hex,
+                                   double inverse_size, const HexBarrierParams& params,
+                                   HexGradient* gradient);
+
+// Only the validity measures (no energy): the smallest Bernstein coefficient
+// of det J / h^3 and Verdict's scaled Jacobian.
+HexBarrierValue hex_validity(const HexCorners& x, double inverse_size);
+HexBarrierValue hex_validity(const std::vector<Vec3>& nodes, const Hex& hex, double inverse_size);
+
+// The mean of the 12 edge lengths (the reference size h of a hex).
+double hex_mean_edge(const HexCorners& x);
+
+}  // namespace femesh

@@ -1,0 +1,24 @@
+// One metric's histogram as an inline SVG element, for the HTML report.
+//
+// histogram_svg(h, info) draws the bins of h as bars (rect.bar; rect.bar.outside
+// when the bin's centre lies outside info's acceptable range, which is shaded
+// as rect.acceptable), a baseline, the largest count and the range ends as
+// text; each bar's <title> gives its interval and count (a tooltip, no
+// script). The root is <svg class="histogram" data-metric="<info.name>">, with
+// no namespace URL, styled by the page's CSS. Bins and counts are drawn as
+// they are: the caller describes clipped tails and undefined values.
+#pragma once
+
+#include <string>
+
+#include "femesh/quality/hex_metric.hpp"
+#include "femesh/quality/quality_histogram.hpp"
+
+namespace femesh {
+
+std::string histogram_svg(const Histogram& h, const HexMetricInfo& info);
+
+// Escapes &, <, >, " and ' for HTML text and attributes.
+std::string html_escape(const std::string& s);
+
+}  // namespace femesh

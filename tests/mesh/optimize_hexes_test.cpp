@@ -1,0 +1,370 @@
+// Mesh optimization: the element energy's gradient, L-BFGS, and the optimizer's
+// promises: folds undone, a valid mesh kept valid with its worst scaled
+// Jacobian not lowered, surface nodes on the surface, fixed nodes bit for bit,
+// the phalanx's last invalid hex repaired, and the same result at any thread count.
+#include "femesh/mesh/optimize_hexes.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <random>
+
+#include "femesh/core/error.hpp"
+#include "femesh/mesh/block_grid.hpp"
+#include "femesh/mesh/hex_barrier_energy.hpp"
+#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/mesh/minimize_lbfgs.hpp"
+#include "femesh/mesh/untangle_hexes.hpp"
+#include "femesh/quality/hex_quality.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
+#include "femesh/surface/closest_point_on_triangle.hpp"
+#include "femesh/surface/read_surface.hpp"
+
+namespace femesh {
+namespace {
+
+const std::filesystem::path kData = FEMESH_SHARED_DATA;
+
+// A closed UV sphere of radius r (as in smoothing_test.cpp).
+TriangleSurface uv_sphere(double r, int n) {
+  TriangleSurface s;
+  s.points.push_back({0, 0, -r});
+  for (int i = 1; i < n; ++i) {
+    const double th = std::numbers::pi * i / n;
+    for (int j = 0; j < 2 * n; ++j) {
+      const double ph = std::numbers::pi * j / n;
+      s.points.push_back(
+          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), -r * std::cos(th)});
+    }
+  }
+  s.points.push_back({0, 0, r});
+  auto ring = [&](int i, int j) { return 1 + (i - 1) * 2 * n + (j % (2 * n)); };
+  for (int j = 0; j < 2 * n; ++j) s.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
+  for (int i = 1; i < n - 1; ++i)
+    for (int j = 0; j < 2 * n; ++j) {
+      s.triangles.push_back({ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
+      s.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)});
+    }
+  const Index top = static_cast<Index>(s.points.size() - 1);
+  for (int j = 0; j < 2 * n; ++j) s.triangles.push_back({top, ring(n - 1, j), ring(n - 1, j + 1)});
+  return s;
+}
+
+// An n^3 grid of the cube [0, n]^3 (unit cells), boundary nodes marked on the surface.
+HexMesh cube_grid(Index n) {
+  const BlockGrid g{{n, n, n}};
+  HexMesh m;
+  m.nodes.resize(g.num_nodes());
+  m.node_on_surface.assign(g.num_nodes(), 0);
+  for (Index k = 0; k < g.nk(); ++k)
+    for (Index j = 0; j < g.nj(); ++j)
+      for (Index i = 0; i < g.ni(); ++i) {
+        m.nodes[g.node(i, j, k)] = Vec3(i, j, k);
+        m.node_on_surface[g.node(i, j, k)] = g.on_boundary(i, j, k) ? 1 : 0;
+      }
+  for (Index k = 0; k < n; ++k)
+    for (Index j = 0; j < n; ++j)
+      for (Index i = 0; i < n; ++i) m.hexes.push_back(g.hex(i, j, k, false));
+  return m;
+}
+
+// Hexes not proven valid: a Bernstein coefficient of det J <= 0.
+Index num_not_proven_valid(const HexMesh& m) {
+  Index count = 0;
+  for (const Hex& h : m.hexes) {
+    HexCorners x;
+    for (int c = 0; c < 8; ++c) x[c] = m.nodes[h[c]];
+    count += min_jacobian_bound(x) > 0 ? 0 : 1;
+  }
+  return count;
+}
+
+double min_scaled_jacobian(const HexMesh& m) {
+  return summarize_quality(compute_hex_quality(m.nodes, m.hexes))[HexMetric::scaled_jacobian].min;
+}
+
+// Largest distance from a surface node to the surface, by brute force over the triangles.
+double max_surface_distance(const HexMesh& m, const TriangleSurface& s) {
+  double worst = 0;
+  for (Index n = 0; n < m.num_nodes(); ++n) {
+    if (!m.node_on_surface[n]) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Tri& t : s.triangles) {
+      const Vec3 c =
+          closest_point_on_triangle(m.nodes[n], s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+      best = std::min(best, (c - m.nodes[n]).squaredNorm());
+    }
+    worst = std::max(worst, std::sqrt(best));
+  }
+  return worst;
+}
+
+HexCorners unit_cube(double h) {
+  HexCorners x;
+  for (int c = 0; c < 8; ++c) {
+    const auto& uvw = hex::kCornerUvw[c];
+    x[c] = h * Vec3(uvw[0], uvw[1], uvw[2]);
+  }
+  return x;
+}
+
+HexCorners distorted_cube(unsigned seed, double amount) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-amount, amount);
+  HexCorners x = unit_cube(2.0);
+  for (Vec3& p : x) p += Vec3(u(rng), u(rng), u(rng));
+  return x;
+}
+
+TEST(HexBarrierEnergy, IsOnePlusTheVolumeWeightForAnIdealCube) {
+  const HexBarrierValue v =
+      hex_barrier_energy(unit_cube(3.0), 1.0 / 3.0, {.volume_weight = 0.5}, nullptr);
+  EXPECT_NEAR(v.energy, 1.5, 1e-14);
+  EXPECT_NEAR(v.min_coefficient, 1.0, 1e-14);
+  EXPECT_NEAR(hex_validity(unit_cube(3.0), 1.0 / 3.0).min_scaled_jacobian, 1.0, 1e-14);
+}
+
+TEST(HexBarrierEnergy, MeasuresAreBernsteinAndVerdict) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const HexCorners x = distorted_cube(seed, 0.9);
+    const HexBarrierValue v = hex_validity(x, 0.5);
+    EXPECT_NEAR(v.min_coefficient * 8.0, min_jacobian_bound(x), 1e-12);
+    const std::vector<Vec3> nodes(x.begin(), x.end());
+    const HexQuality q = compute_hex_quality(nodes, {Hex{0, 1, 2, 3, 4, 5, 6, 7}});
+    EXPECT_NEAR(v.min_scaled_jacobian, q[HexMetric::scaled_jacobian][0], 1e-12);
+  }
+}
+
+TEST(HexBarrierEnergy, GradientMatchesFiniteDifferences) {
+  // Valid hexes with the pure barrier, and folded ones with eps > 0.
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const bool folded = seed > 6;
+    const HexCorners x = distorted_cube(seed, folded ? 1.6 : 0.5);
+    const HexBarrierParams p{.eps = folded ? 0.3 : 0.0, .volume_weight = 0.7};
+    HexGradient g;
+    const HexBarrierValue v = hex_barrier_energy(x, 0.45, p, &g);
+    if (!std::isfinite(v.energy)) continue;  // a valid draw was invalid: nothing to check
+    const double h = 1e-6;
+    for (int c = 0; c < 8; ++c)
+      for (int d = 0; d < 3; ++d) {
+        HexCorners plus = x, minus = x;
+        plus[c][d] += h;
+        minus[c][d] -= h;
+        const double fd = (hex_barrier_energy(plus, 0.45, p, nullptr).energy -
+                           hex_barrier_energy(minus, 0.45, p, nullptr).energy) /
+                          (2 * h);
+        EXPECT_NEAR(g[c][d], fd, 1e-6 * std::max(1.0, std::abs(fd)))
+            << "seed " << seed << " corner " << c << " axis " << d;
+      }
+  }
+}
+
+TEST(HexBarrierEnergy, IsInfiniteForAnInvalidHexWithoutRegularisation) {
+  HexCorners x = unit_cube(1.0);
+  x[6] = Vec3(0.1, 0.1, 0.1);  // through the opposite corner
+  EXPECT_FALSE(std::isfinite(hex_barrier_energy(x, 1.0, {.eps = 0.0}, nullptr).energy));
+  EXPECT_TRUE(std::isfinite(hex_barrier_energy(x, 1.0, {.eps = 0.1}, nullptr).energy));
+}
+
+// Rosenbrock's function in n dimensions, unconstrained.
+class Rosenbrock final : public LbfgsProblem {
+ public:
+  double evaluate(std::span<const double> x, std::span<double> g) override {
+    double f = 0;
+    for (double& v : g) v = 0;
+    for (size_t i = 0; i + 1 < x.size(); ++i) {
+      const double a = x[i + 1] - x[i] * x[i], b = 1 - x[i];
+      f += 100 * a * a + b * b;
+      g[i] += -400 * a * x[i] - 2 * b;
+      g[i + 1] += 200 * a;
+    }
+    return f;
+  }
+  void step(std::span<const double> x, std::span<const double> d, double t,
+            std::span<double> out) override {
+    for (size_t i = 0; i < x.size(); ++i) out[i] = x[i] + t * d[i];
+  }
+  // A trust radius of 0.5 in every coordinate.
+  void limit(std::span<double> d) override {
+    double largest = 0;
+    for (double v : d) largest = std::max(largest, std::abs(v));
+    if (largest > 0.5)
+      for (double& v : d) v *= 0.5 / largest;
+  }
+};
+
+TEST(MinimizeLbfgs, FindsTheMinimumOfRosenbrock) {
+  Rosenbrock f;
+  std::vector<double> x(10, -1.2);
+  const LbfgsReport r = minimize_lbfgs(f, x, {.max_iterations = 500, .relative_tolerance = 0.0});
+  EXPECT_LT(r.energy_after, 1e-10);
+  for (double v : x) EXPECT_NEAR(v, 1.0, 1e-4);
+}
+
+TEST(OptimizeHexes, UntanglesAFoldedGridWithItsBoundaryFixedBitForBit) {
+  HexMesh m = cube_grid(8);
+  const BlockGrid g{{8, 8, 8}};
+  // Interior nodes pushed past their neighbours (unit cells): folds all around.
+  m.nodes[g.node(2, 2, 2)] += Vec3(1.4, 1.2, 0.9);
+  m.nodes[g.node(4, 4, 4)] -= Vec3(1.2, 1.1, 1.3);
+  m.nodes[g.node(6, 2, 5)] += Vec3(-1.3, 1.5, 0.0);
+  m.nodes[g.node(5, 6, 3)] += Vec3(0.0, -1.6, 1.2);
+  const HexMesh before = m;
+  const Index folded = num_not_proven_valid(m);
+  ASSERT_GT(folded, 8);
+  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
+  m.node_on_surface.clear();  // the boundary is fixed, not sliding
+  const OptimizeReport r = optimize_hexes(m, nullptr, fixed);
+  EXPECT_EQ(r.invalid_before, folded);
+  EXPECT_EQ(r.invalid_after, 0);
+  EXPECT_EQ(num_not_proven_valid(m), 0);
+  EXPECT_GT(r.untangle_passes, 0);
+  for (Index n = 0; n < m.num_nodes(); ++n)
+    if (fixed[n]) ASSERT_EQ(m.nodes[n], before.nodes[n]) << "node " << n;
+  EXPECT_NEAR(r.min_scaled_jacobian_after, min_scaled_jacobian(m), 1e-12);
+}
+
+TEST(OptimizeHexes, UntanglesWhatTheNodeWiseUntanglerCannotReach) {
+  // A whole layer of interior nodes pushed through the next one: every hex
+  // between them is inverted, and no single node can undo it.
+  HexMesh m = cube_grid(6);
+  const BlockGrid g{{6, 6, 6}};
+  for (Index j = 1; j < 6; ++j)
+    for (Index i = 1; i < 6; ++i) m.nodes[g.node(i, j, 3)].z() = 4.6;
+  ASSERT_GT(num_not_proven_valid(m), 20);
+  HexMesh local = m;
+  EXPECT_GT(untangle_hexes(local, nullptr).num_inverted_after, 0);  // boundary fixed there too
+  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
+  m.node_on_surface.clear();
+  const OptimizeReport r = optimize_hexes(m, nullptr, fixed);
+  EXPECT_EQ(r.invalid_after, 0);
+  EXPECT_EQ(num_not_proven_valid(m), 0);
+}
+
+TEST(OptimizeHexes, KeepsAValidMeshValidAndDoesNotLowerItsWorstScaledJacobian) {
+  HexMesh m = cube_grid(6);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  for (Index n = 0; n < m.num_nodes(); ++n)
+    if (!m.node_on_surface[n]) m.nodes[n] += Vec3(u(rng), u(rng), u(rng));
+  ASSERT_EQ(num_not_proven_valid(m), 0);
+  const double sj_before = min_scaled_jacobian(m);
+  const HexMesh before = m;
+  const OptimizeReport r = optimize_hexes(m, nullptr, {});  // boundary: on the surface, no surface
+  EXPECT_EQ(r.invalid_before, 0);
+  EXPECT_EQ(r.invalid_after, 0);
+  EXPECT_EQ(r.untangle_passes, 0);
+  EXPECT_EQ(num_not_proven_valid(m), 0);
+  const double sj_after = min_scaled_jacobian(m);
+  EXPECT_GE(sj_after, sj_before - 1e-12);
+  EXPECT_GT(sj_after, sj_before + 0.05);  // and it does improve the worst
+  EXPECT_NEAR(r.min_scaled_jacobian_before, sj_before, 1e-12);
+  EXPECT_NEAR(r.min_scaled_jacobian_after, sj_after, 1e-12);
+  EXPECT_GT(r.mean_scaled_jacobian_after, r.mean_scaled_jacobian_before);
+  for (Index n = 0; n < m.num_nodes(); ++n)
+    if (m.node_on_surface[n]) ASSERT_EQ(m.nodes[n], before.nodes[n]);
+}
+
+// An n^3 block grid around the origin whose boundary is projected onto a
+// sphere of radius 10, the interior a shrunken copy of the cube grid, its
+// middle node folded; the block's 8 corners fixed.
+struct SphereCase {
+  TriangleSurface surface = uv_sphere(10, 48);
+  ClosestPointIndex index{surface};
+  HexMesh mesh;
+  std::vector<std::uint8_t> fixed;
+
+  explicit SphereCase(Index n = 6) {
+    const BlockGrid g{{n, n, n}};
+    mesh = cube_grid(n);
+    fixed.assign(mesh.nodes.size(), 0);
+    for (Index k = 0; k <= n; ++k)
+      for (Index j = 0; j <= n; ++j)
+        for (Index i = 0; i <= n; ++i) {
+          const Index at = g.node(i, j, k);
+          const Vec3 c = (Vec3(i, j, k) - Vec3::Constant(n / 2.0)) * (2.0 / n);  // in [-1, 1]^3
+          mesh.nodes[at] = g.on_boundary(i, j, k) ? index.closest(20.0 * c).point : Vec3(5.0 * c);
+          const bool corner = (i == 0 || i == n) && (j == 0 || j == n) && (k == 0 || k == n);
+          fixed[at] = corner ? 1 : 0;
+        }
+    mesh.nodes[g.node(n / 2, n / 2, n / 2)] += Vec3(2.4, 2.0, 1.5) * (6.0 / n);
+  }
+};
+
+TEST(OptimizeHexes, SlidesSurfaceNodesOnTheSurfaceAndKeepsFixedNodes) {
+  SphereCase c;
+  const SurfaceConstraint surface{c.surface, c.index};
+  const HexMesh before = c.mesh;
+  ASSERT_GT(num_not_proven_valid(c.mesh), 0);
+  const double sj_before = min_scaled_jacobian(c.mesh);
+  const OptimizeReport r = optimize_hexes(c.mesh, &surface, c.fixed);
+  EXPECT_EQ(r.invalid_after, 0);
+  EXPECT_EQ(num_not_proven_valid(c.mesh), 0);
+  EXPECT_GT(min_scaled_jacobian(c.mesh), sj_before);
+  EXPECT_LE(max_surface_distance(c.mesh, c.surface), 1e-9 * 20.0);
+  Index moved_on_surface = 0;
+  for (Index n = 0; n < c.mesh.num_nodes(); ++n) {
+    if (c.fixed[n]) ASSERT_EQ(c.mesh.nodes[n], before.nodes[n]) << "node " << n;
+    if (c.mesh.node_on_surface[n] && c.mesh.nodes[n] != before.nodes[n]) ++moved_on_surface;
+  }
+  EXPECT_GT(moved_on_surface, 0);  // they did slide
+}
+
+TEST(OptimizeHexes, IsBitForBitTheSameAtAnyThreadCount) {
+  // Regions (the defaults) and the whole mesh at once; 14^3 hexes make
+  // several chunks of hexes, nodes and coordinates.
+  for (const OptimizeOptions& options :
+       {OptimizeOptions{}, OptimizeOptions{.untangle_rings = -1, .improve_rings = -1}}) {
+    auto run = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      SphereCase c(14);
+      const SurfaceConstraint surface{c.surface, c.index};
+      const OptimizeReport r = optimize_hexes(c.mesh, &surface, c.fixed, options);
+      EXPECT_GT(r.iterations, 0);
+      return c.mesh.nodes;
+    };
+    const std::vector<Vec3> one = run(1), two = run(2);
+    ASSERT_EQ(one.size(), two.size());
+    for (size_t n = 0; n < one.size(); ++n) ASSERT_EQ(one[n], two[n]) << "node " << n;
+  }
+}
+
+TEST(OptimizeHexes, RejectsFlagsOfTheWrongSize) {
+  HexMesh m = cube_grid(2);
+  EXPECT_THROW(optimize_hexes(m, nullptr, std::vector<std::uint8_t>(3, 0)), InputError);
+  m.hexes[0][3] = 1000;
+  EXPECT_THROW(optimize_hexes(m, nullptr, {}), InputError);
+}
+
+TEST(OptimizeHexes, RepairsThePhalanxThatNodeWiseUntanglingLeavesInvalid) {
+  const auto path = kData / "surfaces" / "phalanx_index_proximal.vtp";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
+  PhaseLog log;
+  MeshSurfaceResult r = mesh_surface(loaded.surface, {}, log);
+  ASSERT_GT(r.untangle.num_inverted_after, 0) << "the pipeline no longer leaves a fold here";
+  const ClosestPointIndex index(loaded.surface);
+  const SurfaceConstraint surface{loaded.surface, index};
+  const OptimizeReport o = optimize_hexes(r.mesh, &surface, {});
+  EXPECT_EQ(o.invalid_before, r.untangle.num_inverted_after);
+  EXPECT_EQ(o.invalid_after, 0);
+  EXPECT_EQ(num_not_proven_valid(r.mesh), 0);
+  const QualitySummary after = summarize_quality(compute_hex_quality(r.mesh.nodes, r.mesh.hexes));
+  EXPECT_EQ(after.num_nonpositive_jacobian, 0);
+  EXPECT_GT(after[HexMetric::scaled_jacobian].min, r.summary[HexMetric::scaled_jacobian].min);
+  EXPECT_GT(after[HexMetric::scaled_jacobian].min, 0.0);
+  const double diag = loaded.surface.bounds().diagonal();
+  for (Index n = 0; n < r.mesh.num_nodes(); ++n)
+    if (r.mesh.node_on_surface[n])
+      ASSERT_LE(std::sqrt(index.closest(r.mesh.nodes[n]).distance_squared), 1e-9 * diag);
+  std::cout << "phalanx: invalid " << o.invalid_before << " -> " << o.invalid_after << ", min SJ "
+            << o.min_scaled_jacobian_before << " -> " << o.min_scaled_jacobian_after << ", mean "
+            << o.mean_scaled_jacobian_before << " -> " << o.mean_scaled_jacobian_after << ", "
+            << o.iterations << " iterations, " << o.seconds << " s\n";
+}
+
+}  // namespace
+}  // namespace femesh
