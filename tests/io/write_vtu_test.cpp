@@ -86,6 +86,54 @@ TEST(IoWriteVtu, ArraysAsVtkSeesThem) {
   EXPECT_EQ(g->GetCellType(0), VTK_HEXAHEDRON);
 }
 
+TEST(IoWriteVtu, ExtraCellAndPointArrays) {
+  TempDir dir;
+  const HexMesh m = perturbed_grid(2, 1);  // 8 hexes, 27 nodes
+  std::vector<double> density(8);
+  std::vector<std::int32_t> material(8), flags(27);
+  for (size_t h = 0; h < 8; ++h) {
+    density[h] = 0.25 * static_cast<double>(h);
+    material[h] = static_cast<std::int32_t>(h % 3);
+  }
+  for (size_t n = 0; n < 27; ++n) flags[n] = n % 2 == 0 ? 1 : 0;
+  VtuWriteOptions options;
+  options.cell_arrays = {{"density", 1, &density}, {"material_id", 1, &material}};
+  options.point_arrays = {{"nset_fixed", 1, &flags}};
+  write_vtu(dir / "m.vtu", m, nullptr, options);
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((dir / "m.vtu").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  vtkDataArray* d = g->GetCellData()->GetArray("density");
+  vtkDataArray* id = g->GetCellData()->GetArray("material_id");
+  vtkDataArray* f = g->GetPointData()->GetArray("nset_fixed");
+  ASSERT_NE(d, nullptr);
+  ASSERT_NE(id, nullptr);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(d->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(id->GetDataType(), VTK_INT);
+  for (vtkIdType h = 0; h < 8; ++h) {
+    EXPECT_EQ(d->GetComponent(h, 0), density[static_cast<size_t>(h)]);
+    EXPECT_EQ(id->GetComponent(h, 0), material[static_cast<size_t>(h)]);
+  }
+  for (vtkIdType n = 0; n < 27; ++n) EXPECT_EQ(f->GetComponent(n, 0), flags[static_cast<size_t>(n)]);
+}
+
+TEST(IoWriteVtu, BadExtraArraysThrowAndLeaveNoFile) {
+  TempDir dir;
+  const HexMesh m = perturbed_grid(2, 1);
+  std::vector<double> short_array(7);
+  VtuWriteOptions options;
+  options.cell_arrays = {{"density", 1, &short_array}};
+  EXPECT_THROW(write_vtu(dir / "m.vtu", m, nullptr, options), InputError);
+  std::vector<std::int32_t> ids(8);
+  options.cell_arrays = {{"block_id", 1, &ids}};  // the built-in name
+  EXPECT_THROW(write_vtu(dir / "m.vtu", m, nullptr, options), InputError);
+  options.cell_arrays = {{"", 1, &ids}};
+  EXPECT_THROW(write_vtu(dir / "m.vtu", m, nullptr, options), InputError);
+  EXPECT_EQ(dir.num_entries(), 0u);
+}
+
 TEST(IoWriteVtu, MeshioReadsIt) {
   if (!test::have_meshio()) GTEST_SKIP() << "python3 with meshio not available";
   TempDir dir;

@@ -4,6 +4,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkIntArray.h>
@@ -17,6 +18,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <string>
+#include <variant>
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
@@ -75,6 +77,40 @@ void check_mesh(const std::string& where, const HexMesh& mesh, const HexQuality*
   }
 }
 
+size_t array_size(const VtuArray& a) {
+  return std::visit([](const auto* v) { return v == nullptr ? size_t{0} : v->size(); }, a.values);
+}
+
+void check_extra_arrays(const std::string& where, const std::vector<VtuArray>& arrays,
+                        size_t num_tuples, const char* what) {
+  for (const VtuArray& a : arrays) {
+    if (a.name.empty()) throw InputError(where, std::string("a ") + what + " array has no name");
+    if (a.components < 1) {
+      throw InputError(where, std::string(what) + " array '" + a.name +
+                                  "' has fewer than 1 component");
+    }
+    check_size(where, (std::string(what) + " array '" + a.name + "'").c_str(), array_size(a),
+               num_tuples * static_cast<size_t>(a.components));
+  }
+}
+
+void add_extra_arrays(const std::string& where, vtkDataSetAttributes* data,
+                      const std::vector<VtuArray>& arrays, size_t num_tuples) {
+  for (const VtuArray& a : arrays) {
+    if (data->HasArray(a.name.c_str()) != 0) {
+      throw InputError(where, "array '" + a.name + "' is written twice");
+    }
+    if (const auto* d = std::get_if<const std::vector<double>*>(&a.values)) {
+      data->AddArray(
+          view_array<vtkDoubleArray>(a.name.c_str(), (*d)->data(), num_tuples, a.components));
+    } else {
+      const auto* i = std::get<const std::vector<std::int32_t>*>(a.values);
+      data->AddArray(
+          view_array<vtkTypeInt32Array>(a.name.c_str(), i->data(), num_tuples, a.components));
+    }
+  }
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> make_grid(const HexMesh& mesh, const HexQuality* quality,
                                                vtkTypeInt32Array* offsets) {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -125,8 +161,12 @@ void write_vtu(const std::filesystem::path& path, const HexMesh& mesh, const Hex
                const VtuWriteOptions& options) {
   const std::string where = path.string();
   check_mesh(where, mesh, quality);
+  check_extra_arrays(where, options.cell_arrays, mesh.hexes.size(), "cell");
+  check_extra_arrays(where, options.point_arrays, mesh.nodes.size(), "point");
   vtkNew<vtkTypeInt32Array> offsets;  // the one array VTK needs that femesh does not hold
   const vtkSmartPointer<vtkUnstructuredGrid> grid = make_grid(mesh, quality, offsets);
+  add_extra_arrays(where, grid->GetCellData(), options.cell_arrays, mesh.hexes.size());
+  add_extra_arrays(where, grid->GetPointData(), options.point_arrays, mesh.nodes.size());
 
   write_atomically(path, [&](const std::filesystem::path& temp) {
     const VtkMessages vtk_messages;

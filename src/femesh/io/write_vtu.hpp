@@ -11,6 +11,9 @@
 //                          "block_id" (int32) and "block_ijk" (3 x int32) when
 //                          mesh.hex_block / mesh.hex_ijk are not empty
 //   point data             "on_surface" (uint8) when mesh.node_on_surface is not empty
+//   extra arrays           options.cell_arrays / options.point_arrays: any named
+//                          per-cell or per-node data (sets as 0/1 flags, material
+//                          ids, CT density and modulus), float64 or int32
 // read_hex_mesh reads block_id, block_ijk and on_surface back.
 //
 // Compression, measured on 10^6 hexes with quality (bench/io_quality_bench.cpp;
@@ -28,7 +31,11 @@
 // Cost: O(#N + #H); the arrays are handed to VTK without copies.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "femesh/mesh/hex_mesh.hpp"
 #include "femesh/quality/hex_quality.hpp"
@@ -37,12 +44,24 @@ namespace femesh {
 
 enum class VtuCompression { none, zlib, lz4 };
 
+// A named array with one tuple of `components` values per cell (or per node).
+// The writer views the values without copying: they must outlive the call.
+struct VtuArray {
+  std::string name;
+  int components = 1;
+  std::variant<const std::vector<double>*, const std::vector<std::int32_t>*> values;
+};
+
 struct VtuWriteOptions {
   // None by default: measured on 10^6 hexes, raw binary writes in 0.31 s
   // (255 MB) where zlib level 1 takes 6.5 s (199 MB); LZ4 (0.51 s, 238 MB)
   // needs the python lz4 module for meshio to read it.
   VtuCompression compression = VtuCompression::none;
   int compression_level = 1;  // 1 (fast) .. 9 (small), for zlib and lz4
+  // Extra data: each array has components * #H (or * #N) values; a name that
+  // repeats a built-in array's is an error.
+  std::vector<VtuArray> cell_arrays;
+  std::vector<VtuArray> point_arrays;
 };
 
 void write_vtu(const std::filesystem::path& path, const HexMesh& mesh,
