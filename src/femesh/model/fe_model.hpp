@@ -19,8 +19,8 @@
 // Element faces are numbered 0..5 as Abaqus's S1..S6 of a C3D8 / C3D20
 // (corner numbers 1-based as in the Abaqus manual):
 //   S1 = 1-2-3-4, S2 = 5-8-7-6, S3 = 1-5-6-2, S4 = 2-6-7-3, S5 = 3-7-8-4,
-//   S6 = 4-8-5-1 (each with the outward normal by the right-hand rule).
-// model/element_faces.hpp has the table.
+//   S6 = 4-8-5-1 (Abaqus's orders, whose right-hand normals point into the
+//   element). model/element_faces.hpp has the table, outward oriented.
 #pragma once
 
 #include <cstdint>
@@ -71,8 +71,8 @@ struct ElementSet {
 };
 
 struct ElementFace {
-  Index element = 0;       // model element index
-  std::uint8_t face = 0;   // 0..5 = S1..S6
+  Index element = 0;      // model element index
+  std::uint8_t face = 0;  // 0..5 = S1..S6
   bool operator==(const ElementFace&) const = default;
 };
 
