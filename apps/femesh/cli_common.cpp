@@ -61,4 +61,15 @@ std::string quality_table(const QualitySummary& s) {
   return out;
 }
 
+std::string optimize_line(const OptimizeSummary& o) {
+  if (!o.ran) return "";
+  const char* released = o.vertices_released   ? ", feature edges and vertices released"
+                         : o.features_released ? ", feature edges released"
+                                               : "";
+  return fmt::format(
+      "optimized: invalid {} -> {}, min scaled Jacobian {:.3f} -> {:.3f} ({:.2f} s{})\n",
+      o.invalid_before(), o.invalid_after(), o.features_fixed.min_scaled_jacobian_before,
+      o.last().min_scaled_jacobian_after, o.seconds(), released);
+}
+
 }  // namespace femesh::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "femesh/core/phase_log.hpp"
+#include "femesh/mesh/mesh_block_structure.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "femesh/surface/clean_surface.hpp"
 
@@ -33,5 +34,9 @@ nlohmann::json clean_json(const SurfaceCleanReport& c);
 // Quality summary as a human table: per metric min / mean / max, Verdict's
 // acceptable range and the count outside it; then the validity counts.
 std::string quality_table(const QualitySummary& s);
+
+// "optimized: invalid 3 -> 0, min scaled Jacobian -0.02 -> 0.31 (0.8 s)\n", or
+// "" if optimization did not run.
+std::string optimize_line(const OptimizeSummary& o);
 
 }  // namespace femesh::cli

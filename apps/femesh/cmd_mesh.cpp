@@ -27,6 +27,7 @@ struct MeshArgs {
   int smooth = SmoothOptions{}.iterations;
   int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
   bool untangle = true;
+  bool optimize = true;
   std::string interior = "harmonic";
   int guarded = 0;
   bool ogrid = false;
@@ -58,6 +59,7 @@ void run_mesh(const MeshArgs& a) {
                                        "\"; valid: harmonic, elliptic, transfinite");
   }
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
+  options.meshing.optimize = a.optimize;
   if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
   options.meshing.guarded.sweeps = a.guarded;
   if (a.ogrid) {
@@ -85,6 +87,7 @@ void run_mesh(const MeshArgs& a) {
     fmt::print("{}: {} nodes, {} hexes ({}x{}x{}), {:.2f} s\n", a.surface, r.mesh.num_nodes(),
                r.mesh.num_hexes(), r.divisions[0], r.divisions[1], r.divisions[2],
                log.total_seconds());
+    fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }
@@ -123,6 +126,9 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag(
       "--untangle,!--no-untangle", args->untangle,
       "Repair folded hexes by moving their nodes (default on; surface nodes stay on the surface)");
+  cmd->add_flag("--optimize,!--no-optimize", args->optimize,
+                "Untangle, then improve the worst hexes, by a barrier energy minimised over whole "
+                "regions (default on; feature edges stay unless a hex needs them to move)");
   CLI::Option* ogrid = cmd->add_flag(
       "--ogrid", args->ogrid,
       "Mesh an O-grid of the block: a core and a layer of 6 blocks, so no block edge lies on "

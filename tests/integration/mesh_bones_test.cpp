@@ -59,7 +59,10 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
   if (GetParam().ogrid) options.ogrid = OGrid{};
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   // Every hex proven valid everywhere (27 Bernstein coefficients), not only at corners.
-  EXPECT_EQ(r.untangle.num_inverted_after, 0);
+  EXPECT_EQ(r.summary.num_invalid, 0);
+  for (Index h = 0; h < r.mesh.num_hexes(); ++h) {
+    ASSERT_GT(r.quality.min_jacobian_bound[h], 0) << "hex " << h;
+  }
   if (GetParam().ogrid) EXPECT_EQ(r.exterior_faces.size(), 6u);  // the layer's outer faces
   ASSERT_TRUE(r.diagnosis.closed());
   ASSERT_GT(r.mesh.num_hexes(), 500);
@@ -95,8 +98,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.0},
                       BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5},
                       BoneCase{"lunate.vtp", 1000.0, 1.0}, BoneCase{"lunate.vtp", 1000.0, 1.5},
-                      BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.5, true},
-                      BoneCase{"lunate.vtp", 1000.0, 1.5, true}),
+                      BoneCase{"phalanx_index_proximal.vtp", 1000.0, 1.0, true},
+                      BoneCase{"lunate.vtp", 1000.0, 1.0, true}),
     [](const auto& info) {
       return std::filesystem::path(info.param.file).stem().string() + "_h" +
              std::to_string(static_cast<int>(info.param.element_size * 10)) +

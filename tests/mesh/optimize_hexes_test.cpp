@@ -344,8 +344,10 @@ TEST(OptimizeHexes, RepairsThePhalanxThatNodeWiseUntanglingLeavesInvalid) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
   const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
   PhaseLog log;
-  MeshSurfaceResult r = mesh_surface(loaded.surface, {}, log);
-  ASSERT_GT(r.untangle.num_inverted_after, 0) << "the pipeline no longer leaves a fold here";
+  MeshSurfaceOptions options;
+  options.meshing.optimize = false;  // the pipeline's own call is what this test checks
+  MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
+  ASSERT_GT(r.untangle.num_inverted_after, 0) << "the node-wise pass no longer leaves a fold here";
   const ClosestPointIndex index(loaded.surface);
   const SurfaceConstraint surface{loaded.surface, index};
   const OptimizeReport o = optimize_hexes(r.mesh, &surface, {});

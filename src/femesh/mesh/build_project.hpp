@@ -11,7 +11,11 @@
 //   "smooth"          int >= 0, at most this many surface smoothing sweeps (default 200)
 //   "interior_smooth" int >= 0, at most this many iterations of the interior's
 //                     harmonic solve (default 200; 0: transfinite interior)
-//   "untangle"        bool, repair folded hexes (default true; surface only)
+//   "untangle"        bool, repair folded hexes node by node (default true; surface only)
+//   "guarded_smooth"  int >= 0, sweeps of quality-guarded smoothing (default 0)
+//   "optimize"        bool, untangle and improve by optimize_hexes (default true;
+//                     surface only)
+//   "interior"        "harmonic" (default), "elliptic" or "transfinite"
 // Unknown keys are refused, naming them and the valid ones.
 //
 // Errors (InputError): a missing or unreadable surface (naming the file), bad

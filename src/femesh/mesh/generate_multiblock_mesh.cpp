@@ -332,7 +332,7 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       // phalanx's O-grid lost 26 % of its volume that way.
       for (const auto& [key, blocks] : exterior_edge_faces) {
         const std::vector<Index> chain = edge_chain(key);
-        fixed[chain.front()] = fixed[chain.back()] = 1;
+        fixed[chain.front()] = fixed[chain.back()] = kStructureVertexNode;
       }
       out.feature_node = fixed;
       std::vector<Index> free_nodes;

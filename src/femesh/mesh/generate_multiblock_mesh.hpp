@@ -65,11 +65,15 @@ struct MultiblockMesh {
   SmoothReport surface_smoothing;     // iterations spent, and the last RMS move
   HarmonicReport interior_smoothing;  // CG iterations, and the final residual
   WinslowReport elliptic;             // with InteriorMethod::elliptic
-  // With a surface, #N: 1 for the nodes smoothing kept in place (feature
-  // edges evened out along their curves, structure vertices); later stages
-  // that move surface nodes should keep them too. Empty without a surface.
+  // With a surface, #N: non-zero for the nodes smoothing kept in place:
+  // kFeatureEdgeNode on feature edges (evened out along their curves),
+  // kStructureVertexNode at structure vertices. Later stages that move
+  // surface nodes should keep them too. Empty without a surface.
   std::vector<std::uint8_t> feature_node;
 };
+
+inline constexpr std::uint8_t kFeatureEdgeNode = 1;
+inline constexpr std::uint8_t kStructureVertexNode = 2;
 
 // Throws InputError naming the edge if a block edge has no seed, or the block
 // if its edges along one axis disagree.

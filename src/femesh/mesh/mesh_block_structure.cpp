@@ -2,7 +2,44 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace femesh {
+namespace {
+
+void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingOptions& options,
+              PhaseLog& log) {
+  OptimizeSummary& o = r.optimize;
+  o.ran = true;
+  // Feature edges and structure vertices stay (they carry the block
+  // structure's shape on the bone); the other surface nodes slide.
+  o.features_fixed = log.run("optimize", [&] {
+    return optimize_hexes(r.mesh, surface, r.feature_node, options.optimizer);
+  });
+  if (o.features_fixed.invalid_after == 0 || !options.release_features) return;
+  // What is still invalid is untangled with fewer nodes held, and without the
+  // improvement phase, so the released nodes move only near invalid hexes:
+  // first the feature edges slide, then (an O-grid has no feature edges, but
+  // its vertices sit where the box's corners projected) the vertices too.
+  OptimizeOptions untangle_only = options.optimizer;
+  untangle_only.improve_passes = 0;
+  const bool has_feature_edges = std::find(r.feature_node.begin(), r.feature_node.end(),
+                                           kFeatureEdgeNode) != r.feature_node.end();
+  if (has_feature_edges) {
+    std::vector<std::uint8_t> vertices(r.feature_node.size(), 0);
+    for (size_t n = 0; n < vertices.size(); ++n) {
+      vertices[n] = r.feature_node[n] == kStructureVertexNode ? 1 : 0;
+    }
+    o.features_released = log.run("optimize, feature edges sliding", [&] {
+      return optimize_hexes(r.mesh, surface, vertices, untangle_only);
+    });
+    if (o.features_released->invalid_after == 0) return;
+  }
+  o.vertices_released = log.run("optimize, vertices sliding",
+                                [&] { return optimize_hexes(r.mesh, surface, {}, untangle_only); });
+}
+
+}  // namespace
 
 MeshingResult mesh_block_structure(const BlockStructure& structure,
                                    const SurfaceConstraint* surface, const MeshingOptions& options,
@@ -24,13 +61,17 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
       return guarded_smooth(r.mesh, surface, r.feature_node, options.guarded);
     });
   }
+  if (surface != nullptr && options.optimize) {
+    optimize(r, surface, options, log);
+  }
   r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
   r.summary = summarize_quality(r.quality);
-  if (r.summary.num_nonpositive_jacobian > 0) {
+  if (r.summary.num_invalid > 0) {
     r.warnings.push_back(fmt::format(
-        "{} of {} elements are invalid (Jacobian <= 0 at a corner); move, split or reseed the "
-        "blocks (femesh project), or try --oriented",
-        r.summary.num_nonpositive_jacobian, r.summary.num_hexes));
+        "{} of {} elements are invalid (det J is not positive everywhere in them); try another "
+        "block fit (--oriented, --ogrid) or size, or move, split or reseed the blocks (femesh "
+        "project)",
+        r.summary.num_invalid, r.summary.num_hexes));
   }
   return r;
 }

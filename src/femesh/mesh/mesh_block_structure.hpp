@@ -1,14 +1,25 @@
-// The meshing job on a block structure: mesh, repair, measure.
+// The meshing job on a block structure: mesh, repair, improve, measure.
 //
 // generate_multiblock_mesh (fitted to the surface if there is one) ->
-// untangling of folded hexes -> quality-guarded smoothing if asked (both
-// surface only: without a surface the blocks are meshed as they stand) ->
-// Verdict quality. Untangling that is skipped and
-// invalid elements (a corner Jacobian <= 0) become warnings, not errors.
-// `femesh mesh` (a one-block structure), `femesh project build` and (later)
-// the editor's server all run this one function.
+// node-wise untangling of folded hexes (untangle_hexes: fast, local) ->
+// quality-guarded smoothing if asked -> optimization (optimize_hexes: a
+// barrier energy over whole regions; on by default) -> Verdict quality.
+// The repair stages need a surface: without one the blocks are meshed as they
+// stand. Validity is det J > 0 in the whole element (the 27 Bernstein
+// coefficients); what is left invalid becomes a warning, not an error.
+//
+// Optimization keeps the structure vertices and the feature-edge nodes where
+// they are and lets every other surface node slide on the surface. If hexes
+// are still invalid after that, they are untangled again (without the
+// improvement phase, so released nodes move only near them) with the
+// feature-edge nodes sliding too, then with the structure vertices sliding as
+// well: a held node moves only where an element cannot be valid otherwise.
+// OptimizeSummary has each call's report. `femesh mesh` (a one-block
+// structure), `femesh project build` and the editor's server all run this one
+// function; the server turns optimization off while the user drags.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +27,7 @@
 #include "femesh/core/phase_log.hpp"
 #include "femesh/mesh/generate_multiblock_mesh.hpp"
 #include "femesh/mesh/guarded_smoothing.hpp"
+#include "femesh/mesh/optimize_hexes.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
 #include "femesh/quality/hex_quality.hpp"
 
@@ -25,11 +37,35 @@ struct MeshingOptions {
   MultiblockMeshOptions mesh{};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
+  bool optimize = true;
+  OptimizeOptions optimizer{};
+  // Release the feature-edge nodes for a second untangling if hexes are left
+  // invalid with them fixed.
+  bool release_features = true;
+};
+
+struct OptimizeSummary {
+  bool ran = false;
+  OptimizeReport features_fixed;                    // the first optimization
+  std::optional<OptimizeReport> features_released;  // feature edges sliding, if it ran
+  std::optional<OptimizeReport> vertices_released;  // every surface node sliding, if it ran
+  // The figures of the whole stage: before the first, after the last.
+  const OptimizeReport& last() const {
+    return vertices_released ? *vertices_released
+                             : (features_released ? *features_released : features_fixed);
+  }
+  Index invalid_before() const { return features_fixed.invalid_before; }
+  Index invalid_after() const { return last().invalid_after; }
+  double seconds() const {
+    return features_fixed.seconds + (features_released ? features_released->seconds : 0) +
+           (vertices_released ? vertices_released->seconds : 0);
+  }
 };
 
 struct MeshingResult : MultiblockMesh {
   UntangleReport untangle;
   GuardedSmoothReport guarded;
+  OptimizeSummary optimize;
   HexQuality quality;
   QualitySummary summary;
   std::vector<std::string> warnings;

@@ -41,6 +41,35 @@ nlohmann::json to_json(const GuardedSmoothReport& g) {
           {"min_scaled_jacobian_after", g.min_scaled_jacobian_after}};
 }
 
+nlohmann::json to_json(const OptimizeReport& o) {
+  return {{"invalid_before", o.invalid_before},
+          {"invalid_after", o.invalid_after},
+          {"min_scaled_jacobian_before", o.min_scaled_jacobian_before},
+          {"min_scaled_jacobian_after", o.min_scaled_jacobian_after},
+          {"mean_scaled_jacobian_before", o.mean_scaled_jacobian_before},
+          {"mean_scaled_jacobian_after", o.mean_scaled_jacobian_after},
+          {"untangle_passes", o.untangle_passes},
+          {"improve_passes", o.improve_passes},
+          {"iterations", o.iterations},
+          {"evaluations", o.evaluations},
+          {"nodes_put_back", o.nodes_put_back},
+          {"seconds", o.seconds}};
+}
+
+nlohmann::json to_json(const OptimizeSummary& o) {
+  if (!o.ran) return {{"ran", false}};
+  nlohmann::json j = {{"ran", true},
+                      {"invalid_before", o.invalid_before()},
+                      {"invalid_after", o.invalid_after()},
+                      {"features_fixed", to_json(o.features_fixed)}};
+  j["features_released"] =
+      o.features_released ? to_json(*o.features_released) : nlohmann::json(nullptr);
+  j["vertices_released"] =
+      o.vertices_released ? to_json(*o.vertices_released) : nlohmann::json(nullptr);
+  j["seconds"] = o.seconds();
+  return j;
+}
+
 nlohmann::json result_json(const MeshSurfaceResult& r) {
   nlohmann::json j;
   j["surface"] = to_json(r.diagnosis);
@@ -56,6 +85,7 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   j["smoothing"] = smoothing_json(r);
   j["untangle"] = to_json(r.untangle);
   j["guarded_smoothing"] = to_json(r.guarded);
+  j["optimize"] = to_json(r.optimize);
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
   return j;

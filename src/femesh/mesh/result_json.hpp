@@ -18,5 +18,7 @@ nlohmann::json smoothing_json(const MultiblockMesh& m);
 nlohmann::json mesh_counts_json(const HexMesh& mesh);
 nlohmann::json to_json(const UntangleReport& r);
 nlohmann::json to_json(const GuardedSmoothReport& g);
+nlohmann::json to_json(const OptimizeReport& o);
+nlohmann::json to_json(const OptimizeSummary& o);
 
 }  // namespace femesh
