@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "femesh/blocks/hex_convention.hpp"
+#include "femesh/mesh/node_hex_incidence.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
@@ -30,24 +31,6 @@ double inverse_volume_scale(const HexCorners& x) {
 // The smallest Bernstein coefficient of det J, relative to the hex's size^3.
 double scaled_jacobian_bound(const HexCorners& x) {
   return min_jacobian_bound(x) * inverse_volume_scale(x);
-}
-
-// Node-to-hex incidence in compressed rows.
-struct Incidence {
-  std::vector<Index> offsets, hexes;
-};
-
-Incidence node_hexes(Index num_nodes, const std::vector<Hex>& hexes) {
-  Incidence inc;
-  inc.offsets.assign(static_cast<size_t>(num_nodes) + 1, 0);
-  for (const Hex& h : hexes)
-    for (Index n : h) ++inc.offsets[n + 1];
-  for (Index n = 0; n < num_nodes; ++n) inc.offsets[n + 1] += inc.offsets[n];
-  inc.hexes.resize(inc.offsets.back());
-  std::vector<Index> fill(inc.offsets.begin(), inc.offsets.end() - 1);
-  for (Index h = 0; h < static_cast<Index>(hexes.size()); ++h)
-    for (Index n : hexes[h]) inc.hexes[fill[n]++] = h;
-  return inc;
 }
 
 // The Bernstein coefficients around one node as affine functions of its
@@ -99,7 +82,7 @@ constexpr int kAscentSteps = 8;
 
 class NodeOptimizer {
  public:
-  NodeOptimizer(HexMesh& mesh, const SurfaceConstraint* surface, const Incidence& inc,
+  NodeOptimizer(HexMesh& mesh, const SurfaceConstraint* surface, const NodeHexIncidence& inc,
                 double target)
       : mesh_(mesh), surface_(surface), inc_(inc), target_(target) {}
 
@@ -152,7 +135,7 @@ class NodeOptimizer {
     double incident_sum = 0;
     int num_incident = 0;
     for (Index a = inc_.offsets[n]; a < inc_.offsets[n + 1]; ++a) {
-      const Hex& h = mesh_.hexes[inc_.hexes[a]];
+      const Hex& h = mesh_.hexes[inc_.slots[a] / 8];
       const HexCorners corners = hex_corners(x, h);
       const int local = static_cast<int>(std::find(h.begin(), h.end(), n) - h.begin());
       for (const auto& e : hex::kEdges) {
@@ -268,7 +251,7 @@ class NodeOptimizer {
   std::vector<Vec3> active_;
   HexMesh& mesh_;
   const SurfaceConstraint* surface_;
-  const Incidence& inc_;
+  const NodeHexIncidence& inc_;
   double target_;
   AffineSet dets_;
   JacobianCoefficients value_{};
@@ -307,7 +290,7 @@ UntangleReport untangle_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
     return report;
   }
 
-  const Incidence inc = node_hexes(mesh.num_nodes(), mesh.hexes);
+  const NodeHexIncidence inc = node_hex_incidence(mesh.num_nodes(), mesh.hexes);
   NodeOptimizer optimizer(mesh, surface, inc, options.target_scaled_det);
   std::vector<std::uint8_t> queued(mesh.nodes.size(), 0), touched(state.size(), 0);
   std::vector<Index> queue, moved, changed;
@@ -349,7 +332,7 @@ UntangleReport untangle_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
     changed.clear();
     for (Index n : moved) {
       for (Index a = inc.offsets[n]; a < inc.offsets[n + 1]; ++a) {
-        const Index h = inc.hexes[a];
+        const Index h = inc.slots[a] / 8;
         if (!touched[h]) {
           touched[h] = 1;
           changed.push_back(h);
