@@ -19,7 +19,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel IOGeometry IOLegacy IOPLY IOXML FiltersCore FiltersVerdict)
+  CommonCore CommonDataModel IOGeometry IOImage IOLegacy IOPLY IOXML FiltersCore FiltersVerdict)
+# DICOM series (any transfer syntax, compressed ones too) are read with GDCM.
+find_package(GDCM 3 REQUIRED)
 
 add_subdirectory(src/femesh)
 add_subdirectory(apps/femesh)

@@ -9,6 +9,8 @@ packages=(
   # libraries
   libvtk9-dev libeigen3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libcgal-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # CT images: DICOM series through GDCM (compressed transfer syntaxes too)
+  libgdcm-dev libvtkgdcm-dev libgdcm-tools  # the tools: GDCM's CMake targets name them
   # real tools used by the tests and benchmarks
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
   # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)

@@ -7,7 +7,9 @@ add_executable(femesh
   cmd_info.cpp
   cmd_quality.cpp
   cmd_demo.cpp
-  cmd_project.cpp)
+  cmd_materials.cpp
+  cmd_project.cpp
+  cmd_project_model.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(femesh PRIVATE femesh_lib CLI11::CLI11)
 # `make` builds build/femesh: put the executable at the top of the build tree.

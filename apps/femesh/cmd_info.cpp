@@ -1,10 +1,12 @@
 // femesh info SURFACE : what a surface is and whether it can be meshed.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "femesh/image/read_image.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 #include "femesh/surface/read_surface.hpp"
 
@@ -19,7 +21,65 @@ struct InfoArgs {
 
 std::string yes_no(bool b) { return b ? "yes" : "no"; }
 
+// femesh info IMAGE: the geometry in LPS and in RAS, and the value range.
+void run_image_info(const InfoArgs& a) {
+  const ImageReadResult r = read_image_with_report(a.surface);
+  const CtImage& im = r.image;
+  const auto [lo, hi] = std::minmax_element(im.values.begin(), im.values.end());
+  auto geometry = [&](Frame f) {
+    const Mat3 c = frame_change(Frame::lps, f);
+    const Vec3 o = c * im.origin;
+    const Mat3 d = c * im.direction;
+    const Bounds b = im.physical_bounds();
+    const Vec3 p = c * b.min, q = c * b.max;
+    return nlohmann::json{
+        {"origin", {o[0], o[1], o[2]}},
+        {"direction",
+         {{d(0, 0), d(0, 1), d(0, 2)}, {d(1, 0), d(1, 1), d(1, 2)}, {d(2, 0), d(2, 1), d(2, 2)}}},
+        {"bounds",
+         {{std::min(p[0], q[0]), std::min(p[1], q[1]), p[2]},
+          {std::max(p[0], q[0]), std::max(p[1], q[1]), q[2]}}}};
+  };
+  nlohmann::json j{{"command", "info"},
+                   {"file", a.surface},
+                   {"format", r.format},
+                   {"file_frame", frame_name(r.file_frame)},
+                   {"dims", im.dims},
+                   {"spacing", {im.spacing[0], im.spacing[1], im.spacing[2]}},
+                   {"hu_range", {*lo, *hi}},
+                   {"lps", geometry(Frame::lps)},
+                   {"ras", geometry(Frame::ras)}};
+  if (a.flags.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  fmt::print("image        {} ({}, coordinates in {} by the format)\n", a.surface, r.format,
+             frame_name(r.file_frame));
+  fmt::print("voxels       {} x {} x {}\nspacing      {:.6g} x {:.6g} x {:.6g} mm\n", im.dims[0],
+             im.dims[1], im.dims[2], im.spacing[0], im.spacing[1], im.spacing[2]);
+  fmt::print("values       {:.6g} .. {:.6g} HU\n", *lo, *hi);
+  for (Frame f : {Frame::lps, Frame::ras}) {
+    const nlohmann::json g = geometry(f);
+    const auto& o = g["origin"];
+    const auto& d = g["direction"];
+    const auto& b = g["bounds"];
+    fmt::print("{} origin   [{:.6g}, {:.6g}, {:.6g}] (centre of voxel 0,0,0)\n", frame_name(f),
+               o[0].get<double>(), o[1].get<double>(), o[2].get<double>());
+    for (int r = 0; r < 3; ++r) {
+      fmt::print("{} dir {}    [{:.6g}, {:.6g}, {:.6g}]\n", frame_name(f), "xyz"[r],
+                 d[r][0].get<double>(), d[r][1].get<double>(), d[r][2].get<double>());
+    }
+    fmt::print("{} bounds   [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n", frame_name(f),
+               b[0][0].get<double>(), b[0][1].get<double>(), b[0][2].get<double>(),
+               b[1][0].get<double>(), b[1][1].get<double>(), b[1][2].get<double>());
+  }
+}
+
 void run_info(const InfoArgs& a) {
+  if (is_image_path(a.surface)) {
+    run_image_info(a);
+    return;
+  }
   PhaseLog log = make_phase_log(a.flags);
   const LoadedSurface loaded =
       log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
@@ -68,7 +128,10 @@ void register_info(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd =
       app.add_subcommand("info", "Describe a triangle surface: size, closedness, defects");
-  cmd->add_option("SURFACE", args->surface, "Surface file: .stl .obj .ply .vtk .vtp")->required();
+  cmd->add_option("SURFACE", args->surface,
+                  "Surface file: .stl .obj .ply .vtk .vtp; or a CT image (.nii .nii.gz .mha .mhd "
+                  ".nrrd .nhdr, a DICOM folder): its geometry in LPS and RAS")
+      ->required();
   cmd->add_option("--scale", args->scale, "Multiply coordinates by S (1000: metres to mm)");
   add_common_flags(*cmd, args->flags);
   cmd->callback([args] { run_info(*args); });

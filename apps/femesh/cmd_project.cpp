@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "cmd_project_model.hpp"
 #include "commands.hpp"
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/blocks/check_block_structure.hpp"
@@ -62,7 +63,10 @@ void run_new(const NewArgs& a) {
     p = new_project_from_surface(a.surface, a.scale, {.oriented = a.oriented, .padding = a.padding},
                                  seeds);
   }
-  if (p.surface) p.surface = path_for_project(*p.surface, a.output);
+  if (p.surface) {
+    p.name = part_name_for_surface(*p.surface);
+    p.surface = path_for_project(*p.surface, a.output);
+  }
   write_project(a.output, p);
   const BlockStructure& s = p.blocks();
   if (a.flags.json) {
@@ -411,6 +415,10 @@ struct BuildArgs {
 };
 
 void run_build(const BuildArgs& a) {
+  if (build_as_model(a.project, a.outputs)) {  // parts and a model: cmd_project_model.cpp
+    run_model_build(a.project, a.outputs, a.flags);
+    return;
+  }
   check_mesh_outputs(a.outputs);
   PhaseLog log = make_phase_log(a.flags);
   const ProjectFile p = log.run("read project", [&] { return read_project(a.project); });
@@ -430,6 +438,8 @@ void run_build(const BuildArgs& a) {
     j["mesh"]["exterior_block_faces"] = r.exterior_faces.size();
     j["smoothing"] = smoothing_json(r);
     j["untangle"] = to_json(r.untangle);
+    j["guarded_smoothing"] = to_json(r.guarded);
+    j["optimize"] = to_json(r.optimize);
     j["quality"] = to_json(r.summary);
     j["warnings"] = r.warnings;
     j["outputs"] = a.outputs;
@@ -438,6 +448,7 @@ void run_build(const BuildArgs& a) {
   } else {
     fmt::print("{}: {} blocks, {} nodes, {} hexes, {:.2f} s\n", a.project, p.blocks().num_blocks(),
                m.num_nodes(), m.num_hexes(), log.total_seconds());
+    fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }
@@ -489,13 +500,17 @@ void register_project(CLI::App& app) {
   cmd = project->add_subcommand("build", "Mesh a project's blocks (fitted to its surface, if any)");
   cmd->add_option("PROJECT", ba->project, "Project file NAME.femesh.json")->required();
   cmd->add_option("-o,--output", ba->outputs,
-                  "Output mesh, by extension: .inp (Abaqus) or .vtu; repeatable")
+                  "Output, by extension: .inp (Abaqus / CalculiX), .vtu, .feb (FEBio), .msh "
+                  "(Gmsh); repeatable. With a model definition or several parts, .inp is the "
+                  "complete model (docs/model.md)")
       ->required();
   add_common_flags(*cmd, ba->flags);
   cmd->footer(
       "Meshing options come from the project's \"meshing\" object: smooth, interior_smooth, "
       "untangle.");
   cmd->callback([ba] { run_build(*ba); });
+
+  register_project_model(*project);
 }
 
 }  // namespace femesh::cli

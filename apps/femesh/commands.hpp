@@ -5,10 +5,11 @@
 
 namespace femesh::cli {
 
-void register_mesh(CLI::App& app);     // femesh mesh SURFACE -o OUT...
-void register_info(CLI::App& app);     // femesh info SURFACE
-void register_quality(CLI::App& app);  // femesh quality MESH
-void register_demo(CLI::App& app);     // femesh demo [-o DIR]
-void register_project(CLI::App& app);  // femesh project new|edit|show|build
+void register_mesh(CLI::App& app);       // femesh mesh SURFACE -o OUT...
+void register_info(CLI::App& app);       // femesh info SURFACE
+void register_quality(CLI::App& app);    // femesh quality MESH
+void register_demo(CLI::App& app);       // femesh demo [-o DIR]
+void register_project(CLI::App& app);    // femesh project new|edit|show|build
+void register_materials(CLI::App& app);  // femesh materials MESH --image CT -o OUT...
 
 }  // namespace femesh::cli

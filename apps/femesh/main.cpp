@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   femesh::cli::register_quality(app);
   femesh::cli::register_demo(app);
   femesh::cli::register_project(app);
+  femesh::cli::register_materials(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,8 +7,11 @@
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/io/write_feb.hpp"
 #include "femesh/io/write_inp.hpp"
+#include "femesh/io/write_msh.hpp"
 #include "femesh/io/write_vtu.hpp"
+#include "femesh/model/add_part.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -42,6 +45,15 @@ void write_mesh_outputs(const std::vector<std::string>& paths, const HexMesh& me
       write_inp(p, mesh, InpWriteOptions{.heading = heading});
     } else if (ext == ".vtu") {
       write_vtu(p, mesh, &quality);
+    } else if (ext == ".feb" || ext == ".msh") {
+      FeModel model;
+      model.heading = heading;
+      add_part(model, mesh, {.name = "part"});
+      if (ext == ".feb") {
+        write_feb(p, model);
+      } else {
+        write_msh(p, model);
+      }
     }
   }
 }

@@ -10,7 +10,9 @@
 
 namespace femesh::cli {
 
-inline const std::vector<std::string> kMeshOutputExtensions = {".inp", ".vtu"};
+// .inp and .vtu: the mesh (io/write_inp.hpp, io/write_vtu.hpp); .feb and .msh:
+// a one-part model "part" with the whole-part sets of model/add_part.hpp.
+inline const std::vector<std::string> kMeshOutputExtensions = {".inp", ".vtu", ".feb", ".msh"};
 
 // Throws InputError unless every path has a known extension and a writable
 // directory: checked before meshing so a bad -o fails at once.

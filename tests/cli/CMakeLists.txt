@@ -12,3 +12,13 @@ add_test(NAME Cli.QualityReport
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/quality_report_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.QualityReport PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.Materials
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/materials_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Materials PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.ProjectModel
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/project_model_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.ProjectModel PROPERTIES TIMEOUT 600)

@@ -58,20 +58,20 @@ TEST(IoProject, MalformedFilesNameTheField) {
   };
   const nlohmann::json good = to_json(sample_project());
   nlohmann::json j = good;
-  j["femesh_project_version"] = 2;
+  j["femesh_project_version"] = 99;
   expect_error(j, "#/femesh_project_version");
   j = good;
   j.erase("femesh_project_version");
   expect_error(j, "#/femesh_project_version");
   j = good;
-  j["scale"] = -1;
-  expect_error(j, "#/scale");
+  j["parts"][0]["scale"] = -1;
+  expect_error(j, "#/parts/0/scale");
   j = good;
-  j["blocks"]["vertices"][2]["position"] = {1, 2};
-  expect_error(j, "#/blocks/vertices/2/position");
+  j["parts"][0]["blocks"]["vertices"][2]["position"] = {1, 2};
+  expect_error(j, "#/parts/0/blocks/vertices/2/position");
   j = good;
-  j["history"]["steps"][0]["edits"][0]["type"] = "twist";
-  expect_error(j, "#/history/steps/0/edits/0/type");
+  j["parts"][0]["history"]["steps"][0]["edits"][0]["type"] = "twist";
+  expect_error(j, "#/parts/0/history/steps/0/edits/0/type");
   test::write_text(file, "{ not json");
   EXPECT_THROW((void)read_project(file), InputError);
 }
@@ -81,8 +81,8 @@ TEST(IoProject, ProjectWithoutHistoryOrSurface) {
   ProjectFile p;
   write_project(dir / "p.femesh.json", p);
   nlohmann::json j = nlohmann::json::parse(test::read_text(dir / "p.femesh.json"));
-  EXPECT_TRUE(j["surface"].is_null());
-  j.erase("history");
+  EXPECT_TRUE(j["parts"][0]["surface"].is_null());
+  j["parts"][0].erase("history");
   test::write_text(dir / "p.femesh.json", j.dump());
   EXPECT_EQ(read_project(dir / "p.femesh.json"), p);
 }

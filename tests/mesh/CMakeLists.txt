@@ -6,5 +6,6 @@ femesh_add_test_exe(test_mesh
   mesh_surface_test.cpp
   guarded_smoothing_test.cpp
   winslow_nodes_test.cpp
-  multiblock_grading_test.cpp)
+  multiblock_grading_test.cpp
+  quadratic_hexes_test.cpp)
 femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)

@@ -2,3 +2,5 @@ add_test(NAME Solver.CalculixCompression
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Solver.CalculixCompression PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Models built in C++ (add_part, write_inp_model) and solved by CalculiX.
+femesh_add_test_exe(test_solver calculix_model_test.cpp)

@@ -2,6 +2,8 @@
 
 #include "femesh/blocks/block_topology.hpp"
 #include "femesh/blocks/edge_chains.hpp"
+#include "femesh/model/check_fe_model.hpp"
+#include "femesh/model/model_json.hpp"
 
 namespace femesh {
 namespace {
@@ -92,6 +94,19 @@ nlohmann::json describe_project(const ProjectFile& p) {
                   {"num_states", p.history.states().size()},
                   {"can_undo", p.history.can_undo()},
                   {"can_redo", p.history.can_redo()}};
+  // Every part (the fields above describe the first), and the model definition.
+  nlohmann::json parts = nlohmann::json::array();
+  for (Index i = 0; i < p.num_parts(); ++i) {
+    const ProjectPart& part = p.part(i);
+    parts.push_back({{"name", part.name},
+                     {"surface", part.surface ? nlohmann::json(*part.surface) : nlohmann::json()},
+                     {"scale", part.scale},
+                     {"element_type", element_type_name(part.element_type)},
+                     {"blocks", part.blocks().num_blocks()},
+                     {"hexes", num_hexes(part.blocks())}});
+  }
+  j["parts"] = parts;
+  j["model"] = to_json(p.model);
   return j;
 }
 

@@ -7,7 +7,9 @@
 // chains (a representative edge, divisions, grading, number of edges,
 // orientable), the validity check's diagnostics, and the hex count.
 // describe_project adds the project's surface, scale, meshing options and
-// history position. Ids are the stable ids edits take.
+// history position (of the first part), every part (name, surface, scale,
+// element type, blocks, hexes) and the model definition (model/model_json.hpp). Ids are the stable
+// ids edits take.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -13,6 +13,7 @@ target_sources(femesh_lib PRIVATE
   generate_multiblock_mesh.cpp
   mesh_block_structure.cpp
   mesh_surface.cpp
+  quadratic_hexes.cpp
   build_project.cpp
   result_json.cpp)
 target_sources(femesh_lib PRIVATE

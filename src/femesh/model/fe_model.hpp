@@ -126,6 +126,12 @@ struct OutputRequests {
   bool reaction_forces = true;  // nodal RF
   bool stresses = true;         // element S
   bool strains = false;         // element E
+  // Sets whose results also go to the solver's text output (the .dat of
+  // CalculiX and Abaqus: *NODE PRINT of U and RF with totals, *EL PRINT of S
+  // and E as requested above); the whole model always goes to the results
+  // file (*NODE FILE / *EL FILE). Names of node sets / element sets.
+  std::vector<std::string> print_node_sets;
+  std::vector<std::string> print_element_sets;
 };
 
 // A static step (*STATIC). Boundaries and loads of a step are in addition to

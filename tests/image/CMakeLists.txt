@@ -1,0 +1,5 @@
+femesh_add_test_exe(test_image
+  ct_materials_test.cpp
+  femur_ct_test.cpp
+  read_image_test.cpp
+  sample_elements_test.cpp)
