@@ -38,8 +38,9 @@ void run_demo(const DemoArgs& a) {
   options.seeds.element_size = 1.0;  // mm
   const MeshSurfaceResult r = mesh_surface(surface, options, log);
   print_warnings(r.warnings);
-  log.run("write",
-          [&] { write_mesh_outputs(outputs, r.mesh, r.quality, "femesh demo: sample phalanx"); });
+  log.run("write", [&] {
+    write_mesh_outputs(outputs, r.mesh, r.quality, {.heading = "femesh demo: sample phalanx"});
+  });
 
   if (a.flags.json) {
     nlohmann::json j = result_json(r);

@@ -7,8 +7,10 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/io/project_json.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
+#include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "mesh_outputs.hpp"
 #include "option_values.hpp"
@@ -28,6 +30,9 @@ struct MeshArgs {
   int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
   bool untangle = true;
   bool optimize = true;
+  std::string element_type = "C3D8";
+  std::vector<std::string> skins;
+  bool skin_triangles = false;
   std::string interior = "harmonic";
   int guarded = 0;
   bool ogrid = false;
@@ -38,7 +43,12 @@ struct MeshArgs {
 };
 
 void run_mesh(const MeshArgs& a) {
-  check_mesh_outputs(a.outputs);
+  check_mesh_outputs(a.outputs, a.skins);
+  const std::optional<ElementType> element_type = element_type_from_name(a.element_type);
+  if (!element_type) {
+    throw InputError("--element-type", "unknown type \"" + a.element_type +
+                                           "\"; valid: C3D8, C3D8R, C3D8I, C3D20, C3D20R");
+  }
   PhaseLog log = make_phase_log(a.flags);
   const LoadedSurface loaded =
       log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
@@ -71,8 +81,22 @@ void run_mesh(const MeshArgs& a) {
 
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   print_warnings(r.warnings);
-  log.run("write",
-          [&] { write_mesh_outputs(a.outputs, r.mesh, r.quality, "femesh mesh of " + a.surface); });
+  log.run("write", [&] {
+    // Quadratic elements put their boundary mid-edge nodes on the surface.
+    const bool quadratic = nodes_per_element(*element_type) == 20;
+    std::optional<ClosestPointIndex> index;
+    std::optional<SurfaceConstraint> surface;
+    if (quadratic) {
+      index.emplace(loaded.surface);
+      surface.emplace(SurfaceConstraint{loaded.surface, *index});
+    }
+    write_mesh_outputs(a.outputs, r.mesh, r.quality,
+                       {.heading = "femesh mesh of " + a.surface,
+                        .element_type = *element_type,
+                        .surface = surface ? &*surface : nullptr,
+                        .skins = a.skins,
+                        .skin_triangles = a.skin_triangles});
+  });
 
   if (a.flags.json) {
     nlohmann::json j = result_json(r);
@@ -126,6 +150,16 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag(
       "--untangle,!--no-untangle", args->untangle,
       "Repair folded hexes by moving their nodes (default on; surface nodes stay on the surface)");
+  cmd->add_option("--element-type", args->element_type,
+                  "Element type of .inp, .feb, .msh and .vtu outputs: C3D8, C3D8R, C3D8I, or "
+                  "quadratic C3D20, C3D20R (mid-edge nodes of the boundary on the surface)")
+      ->capture_default_str();
+  cmd->add_option("--skin", args->skins,
+                  "Also write the exterior as a surface mesh: .inp (S4 shells), .stl, .vtp")
+      ->type_name("FILE");
+  cmd->add_flag("--skin-triangles", args->skin_triangles,
+                "The exterior as triangles (S3 in .inp), each quad split along its shorter "
+                "diagonal");
   cmd->add_flag("--optimize,!--no-optimize", args->optimize,
                 "Untangle, then improve the worst hexes, by a barrier energy minimised over whole "
                 "regions (default on; feature edges stay unless a hex needs them to move)");

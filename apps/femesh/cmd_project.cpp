@@ -426,7 +426,8 @@ void run_build(const BuildArgs& a) {
   print_warnings(r.warnings);
   const HexMesh& m = r.mesh;
   log.run("write", [&] {
-    write_mesh_outputs(a.outputs, m, r.quality, "femesh project build of " + a.project);
+    write_mesh_outputs(a.outputs, m, r.quality,
+                       {.heading = "femesh project build of " + a.project});
   });
   if (a.flags.json) {
     nlohmann::json j;

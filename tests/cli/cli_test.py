@@ -180,6 +180,50 @@ class GoodInput(unittest.TestCase):
             self.assertNotEqual(p.returncode, 0)
             self.assertIn("--interior", p.stderr)
 
+    def test_optimize_quadratic_elements_and_skin(self):
+        import meshio
+        import numpy as np
+        with tempfile.TemporaryDirectory() as d:
+            femesh("demo", "-o", d, "--quiet")
+            stl = os.path.join(d, "sample_phalanx.stl")
+            inp, msh = os.path.join(d, "q.inp"), os.path.join(d, "q.msh")
+            skin, shell = os.path.join(d, "skin.stl"), os.path.join(d, "skin.inp")
+            p = femesh("mesh", stl, "--divisions", "5,5,12", "--element-type", "C3D20",
+                       "-o", inp, "-o", msh, "--skin", skin, "--skin", shell, "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            m = json.loads(p.stdout)
+            # The optimizer ran, reported, and left no invalid hex.
+            self.assertTrue(m["optimize"]["ran"])
+            self.assertEqual(m["optimize"]["invalid_after"], 0)
+            self.assertEqual(m["quality"]["num_invalid"], 0)
+            hexes = m["mesh"]["hexes"]
+            q = meshio.read(inp)
+            self.assertEqual(sum(len(c.data) for c in q.cells if c.type == "hexahedron20"), hexes)
+            self.assertEqual(q.cells[0].data.shape[1], 20)
+            g = meshio.read(msh)
+            self.assertEqual(sum(len(c.data) for c in g.cells if c.type == "hexahedron20"), hexes)
+            # The skin: a closed triangle surface, two triangles per boundary quad.
+            s = meshio.read(skin)
+            tris = np.concatenate([c.data for c in s.cells if c.type == "triangle"])
+            # STL repeats points per triangle: weld them by position first.
+            pts = {tuple(np.round(x, 6)) for x in s.points}
+            self.assertEqual(len(tris) % 2, 0)
+            self.assertEqual(len(pts) - len(tris) * 3 // 2 + len(tris), 2)  # Euler: genus 0
+            with open(shell) as f:
+                text = f.read()
+            self.assertIn("TYPE=S4", text)
+            block = text.split("TYPE=S4")[1].split("\n*")[0].strip().splitlines()[1:]
+            self.assertEqual(len(block), len(tris) // 2)  # one S4 per boundary quad
+            p = femesh("mesh", stl, "--element-type", "C3D27", "-o", inp)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("--element-type", p.stderr)
+            p = femesh("mesh", stl, "--skin", os.path.join(d, "skin.obj"), "-o", inp)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("skin.obj", p.stderr)
+            p = femesh("mesh", stl, "--divisions", "5,5,12", "--no-optimize", "-o", inp, "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertFalse(json.loads(p.stdout)["optimize"]["ran"])
+
     def test_open_surface_warns_naming_the_defect(self):
         surface = os.path.join(DATA, "surfaces", "phalanx_index_proximal_lowres_open.vtp")
         if not os.path.exists(surface):
