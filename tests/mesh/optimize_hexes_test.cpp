@@ -22,36 +22,14 @@
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "support/uv_sphere.hpp"
 
 namespace femesh {
 namespace {
 
 const std::filesystem::path kData = FEMESH_SHARED_DATA;
 
-// A closed UV sphere of radius r (as in smoothing_test.cpp).
-TriangleSurface uv_sphere(double r, int n) {
-  TriangleSurface s;
-  s.points.push_back({0, 0, -r});
-  for (int i = 1; i < n; ++i) {
-    const double th = std::numbers::pi * i / n;
-    for (int j = 0; j < 2 * n; ++j) {
-      const double ph = std::numbers::pi * j / n;
-      s.points.push_back(
-          {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), -r * std::cos(th)});
-    }
-  }
-  s.points.push_back({0, 0, r});
-  auto ring = [&](int i, int j) { return 1 + (i - 1) * 2 * n + (j % (2 * n)); };
-  for (int j = 0; j < 2 * n; ++j) s.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
-  for (int i = 1; i < n - 1; ++i)
-    for (int j = 0; j < 2 * n; ++j) {
-      s.triangles.push_back({ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
-      s.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)});
-    }
-  const Index top = static_cast<Index>(s.points.size() - 1);
-  for (int j = 0; j < 2 * n; ++j) s.triangles.push_back({top, ring(n - 1, j), ring(n - 1, j + 1)});
-  return s;
-}
+using test::uv_sphere;
 
 // An n^3 grid of the cube [0, n]^3 (unit cells), boundary nodes marked on the surface.
 HexMesh cube_grid(Index n) {

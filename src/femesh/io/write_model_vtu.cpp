@@ -5,21 +5,19 @@
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
-#include <vtkErrorCode.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
 #include <string>
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/core/vtk_messages.hpp"
+#include "femesh/io/write_vtu.hpp"
 #include "femesh/model/check_fe_model.hpp"
 
 namespace femesh {
@@ -112,23 +110,7 @@ void write_model_vtu(const std::filesystem::path& path, const FeModel& m) {
     grid->GetPointData()->AddArray(flags(s.name, num_nodes, s.nodes));
   }
 
-  write_atomically(path, [&](const std::filesystem::path& temp) {
-    const VtkMessages vtk_messages;
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputData(grid);
-    writer->SetFileName(temp.c_str());
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetHeaderTypeToUInt64();
-    writer->SetIdTypeToInt32();
-    writer->SetCompressorTypeToNone();
-    if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError ||
-        vtk_messages.has_errors()) {
-      std::string reason = vtk_messages.first_error();
-      if (reason.empty()) reason = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
-      throw InputError(where, "VTK could not write the file: " + reason);
-    }
-  });
+  write_vtk_grid(path, grid);
 }
 
 }  // namespace femesh

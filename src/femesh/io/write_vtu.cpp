@@ -86,8 +86,8 @@ void check_extra_arrays(const std::string& where, const std::vector<VtuArray>& a
   for (const VtuArray& a : arrays) {
     if (a.name.empty()) throw InputError(where, std::string("a ") + what + " array has no name");
     if (a.components < 1) {
-      throw InputError(where, std::string(what) + " array '" + a.name +
-                                  "' has fewer than 1 component");
+      throw InputError(where,
+                       std::string(what) + " array '" + a.name + "' has fewer than 1 component");
     }
     check_size(where, (std::string(what) + " array '" + a.name + "'").c_str(), array_size(a),
                num_tuples * static_cast<size_t>(a.components));
@@ -168,6 +168,12 @@ void write_vtu(const std::filesystem::path& path, const HexMesh& mesh, const Hex
   add_extra_arrays(where, grid->GetCellData(), options.cell_arrays, mesh.hexes.size());
   add_extra_arrays(where, grid->GetPointData(), options.point_arrays, mesh.nodes.size());
 
+  write_vtk_grid(path, grid, options);
+}
+
+void write_vtk_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid,
+                    const VtuWriteOptions& options) {
+  const std::string where = path.string();
   write_atomically(path, [&](const std::filesystem::path& temp) {
     const VtkMessages vtk_messages;
     vtkNew<vtkXMLUnstructuredGridWriter> writer;

@@ -40,6 +40,8 @@
 #include "femesh/mesh/hex_mesh.hpp"
 #include "femesh/quality/hex_quality.hpp"
 
+class vtkUnstructuredGrid;
+
 namespace femesh {
 
 enum class VtuCompression { none, zlib, lz4 };
@@ -63,6 +65,13 @@ struct VtuWriteOptions {
   std::vector<VtuArray> cell_arrays;
   std::vector<VtuArray> point_arrays;
 };
+
+// Writes any VTK unstructured grid to `path` as write_vtu does (appended raw
+// binary, 64-bit headers, 32-bit ids, options.compression), atomically;
+// throws InputError naming `path` with VTK's message if VTK fails. Shared by
+// every .vtu writer (io/write_model_vtu.hpp).
+void write_vtk_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid,
+                    const VtuWriteOptions& options = {});
 
 void write_vtu(const std::filesystem::path& path, const HexMesh& mesh,
                const HexQuality* quality = nullptr, const VtuWriteOptions& options = {});
