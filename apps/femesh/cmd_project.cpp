@@ -1,6 +1,7 @@
 // femesh project new|edit|show|build : a project file (NAME.femesh.json) of a
 // block structure, edited step by step with undo/redo, then meshed.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -88,6 +89,7 @@ void run_new(const NewArgs& a) {
 
 struct EditArgs {
   std::string project;
+  std::string part;  // empty: the first part
   std::string gesture;
   CommonFlags flags;
   // Set by the verb's callback; the edit command's callback applies it.
@@ -125,28 +127,38 @@ void run_edit(const EditArgs& a) {
     throw InputError(a.extras.front(), "unknown edit verb; valid: " + valid);
   }
   ProjectFile p = read_project(a.project);
+  Index part_index = 0;
+  if (!a.part.empty()) {
+    part_index = p.find_part(a.part);
+    if (part_index < 0) {
+      throw InputError("--part", "no part \"" + a.part + "\" in " + a.project + "; parts: " +
+                                     fmt::format("{}", fmt::join(p.part_names(), ", ")));
+    }
+  }
+  History& history = p.part(part_index).history;
   std::string what;
   if (a.edit) {
-    p.history.apply(*a.edit, a.gesture);
+    history.apply(*a.edit, a.gesture);
     what = edit_type_name(*a.edit);
   } else if (a.history_move == "undo") {
-    p.history.undo();
+    history.undo();
     what = "undo";
   } else {
-    p.history.redo();
+    history.redo();
     what = "redo";
   }
   write_project(a.project, p);  // only after the edit succeeded
-  const BlockStructure& s = p.blocks();
+  const BlockStructure& s = history.current();
   const std::vector<Diagnostic> ds = check_block_structure(s);
   if (a.flags.json) {
     nlohmann::json j;
     j["command"] = "project edit";
     j["project"] = a.project;
+    j["part"] = p.part(part_index).name;
     j["action"] = what;
     if (a.edit) j["edit"] = to_json(*a.edit);
-    j["cursor"] = p.history.cursor();
-    j["num_states"] = p.history.states().size();
+    j["cursor"] = history.cursor();
+    j["num_states"] = history.states().size();
     j["blocks"] = s.num_blocks();
     j["vertices"] = s.num_vertices();
     j["hexes"] = num_hexes(s);
@@ -154,7 +166,7 @@ void run_edit(const EditArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     fmt::print("{}: {} (step {} of {}): {} blocks, {} vertices, {} hexes\n", a.project, what,
-               p.history.cursor(), p.history.states().size() - 1, s.num_blocks(), s.num_vertices(),
+               history.cursor(), history.states().size() - 1, s.num_blocks(), s.num_vertices(),
                num_hexes(s));
     for (const Diagnostic& d : ds) {
       fmt::print("{}: {}: {}\n", d.severity == Severity::error ? "error" : "warning", d.item,
@@ -177,6 +189,7 @@ void register_edit(CLI::App& project) {
   CLI::App* cmd = project.add_subcommand(
       "edit", "Apply one edit (or undo/redo) to a project file; a failed edit changes nothing");
   cmd->add_option("PROJECT", args->project, "Project file NAME.femesh.json")->required();
+  cmd->add_option("--part", args->part, "The part whose blocks to edit (default: the first)");
   cmd->add_option("--gesture", args->gesture,
                   "Gesture id: consecutive edits with the same id undo as one step");
   add_common_flags(*cmd, args->flags);

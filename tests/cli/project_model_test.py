@@ -305,6 +305,15 @@ class ModelCase(unittest.TestCase):
         self.assert_fails(["project", "part", "add", project, "--name", "lunate", "--surface",
                            self.surface("lunate.vtp")], "part 'lunate'", "duplicate name",
                           project=project)
+        # Block edits reach any part with --part; an unknown part changes nothing.
+        self.assert_fails(["project", "edit", project, "--part", "nope", "split", "0", "--axis",
+                           "w"], "--part", "nope", project=project)
+        edit = json.loads(self.run_ok("project", "edit", project, "--part", "lunate", "split", "0",
+                                      "--axis", "w", "--json").stdout)
+        self.assertEqual(edit["part"], "lunate")
+        self.assertEqual(edit["blocks"], 2)
+        show = json.loads(self.run_ok("project", "show", project, "--json").stdout)
+        self.assertEqual([p["blocks"] for p in show["parts"]], [1, 2])
         # --help of every verb works.
         for verb in ("nset", "elset", "surface", "material", "section", "bc", "load", "pressure",
                      "step"):
