@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "femesh/mesh/quadratic_hexes.hpp"
 #include "support/structured_hex_grid.hpp"
 
 namespace femesh {
@@ -30,19 +31,8 @@ TEST(ElementFaces, FaceCornersPointOutwardAndMatchAbaqusLabels) {
 }
 
 TEST(ElementFaces, MidEdgesSitBetweenConsecutiveCorners) {
-  // C3D20 mid-edge node 8 + e lies on edge e of this list.
-  const std::array<std::array<int, 2>, 12> edges = {{{0, 1},
-                                                     {1, 2},
-                                                     {2, 3},
-                                                     {3, 0},
-                                                     {4, 5},
-                                                     {5, 6},
-                                                     {6, 7},
-                                                     {7, 4},
-                                                     {0, 4},
-                                                     {1, 5},
-                                                     {2, 6},
-                                                     {3, 7}}};
+  // C3D20 mid-edge node 8 + e lies on edge e of the C3D20 edge order.
+  const auto& edges = kHexEdgeCorners;
   for (size_t f = 0; f < 6; ++f) {
     for (size_t i = 0; i < 4; ++i) {
       const int a = kFaceCorners[f][i], b = kFaceCorners[f][(i + 1) % 4];
