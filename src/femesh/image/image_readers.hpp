@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "femesh/core/vtk_messages.hpp"
 #include "femesh/image/ct_image.hpp"
 #include "femesh/image/image_frame.hpp"
 
@@ -33,5 +34,11 @@ void set_axes_from_matrix(CtImage& image, const Mat3& index_to_physical, const s
 // naming `where` if the sizes disagree or there are no scalars.
 void copy_vtk_scalars(const vtkImageData& data, CtImage& image, double slope, double intercept,
                       const std::string& where);
+
+// After a VTK reader's Update(): throws InputError naming `where` ("VTK could
+// not read the <format> file: <VTK's first error>") if the reader reported an
+// error code or printed an error.
+void check_vtk_read(const std::string& where, const VtkMessages& messages, unsigned long error_code,
+                    const char* format);
 
 }  // namespace femesh::detail

@@ -173,5 +173,13 @@ void copy_vtk_scalars(const vtkImageData& data_in, CtImage& image, double slope,
   }
 }
 
+void check_vtk_read(const std::string& where, const VtkMessages& messages, unsigned long error_code,
+                    const char* format) {
+  if (!messages.has_errors() && error_code == 0) return;
+  std::string reason = messages.error_summary();
+  if (reason.empty()) reason = "unreadable (truncated or corrupt?)";
+  throw InputError(where, std::string("VTK could not read the ") + format + " file: " + reason);
+}
+
 }  // namespace detail
 }  // namespace femesh

@@ -106,11 +106,7 @@ RawImage read_metaimage(const std::filesystem::path& path) {
   vtk_messages.watch(reader);
   reader->SetFileName(path.c_str());
   reader->Update();
-  if (vtk_messages.has_errors() || reader->GetErrorCode() != 0) {
-    std::string reason = vtk_messages.error_summary();
-    if (reason.empty()) reason = "unreadable (truncated or corrupt?)";
-    throw InputError(where, "VTK could not read the MetaImage file: " + reason);
-  }
+  detail::check_vtk_read(where, vtk_messages, reader->GetErrorCode(), "MetaImage");
   vtkImageData* data = reader->GetOutput();
   int dims[3];
   data->GetDimensions(dims);

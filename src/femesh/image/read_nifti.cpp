@@ -25,11 +25,7 @@ RawImage read_nifti(const std::filesystem::path& path) {
   if (reader->CanReadFile(path.c_str()) == 0) throw InputError(where, "not a NIfTI file");
   reader->SetFileName(path.c_str());
   reader->Update();
-  if (vtk_messages.has_errors() || reader->GetErrorCode() != 0) {
-    std::string reason = vtk_messages.error_summary();
-    if (reason.empty()) reason = "unreadable (truncated or corrupt?)";
-    throw InputError(where, "VTK could not read the NIfTI file: " + reason);
-  }
+  detail::check_vtk_read(where, vtk_messages, reader->GetErrorCode(), "NIfTI");
   vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();
   for (int d = 4; d <= 7 && d <= header->GetDim(0); ++d) {
     if (header->GetDim(d) > 1) {

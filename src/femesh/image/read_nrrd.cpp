@@ -46,11 +46,7 @@ RawImage read_nrrd(const std::filesystem::path& path) {
   if (reader->CanReadFile(path.c_str()) == 0) throw InputError(where, "not a NRRD file");
   reader->SetFileName(path.c_str());
   reader->Update();
-  if (vtk_messages.has_errors() || reader->GetErrorCode() != 0) {
-    std::string reason = vtk_messages.error_summary();
-    if (reason.empty()) reason = "unreadable (truncated or corrupt?)";
-    throw InputError(where, "VTK could not read the NRRD file: " + reason);
-  }
+  detail::check_vtk_read(where, vtk_messages, reader->GetErrorCode(), "NRRD");
   vtkImageData* data = reader->GetOutput();
   int dims[3];
   data->GetDimensions(dims);
