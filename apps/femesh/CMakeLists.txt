@@ -7,7 +7,9 @@ add_executable(femesh
   cmd_info.cpp
   cmd_quality.cpp
   cmd_demo.cpp
+  ct_material_options.cpp
   cmd_materials.cpp
+  cmd_project_materials.cpp
   cmd_project.cpp
   cmd_project_model.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)

@@ -8,6 +8,7 @@
 //   .feb   the same model for FEBio (write_feb): a material per domain
 //   .vtu   the mesh with cell data hu, density, modulus, material_id, num_voxels
 //   .json  the materials table and the summary (the --json summary, as a file)
+//   .html  the quality report with the moduli's histogram and the materials table
 // Settings may come from --settings FILE (a "materials" object, ct_materials_json.hpp);
 // options given on the command line override it.
 #include <fmt/format.h>
@@ -17,9 +18,11 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "ct_material_options.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/image/ct_material_sections.hpp"
+#include "femesh/image/ct_materials.hpp"
 #include "femesh/image/ct_materials_json.hpp"
 #include "femesh/image/read_image.hpp"
 #include "femesh/io/read_hex_mesh.hpp"
@@ -28,6 +31,8 @@
 #include "femesh/io/write_vtu.hpp"
 #include "femesh/mesh/build_project.hpp"
 #include "femesh/model/add_part.hpp"
+#include "femesh/quality/check_hex_topology.hpp"
+#include "femesh/quality/quality_report_html.hpp"
 #include "option_values.hpp"
 
 namespace femesh::cli {
@@ -37,13 +42,7 @@ struct MaterialsArgs {
   std::string input;
   std::string settings_file;
   std::vector<std::string> outputs;
-  // Overrides of the settings (empty / NaN: not given).
-  std::string image, image_frame, surface_frame, method, power_law, law, binning, boundaries,
-      bin_modulus, poisson_ratios;
-  double alpha = NAN, beta = NAN, min_density = NAN, min_modulus = NAN, gap = NAN,
-         homogeneous_modulus = NAN, poisson = NAN, metal_threshold = NAN;
-  int gauss_points = 0, bins = 0;
-  bool density = false;
+  CtMaterialArgs ct;  // overrides of the settings
   std::string part_name = "bone";
   CommonFlags flags;
 };
@@ -72,91 +71,15 @@ CtMaterialSettings settings_of(const MaterialsArgs& a) {
     if (j.contains("materials")) j = j["materials"];
     where = a.settings_file;
   }
-  if (!a.image.empty()) j["image"] = a.image;
-  if (!a.image_frame.empty()) j["image_frame"] = a.image_frame;
-  if (!a.surface_frame.empty()) j["surface_frame"] = a.surface_frame;
-  if (!a.method.empty()) j["method"] = a.method;
-  if (a.gauss_points != 0) j["gauss_points"] = a.gauss_points;
-  if (!std::isnan(a.alpha)) j["calibration"]["alpha"] = a.alpha;
-  if (!std::isnan(a.beta)) j["calibration"]["beta"] = a.beta;
-  if (!std::isnan(a.min_density)) j["calibration"]["min_density"] = a.min_density;
-  if (!a.power_law.empty()) j["power_law"] = a.power_law;
-  if (!a.law.empty()) {
-    const std::vector<double> v = parse_numbers(a.law, "--law");
-    if (v.size() != 3) throw InputError("--law", "expected a,b,c (E = a + b rho^c)");
-    j["power_law"] = {{"a", v[0]}, {"b", v[1]}, {"c", v[2]}};
-  }
-  if (!std::isnan(a.min_modulus)) j["min_modulus"] = a.min_modulus;
-  if (!a.binning.empty()) j["binning"]["method"] = a.binning;
-  if (a.bins != 0) j["binning"]["num_bins"] = a.bins;
-  if (!a.boundaries.empty())
-    j["binning"]["boundaries"] = parse_numbers(a.boundaries, "--boundaries");
-  if (!std::isnan(a.gap)) j["binning"]["gap"] = a.gap;
-  if (!a.bin_modulus.empty()) j["binning"]["bin_modulus"] = a.bin_modulus;
-  if (!std::isnan(a.homogeneous_modulus))
-    j["binning"]["homogeneous_modulus"] = a.homogeneous_modulus;
-  if (!std::isnan(a.poisson)) j["poisson_ratio"] = a.poisson;
-  if (!a.poisson_ratios.empty())
-    j["poisson_ratios"] = parse_numbers(a.poisson_ratios, "--poisson-ratios");
-  if (a.density) j["density"] = true;
-  if (!std::isnan(a.metal_threshold)) j["metal_threshold"] = a.metal_threshold;
-  if (!j.contains("image")) throw InputError("--image", "is required (a CT image or DICOM folder)");
-  if (!j.contains("calibration")) {
-    throw InputError("--alpha",
-                     "the density calibration rho = alpha + beta * HU is required "
-                     "(--alpha, --beta from your phantom)");
-  }
   // Errors name the JSON pointer; on the command line, name the option too.
-  return ct_material_settings_from_json(j, where, "");
-}
-
-nlohmann::json summary_json(const CtMaterialSettings& s, const ImageReadResult& image,
-                            const ElementCtValues& v, const MaterialBins& bins) {
-  nlohmann::json table = nlohmann::json::array();
-  for (size_t b = 0; b < bins.bins.size(); ++b) {
-    const MaterialBin& m = bins.bins[b];
-    table.push_back({{"id", b},
-                     {"modulus", m.modulus},
-                     {"poisson_ratio", m.poisson_ratio},
-                     {"density", m.density},
-                     {"num_elements", m.num_elements},
-                     {"modulus_min", m.lo},
-                     {"modulus_max", m.hi}});
-  }
-  auto range = [](const std::vector<double>& x) {
-    const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-    double sum = 0;
-    for (double y : x) sum += y;
-    return nlohmann::json{{"min", *lo}, {"mean", sum / x.size()}, {"max", *hi}};
-  };
-  nlohmann::json metal{{"threshold", s.sampling.metal_threshold},
-                       {"num_voxels", v.metal.num_voxels},
-                       {"num_elements", v.metal.num_elements}};
-  if (v.metal.num_voxels > 0) {
-    metal["max_hu"] = v.metal.max_hu;
-    metal["bounds"] = {{v.metal.bounds.min[0], v.metal.bounds.min[1], v.metal.bounds.min[2]},
-                       {v.metal.bounds.max[0], v.metal.bounds.max[1], v.metal.bounds.max[2]}};
-  }
-  return {{"settings", to_json(s)},
-          {"image",
-           {{"format", image.format},
-            {"file_frame", frame_name(image.file_frame)},
-            {"dims", image.image.dims}}},
-          {"num_elements", v.hu.size()},
-          {"num_fallback", v.num_fallback},
-          {"hu", range(v.hu)},
-          {"density", range(v.density)},
-          {"modulus", range(v.modulus)},
-          {"metal", metal},
-          {"units", {{"modulus", "MPa"}, {"density", "g/cm^3"}, {"hu", "HU"}}},
-          {"materials", table}};
+  return ct_material_settings_from_json(merge_ct_material_options(j, a.ct), where, "");
 }
 
 void run_materials(const MaterialsArgs& a) {
   for (const std::string& o : a.outputs) {
     const std::string ext = extension_of(o);
-    if (ext != ".inp" && ext != ".feb" && ext != ".vtu" && ext != ".json") {
-      throw InputError(o, "unknown output extension (valid: .inp, .feb, .vtu, .json)");
+    if (ext != ".inp" && ext != ".feb" && ext != ".vtu" && ext != ".json" && ext != ".html") {
+      throw InputError(o, "unknown output extension (valid: .inp, .feb, .vtu, .json, .html)");
     }
     check_writable(o);
   }
@@ -175,27 +98,14 @@ void run_materials(const MaterialsArgs& a) {
   }
   const ImageReadResult image = log.run(
       "read image", [&] { return read_image_with_report(s.image, {.file_frame = s.image_frame}); });
-  SamplingOptions sampling = s.sampling;
-  sampling.mesh_frame = s.surface_frame;
-  const ElementCtValues v = log.run(
-      "sample", [&] { return sample_elements(mesh, image.image, s.density_modulus, sampling); });
-  const MaterialBins bins =
-      log.run("bin", [&] { return bin_materials(v.modulus, v.density, s.binning); });
-  if (v.metal.num_voxels > 0) {
-    const Bounds& b = v.metal.bounds;
-    warnings.push_back(fmt::format(
-        "{} voxels above {} HU (metal?) in {} elements, up to {} HU, within [{:.4g}, {:.4g}, "
-        "{:.4g}] .. [{:.4g}, {:.4g}, {:.4g}] (LPS mm)",
-        v.metal.num_voxels, s.sampling.metal_threshold, v.metal.num_elements, v.metal.max_hu,
-        b.min[0], b.min[1], b.min[2], b.max[0], b.max[1], b.max[2]));
-  }
-  if (v.num_fallback > 0) {
-    warnings.push_back(fmt::format(
-        "{} elements contain no voxel centre: their HU is integrated (gauss_hu) instead",
-        v.num_fallback));
-  }
+  const CtMaterialsResult ct =
+      log.run("sample and bin", [&] { return compute_ct_materials(mesh, s, image); });
+  const ElementCtValues& v = ct.values;
+  const MaterialBins& bins = ct.bins;
+  for (const std::string& w : ct.warnings) warnings.push_back(w);
   print_warnings(warnings);
-  const nlohmann::json summary = summary_json(s, image, v, bins);
+  nlohmann::json summary = to_json(ct, s);
+  summary["warnings"] = warnings;
 
   log.run("write", [&] {
     FeModel model;
@@ -221,6 +131,11 @@ void run_materials(const MaterialsArgs& a) {
         write_vtu(o, mesh, nullptr, options);
       } else if (ext == ".json") {
         write_file_atomically(o, summary.dump(2) + "\n");
+      } else if (ext == ".html") {
+        const HexQuality q = compute_hex_quality(mesh.nodes, mesh.hexes);
+        QualityReport r = make_quality_report(a.input, mesh, q, check_hex_topology(mesh));
+        r.materials = report_materials(ct, s, a.part_name);
+        write_quality_report_html(o, r);
       } else if (ext == ".inp") {
         ensure_model();
         write_inp_model(o, model);
@@ -236,7 +151,6 @@ void run_materials(const MaterialsArgs& a) {
     j["command"] = "materials";
     j["input"] = a.input;
     j["outputs"] = a.outputs;
-    j["warnings"] = warnings;
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
     return;
@@ -263,42 +177,13 @@ void register_materials(CLI::App& app) {
   cmd->add_option("MESH_OR_PROJECT", a->input,
                   "Hex mesh (.vtu .vtk .inp) or project (.femesh.json)")
       ->required();
-  cmd->add_option("--image", a->image, "CT: .nii .nii.gz .mha .mhd .nrrd .nhdr or a DICOM folder");
-  cmd->add_option("-o,--output", a->outputs, "Outputs: .inp .feb .vtu .json (several allowed)")
+  cmd->add_option("-o,--output", a->outputs,
+                  "Outputs: .inp .feb .vtu .json .html (quality report with the moduli), "
+                  "several allowed")
       ->required();
   cmd->add_option("--settings", a->settings_file,
                   "JSON settings (a \"materials\" object, docs/materials.md); options override it");
-  cmd->add_option("--image-frame", a->image_frame,
-                  "Frame of the image file's coordinates: auto (default: NIfTI ras, others lps), "
-                  "lps, ras");
-  cmd->add_option("--surface-frame", a->surface_frame,
-                  "Frame of the mesh's coordinates: lps (default) or ras");
-  cmd->add_option("--method", a->method,
-                  "voxel_mean, voxel_median, voxel_max, gauss_hu (default), gauss_modulus");
-  cmd->add_option("--gauss-points", a->gauss_points,
-                  "Gauss points per direction, 1..5 (default 3)");
-  cmd->add_option("--alpha", a->alpha, "Calibration rho = alpha + beta HU: alpha (g/cm^3)");
-  cmd->add_option("--beta", a->beta, "Calibration: beta (g/cm^3 per HU)");
-  cmd->add_option("--min-density", a->min_density, "Clamp density below (g/cm^3, default 0)");
-  cmd->add_option("--power-law", a->power_law,
-                  "Preset: morgan2003_femoral_neck (default), morgan2003_proximal_tibia, "
-                  "morgan2003_vertebra, morgan2003_greater_trochanter, morgan2003_pooled");
-  cmd->add_option("--law", a->law, "Custom E = a + b rho^c as a,b,c (MPa, g/cm^3)")
-      ->excludes("--power-law");
-  cmd->add_option("--min-modulus", a->min_modulus, "Clamp modulus below (MPa, default 1)");
-  cmd->add_option("--binning", a->binning,
-                  "equal_width (default), equal_count, boundaries, gap, homogeneous");
-  cmd->add_option("--bins", a->bins, "Number of bins (equal_width, equal_count; default 10)");
-  cmd->add_option("--boundaries", a->boundaries, "Bin limits in MPa, increasing: b1,b2,...");
-  cmd->add_option("--gap", a->gap, "Gap value in MPa (gap binning, default 100)");
-  cmd->add_option("--bin-modulus", a->bin_modulus, "A bin's modulus: mean (default) or max");
-  cmd->add_option("--homogeneous-modulus", a->homogeneous_modulus,
-                  "Homogeneous binning: this modulus (MPa) instead of the mean");
-  cmd->add_option("--poisson", a->poisson, "Poisson's ratio of every material (default 0.3)");
-  cmd->add_option("--poisson-ratios", a->poisson_ratios, "One Poisson's ratio per material");
-  cmd->add_flag("--density", a->density, "Write *DENSITY (tonne/mm^3) for each material");
-  cmd->add_option("--metal-threshold", a->metal_threshold,
-                  "Warn about voxels above this HU inside elements (default 3000)");
+  add_ct_material_options(*cmd, a->ct);
   cmd->add_option("--part-name", a->part_name, "Name of the part in .inp / .feb (default bone)");
   add_common_flags(*cmd, a->flags);
   cmd->callback([a] { run_materials(*a); });

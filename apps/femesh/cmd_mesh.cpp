@@ -30,10 +30,12 @@ struct MeshArgs {
   int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
   bool untangle = true;
   bool optimize = true;
+  bool restore_validity = MeshingOptions{}.restore_validity;
   std::string element_type = "C3D8";
   std::vector<std::string> skins;
   bool skin_triangles = false;
   std::string interior = "harmonic";
+  std::string projection = "closest";
   int guarded = 0;
   bool ogrid = false;
   double ogrid_core = OGrid{}.core;
@@ -68,8 +70,17 @@ void run_mesh(const MeshArgs& a) {
     throw InputError("--interior", "unknown method \"" + a.interior +
                                        "\"; valid: harmonic, elliptic, transfinite");
   }
+  if (a.projection == "lines") {
+    options.meshing.mesh.projection = Projection::along_grid_lines;
+  } else if (a.projection == "closest") {
+    options.meshing.mesh.projection = Projection::closest_point;
+  } else {
+    throw InputError("--projection",
+                     "unknown method \"" + a.projection + "\"; valid: closest, lines");
+  }
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
   options.meshing.optimize = a.optimize;
+  options.meshing.restore_validity = a.restore_validity;
   if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
   options.meshing.guarded.sweeps = a.guarded;
   if (a.ogrid) {
@@ -143,6 +154,10 @@ void register_mesh(CLI::App& app) {
                   "Interior nodes: harmonic (converged Laplacian), elliptic (then Winslow), or "
                   "transfinite (as interpolated)")
       ->capture_default_str();
+  cmd->add_option("--projection", args->projection,
+                  "How the block's outer nodes first reach the surface: closest (point), or "
+                  "lines (along the grid lines: an O-grid's radial lines from the core)")
+      ->capture_default_str();
   cmd->add_option("--guarded-smooth", args->guarded,
                   "Sweeps of quality-guarded smoothing of the finished mesh (a move is kept only "
                   "if it does not lower the local minimum scaled Jacobian)")
@@ -163,6 +178,9 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag("--optimize,!--no-optimize", args->optimize,
                 "Untangle, then improve the worst hexes, by a barrier energy minimised over whole "
                 "regions (default on; feature edges stay unless a hex needs them to move)");
+  cmd->add_flag("--restore-validity,!--no-restore-validity", args->restore_validity,
+                "If hexes are still invalid, let their boundary nodes leave the surface as "
+                "little as makes them valid (default off; a warning says how far)");
   CLI::Option* ogrid = cmd->add_flag(
       "--ogrid", args->ogrid,
       "Mesh an O-grid of the block: a core and a layer of 6 blocks, so no block edge lies on "

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "cmd_project_materials.hpp"
 #include "cmd_project_model.hpp"
 #include "commands.hpp"
 #include "femesh/blocks/blocks_json.hpp"
@@ -415,6 +416,12 @@ void run_show(const ShowArgs& a) {
     fmt::print("  {}: {}: {}\n", d.severity == Severity::error ? "error" : "warning", d.item,
                d.message);
   }
+  for (Index i = 0; i < p.num_parts(); ++i) {
+    const nlohmann::json& m = p.part(i).materials;
+    if (m.is_null()) continue;
+    fmt::print("CT materials of part {}: image {}, {}\n", p.part(i).name,
+               m.value("image", std::string("?")), m.value("method", std::string("gauss_hu")));
+  }
   fmt::print("history: step {} of {}{}{}\n", p.history.cursor(), p.history.states().size() - 1,
              p.history.can_undo() ? ", can undo" : "", p.history.can_redo() ? ", can redo" : "");
 }
@@ -525,6 +532,7 @@ void register_project(CLI::App& app) {
   cmd->callback([ba] { run_build(*ba); });
 
   register_project_model(*project);
+  register_project_materials(*project);
 }
 
 }  // namespace femesh::cli

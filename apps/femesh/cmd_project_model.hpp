@@ -15,12 +15,14 @@ namespace femesh::cli {
 void register_project_model(CLI::App& project);
 
 // True when `project build` must write a model (several parts, a model
-// definition, or an output only a model has: .feb, .msh).
+// definition, CT materials, or an output only a model has: .feb, .msh).
 bool build_as_model(const std::string& project, const std::vector<std::string>& outputs);
 
-// project build of a model: every part meshed, the definition evaluated, each
-// output written by extension (.inp CalculiX/Abaqus deck, .feb FEBio, .msh
-// Gmsh; .vtu the model's mesh with its sets, io/write_model_vtu.hpp).
+// project build of a model: every part meshed, the definition evaluated, CT
+// materials applied, each output written by extension (.inp CalculiX/Abaqus
+// deck, .feb FEBio, .msh Gmsh; .vtu the model's mesh with its sets,
+// io/write_model_vtu.hpp, and the CT values hu, density, modulus, num_voxels
+// of parts with CT materials).
 void run_model_build(const std::string& project, const std::vector<std::string>& outputs,
                      const CommonFlags& flags);
 

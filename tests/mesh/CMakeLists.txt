@@ -7,5 +7,7 @@ femesh_add_test_exe(test_mesh
   guarded_smoothing_test.cpp
   winslow_nodes_test.cpp
   multiblock_grading_test.cpp
-  quadratic_hexes_test.cpp)
+  quadratic_hexes_test.cpp
+  project_along_test.cpp
+  restore_validity_test.cpp)
 femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)

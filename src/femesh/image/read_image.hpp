@@ -10,8 +10,10 @@
 //   .mha, .mhd      MetaImage (vtkMetaImageReader for the voxels; the header's
 //                   Offset, ElementSpacing and TransformMatrix read here,
 //                   since VTK 9.1 ignores the direction). LPS, as ITK writes.
-//   .nrrd, .nhdr    NRRD (vtkNrrdReader for the voxels: raw, ascii, gzip);
-//                   "space directions", "space origin" and "space" read here.
+//   .nrrd, .nhdr    NRRD, read here (read_nrrd.cpp: VTK 9.1's reader takes
+//                   narrow volumes for vector data): raw, gzip, ascii, any
+//                   scalar type, detached headers; "space directions",
+//                   "space origin" and "space".
 //                   LPS unless "space" says right-anterior-superior.
 //   a directory     a DICOM series through GDCM (every transfer syntax GDCM
 //                   decodes: JPEG, JPEG-LS, JPEG 2000, RLE), slices sorted by

@@ -103,7 +103,8 @@ nlohmann::json describe_project(const ProjectFile& p) {
                      {"scale", part.scale},
                      {"element_type", element_type_name(part.element_type)},
                      {"blocks", part.blocks().num_blocks()},
-                     {"hexes", num_hexes(part.blocks())}});
+                     {"hexes", num_hexes(part.blocks())},
+                     {"materials", part.materials}});
   }
   j["parts"] = parts;
   j["model"] = to_json(p.model);

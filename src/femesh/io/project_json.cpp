@@ -9,6 +9,7 @@
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/image/ct_materials_json.hpp"
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
 #include "femesh/model/model_json.hpp"
@@ -27,6 +28,7 @@ json part_json(const ProjectPart& p) {
   j["element_type"] = element_type_name(p.element_type);
   j["blocks"] = to_json(p.blocks());
   j["meshing"] = p.meshing;
+  if (!p.materials.is_null()) j["materials"] = p.materials;
   j["history"] = to_json(p.history);
   return j;
 }
@@ -52,6 +54,11 @@ ProjectPart part_from_json(const json& j, const std::string& pointer) {
   if (const auto m = j.find("meshing"); m != j.end()) {
     if (!m->is_object()) fail("/meshing", "expected an object of meshing options");
     p.meshing = *m;
+  }
+  if (const auto m = j.find("materials"); m != j.end() && !m->is_null()) {
+    // Checked now (errors name the pointer), applied when the project is built.
+    (void)ct_material_settings_from_json(*m, "", pointer + "/materials");
+    p.materials = *m;
   }
   if (const auto t = j.find("element_type"); t != j.end()) {
     const auto type = t->is_string() ? element_type_from_name(t->get<std::string>()) : std::nullopt;
@@ -148,12 +155,12 @@ ProjectFile project_from_json(const json& j, const std::string& where) {
       const std::string pointer = "/parts/" + std::to_string(i);
       if ((*parts)[i].is_object()) {
         for (const auto& [key, value] : (*parts)[i].items()) {
-          const std::vector<std::string> valid = {"name",   "surface", "scale",  "element_type",
-                                                  "blocks", "meshing", "history"};
+          const std::vector<std::string> valid = {"name",   "surface", "scale",     "element_type",
+                                                  "blocks", "meshing", "materials", "history"};
           if (std::find(valid.begin(), valid.end(), key) == valid.end())
             fail(pointer + "/" + key,
                  "unknown key; valid: name, surface, scale, element_type, "
-                 "blocks, meshing, history");
+                 "blocks, meshing, materials, history");
         }
       }
       ProjectPart part = part_from_json((*parts)[i], pointer);

@@ -37,6 +37,9 @@ struct ProjectPart {
   History history;                     // history.current() is the block structure
   nlohmann::json meshing = nlohmann::json::object();  // meshing options, passed through
   ElementType element_type = ElementType::C3D8;
+  // CT materials of the part (image/ct_materials_json.hpp; its "image" relative
+  // to the project file), checked when read; null: none.
+  nlohmann::json materials = nullptr;
 
   const BlockStructure& blocks() const { return history.current(); }
   bool operator==(const ProjectPart&) const = default;

@@ -42,7 +42,8 @@ vtkNew<vtkUnsignedCharArray> flags(const std::string& name, vtkIdType n,
 
 }  // namespace
 
-void write_model_vtu(const std::filesystem::path& path, const FeModel& m) {
+void write_model_vtu(const std::filesystem::path& path, const FeModel& m,
+                     const VtuWriteOptions& options) {
   const std::string where = path.string();
   check_fe_model(m, where);
   for (const ElementSet& s : m.element_sets) {
@@ -110,7 +111,8 @@ void write_model_vtu(const std::filesystem::path& path, const FeModel& m) {
     grid->GetPointData()->AddArray(flags(s.name, num_nodes, s.nodes));
   }
 
-  write_vtk_grid(path, grid);
+  add_vtu_arrays(where, grid, options);
+  write_vtk_grid(path, grid, options);
 }
 
 }  // namespace femesh

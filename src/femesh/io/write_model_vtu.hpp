@@ -19,10 +19,14 @@
 
 #include <filesystem>
 
+#include "femesh/io/write_vtu.hpp"
 #include "femesh/model/fe_model.hpp"
 
 namespace femesh {
 
-void write_model_vtu(const std::filesystem::path& path, const FeModel& model);
+// options: compression, and extra arrays over the model's elements / nodes
+// (e.g. the CT values of `femesh project build`).
+void write_model_vtu(const std::filesystem::path& path, const FeModel& model,
+                     const VtuWriteOptions& options = {});
 
 }  // namespace femesh

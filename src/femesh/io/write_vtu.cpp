@@ -165,10 +165,18 @@ void write_vtu(const std::filesystem::path& path, const HexMesh& mesh, const Hex
   check_extra_arrays(where, options.point_arrays, mesh.nodes.size(), "point");
   vtkNew<vtkTypeInt32Array> offsets;  // the one array VTK needs that femesh does not hold
   const vtkSmartPointer<vtkUnstructuredGrid> grid = make_grid(mesh, quality, offsets);
-  add_extra_arrays(where, grid->GetCellData(), options.cell_arrays, mesh.hexes.size());
-  add_extra_arrays(where, grid->GetPointData(), options.point_arrays, mesh.nodes.size());
-
+  add_vtu_arrays(where, grid, options);
   write_vtk_grid(path, grid, options);
+}
+
+void add_vtu_arrays(const std::string& where, vtkUnstructuredGrid* grid,
+                    const VtuWriteOptions& options) {
+  const auto num_cells = static_cast<size_t>(grid->GetNumberOfCells());
+  const auto num_points = static_cast<size_t>(grid->GetNumberOfPoints());
+  check_extra_arrays(where, options.cell_arrays, num_cells, "cell");
+  check_extra_arrays(where, options.point_arrays, num_points, "point");
+  add_extra_arrays(where, grid->GetCellData(), options.cell_arrays, num_cells);
+  add_extra_arrays(where, grid->GetPointData(), options.point_arrays, num_points);
 }
 
 void write_vtk_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid,

@@ -73,6 +73,11 @@ struct VtuWriteOptions {
 void write_vtk_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid,
                     const VtuWriteOptions& options = {});
 
+// Adds options' extra cell and point arrays to `grid` (sizes checked against
+// its cells and points; a name already present is an error naming `where`).
+void add_vtu_arrays(const std::string& where, vtkUnstructuredGrid* grid,
+                    const VtuWriteOptions& options);
+
 void write_vtu(const std::filesystem::path& path, const HexMesh& mesh,
                const HexQuality* quality = nullptr, const VtuWriteOptions& options = {});
 

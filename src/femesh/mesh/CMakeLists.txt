@@ -3,6 +3,7 @@ target_sources(femesh_lib PRIVATE
   node_adjacency.cpp
   fill_transfinite.cpp)
 target_sources(femesh_lib PRIVATE
+  ray_surface_index.cpp
   project_nodes.cpp
   smooth_surface_nodes.cpp
   equalize_edge_chain.cpp
@@ -22,4 +23,5 @@ target_sources(femesh_lib PRIVATE
   hex_barrier_energy.cpp
   minimize_lbfgs.cpp
   hex_region_energy.cpp
-  optimize_hexes.cpp)
+  optimize_hexes.cpp
+  restore_validity.cpp)

@@ -259,6 +259,12 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
 
   // Exterior faces, their nodes and quads; feature and seam edges.
   std::vector<std::uint8_t> exterior(mesh.nodes.size(), 0);
+  // Where each exterior node's projection line points (summed over its faces):
+  // the node of the opposite face on the same grid line when that face is
+  // inside the structure (an O-grid's layer: the radial line), else the block's
+  // centre.
+  std::vector<Vec3> towards(mesh.nodes.size(), Vec3::Zero());
+  std::vector<int> towards_count(mesh.nodes.size(), 0);
   std::vector<std::array<Index, 4>> quads;
   std::map<EdgeKey, std::vector<BlockId>> exterior_edge_faces;
   for (const BlockLayout& L : layouts) {
@@ -269,8 +275,28 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       const int axis = side / 2, a1 = (axis + 1) % 3;
       const Index n1 = L.grid.div[a1];
       std::vector<Index> face_nodes;
-      for_face_nodes(L.grid, side,
-                     [&](Index, Index, Index local) { face_nodes.push_back(L.global[local]); });
+      const bool opposite_inside =
+          topo.faces[topo.face_index.at(face_key(L.block, side ^ 1))].uses.size() == 2;
+      const BlockCorners corners = s.corners(L.id);
+      for_face_nodes(L.grid, side, [&](Index x, Index y, Index local) {
+        const Index g = L.global[local];
+        face_nodes.push_back(g);
+        std::array<Index, 3> p{};
+        p[axis] = side % 2 ? 0 : L.grid.div[axis];
+        p[(axis + 1) % 3] = x;
+        p[(axis + 2) % 3] = y;
+        if (opposite_inside) {
+          towards[g] += mesh.nodes[L.global[L.grid.node(p[0], p[1], p[2])]];
+        } else {
+          // The block's own virtual core: its grid shrunk about the centre.
+          p[axis] = side % 2 ? L.grid.div[axis] : 0;
+          const double c = options.line_core;
+          double t[3];
+          for (int a = 0; a < 3; ++a) t[a] = 0.5 + c * (L.params[a][p[a]] - 0.5);
+          towards[g] += trilinear_point(corners, t[0], t[1], t[2]);
+        }
+        ++towards_count[g];
+      });
       for (Index g : face_nodes) exterior[g] = 1;
       const Index n2 = static_cast<Index>(face_nodes.size()) / (n1 + 1) - 1;
       for (Index y = 0; y < n2; ++y)
@@ -315,7 +341,20 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
     std::vector<Index> exterior_nodes;
     for (Index n = 0; n < static_cast<Index>(exterior.size()); ++n)
       if (exterior[n]) exterior_nodes.push_back(n);
-    log.run("project", [&] { project_nodes(surface->index, exterior_nodes, mesh.nodes); });
+    log.run("project", [&] {
+      if (options.projection == Projection::closest_point) {
+        project_nodes(surface->index, exterior_nodes, mesh.nodes);
+        return;
+      }
+      const RaySurfaceIndex rays(surface->surface);
+      std::vector<Vec3> to(exterior_nodes.size());
+      for (size_t q = 0; q < to.size(); ++q) {
+        const Index n = exterior_nodes[q];
+        to[q] = towards[n] / double(std::max(towards_count[n], 1));
+      }
+      out.projection_fallbacks =
+          project_nodes_along(rays, surface->index, exterior_nodes, to, mesh.nodes);
+    });
     log.run("smooth", [&] {
       // Features: exterior edges whose two exterior faces are one block's.
       std::vector<std::uint8_t> fixed(mesh.nodes.size(), 0);

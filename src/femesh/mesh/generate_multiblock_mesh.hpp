@@ -43,8 +43,22 @@ enum class InteriorMethod {
   elliptic,     // harmonic, then Winslow's elliptic equations (winslow_nodes.hpp)
 };
 
+// How exterior nodes first reach the surface (project_nodes.hpp).
+enum class Projection {
+  closest_point,  // each to its closest point
+  // Along the grid lines: from each exterior node towards the node across its
+  // block when that block's opposite face is inside the structure (an O-grid's
+  // radial lines, from the core out), else towards the same grid point of the
+  // block shrunk about its centre by line_core (the core an O-grid of the
+  // block would have); the first crossing of the surface, or the closest point
+  // if there is none. Nodes on several faces take the mean of their targets.
+  along_grid_lines,
+};
+
 struct MultiblockMeshOptions {
   SmoothOptions smooth{};
+  Projection projection = Projection::closest_point;
+  double line_core = 0.5;  // along_grid_lines, blocks with no inside face opposite
   InteriorMethod interior_method = InteriorMethod::harmonic;
   HarmonicOptions interior{.max_iterations = 200, .tolerance = 1e-2};
   WinslowOptions winslow{};
@@ -65,6 +79,7 @@ struct MultiblockMesh {
   SmoothReport surface_smoothing;     // iterations spent, and the last RMS move
   HarmonicReport interior_smoothing;  // CG iterations, and the final residual
   WinslowReport elliptic;             // with InteriorMethod::elliptic
+  Index projection_fallbacks = 0;     // along grid lines: nodes whose line missed the surface
   // With a surface, #N: non-zero for the nodes smoothing kept in place:
   // kFeatureEdgeNode on feature edges (evened out along their curves),
   // kStructureVertexNode at structure vertices. Later stages that move

@@ -64,6 +64,17 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   if (surface != nullptr && options.optimize) {
     optimize(r, surface, options, log);
   }
+  if (surface != nullptr && options.restore_validity) {
+    r.restore = log.run("restore validity", [&] {
+      return restore_validity(r.mesh, *surface, options.optimizer, options.restore);
+    });
+    if (r.restore.nodes_off_surface > 0) {
+      r.warnings.push_back(fmt::format(
+          "{} boundary nodes left the surface, by at most {:.3g}, so that every element is "
+          "valid (where no placement on the surface is)",
+          r.restore.nodes_off_surface, r.restore.max_off_surface));
+    }
+  }
   r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
   r.summary = summarize_quality(r.quality);
   if (r.summary.num_invalid > 0) {

@@ -14,8 +14,10 @@
 // improvement phase, so released nodes move only near them) with the
 // feature-edge nodes sliding too, then with the structure vertices sliding as
 // well: a held node moves only where an element cannot be valid otherwise.
-// OptimizeSummary has each call's report. `femesh mesh` (a one-block
-// structure), `femesh project build` and the editor's server all run this one
+// OptimizeSummary has each call's report. With options.restore_validity
+// (off by default), hexes still invalid then are mended by letting their
+// surface nodes leave the surface as little as needed (restore_validity.hpp;
+// a warning says how many and how far). `femesh mesh` (a one-block structure), `femesh project build` and the editor's server all run this one
 // function; the server turns optimization off while the user drags.
 #pragma once
 
@@ -28,6 +30,7 @@
 #include "femesh/mesh/generate_multiblock_mesh.hpp"
 #include "femesh/mesh/guarded_smoothing.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
+#include "femesh/mesh/restore_validity.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
 #include "femesh/quality/hex_quality.hpp"
 
@@ -42,6 +45,12 @@ struct MeshingOptions {
   // Release the feature-edge nodes for a second untangling if hexes are left
   // invalid with them fixed.
   bool release_features = true;
+  // If hexes are still invalid, let their surface nodes leave the surface as
+  // little as makes them valid (restore_validity.hpp). Off by default: on the
+  // shared bones it mends only part of what is left (docs/benchmarks.md) and
+  // moves boundary nodes off the surface by up to about an element.
+  bool restore_validity = false;
+  RestoreValidityOptions restore{};
 };
 
 struct OptimizeSummary {
@@ -66,6 +75,7 @@ struct MeshingResult : MultiblockMesh {
   UntangleReport untangle;
   GuardedSmoothReport guarded;
   OptimizeSummary optimize;
+  RestoreValidityReport restore;
   HexQuality quality;
   QualitySummary summary;
   std::vector<std::string> warnings;

@@ -31,7 +31,8 @@ nlohmann::json smoothing_json(const MultiblockMesh& m) {
           {"interior_residual", m.interior_smoothing.relative_residual},
           {"elliptic_iterations", m.elliptic.iterations},
           {"elliptic_residual", m.elliptic.relative_residual},
-          {"elliptic_irregular_nodes", m.elliptic.irregular_nodes}};
+          {"elliptic_irregular_nodes", m.elliptic.irregular_nodes},
+          {"projection_fallbacks", m.projection_fallbacks}};
 }
 
 nlohmann::json to_json(const GuardedSmoothReport& g) {
@@ -70,6 +71,17 @@ nlohmann::json to_json(const OptimizeSummary& o) {
   return j;
 }
 
+nlohmann::json to_json(const RestoreValidityReport& r) {
+  if (!r.ran) return {{"ran", false}};
+  return {{"ran", true},
+          {"invalid_before", r.invalid_before},
+          {"invalid_after", r.invalid_after},
+          {"nodes_released", r.nodes_released},
+          {"nodes_off_surface", r.nodes_off_surface},
+          {"max_off_surface", r.max_off_surface},
+          {"untangle", to_json(r.untangle)}};
+}
+
 nlohmann::json result_json(const MeshSurfaceResult& r) {
   nlohmann::json j;
   j["surface"] = to_json(r.diagnosis);
@@ -86,6 +98,7 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   j["untangle"] = to_json(r.untangle);
   j["guarded_smoothing"] = to_json(r.guarded);
   j["optimize"] = to_json(r.optimize);
+  j["restore_validity"] = to_json(r.restore);
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
   return j;

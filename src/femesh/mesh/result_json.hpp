@@ -20,5 +20,6 @@ nlohmann::json to_json(const UntangleReport& r);
 nlohmann::json to_json(const GuardedSmoothReport& g);
 nlohmann::json to_json(const OptimizeReport& o);
 nlohmann::json to_json(const OptimizeSummary& o);
+nlohmann::json to_json(const RestoreValidityReport& r);
 
 }  // namespace femesh

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "femesh/core/error.hpp"
+#include "femesh/image/ct_material_sections.hpp"
 #include "femesh/model/check_model_definition.hpp"
 #include "femesh/model/evaluate_model.hpp"
 #include "femesh/surface/closest_point_index.hpp"
@@ -18,6 +19,18 @@ namespace femesh {
 namespace {
 
 bool quadratic(ElementType t) { return nodes_per_element(t) == 20; }
+
+// The part's CT settings with the image path resolved against the project's folder.
+CtMaterialSettings part_ct_settings(const ProjectFile& p, Index part,
+                                    const std::filesystem::path& project_path,
+                                    std::string& pointer) {
+  pointer = "/parts/" + std::to_string(part) + "/materials";
+  CtMaterialSettings s =
+      ct_material_settings_from_json(p.part(part).materials, project_path.string(), pointer);
+  const std::filesystem::path image = s.image;
+  if (image.is_relative()) s.image = (project_path.parent_path() / image).lexically_normal();
+  return s;
+}
 
 // A surface and its index, kept alive while the model is evaluated.
 struct HeldSurface {
@@ -48,7 +61,8 @@ ProjectModelBuild build_project_model(const ProjectFile& p,
     }
     ProjectFile one;
     static_cast<ProjectPart&>(one) = part;
-    out.parts.push_back({part.name, build_project(one, project_path, log)});
+    out.parts.push_back(
+        {part.name, build_project(one, project_path, log), std::nullopt, std::nullopt});
     std::unique_ptr<HeldSurface> held;
     if (quadratic(part.element_type)) {
       if (const auto path = project_surface_path(one, project_path)) {
@@ -74,6 +88,26 @@ ProjectModelBuild build_project_model(const ProjectFile& p,
                            .for_solving = options.for_solving,
                            .heading = "femesh project " + project_path.filename().string()});
   });
+  CtImageCache images;
+  for (PartBuild& b : out.parts) {
+    const Index i = p.find_part(b.name);
+    if (p.part(i).materials.is_null()) continue;
+    std::string pointer;
+    b.ct_settings = part_ct_settings(p, i, project_path, pointer);
+    const CtMaterialSettings& s = *b.ct_settings;
+    const ImageReadResult& image =
+        log.run("read image", [&] { return std::cref(images.get(s.image, s.image_frame)); });
+    try {
+      b.ct = log.run("CT materials of " + b.name,
+                     [&] { return compute_ct_materials(b.result.mesh, s, image); });
+    } catch (const InputError& e) {
+      throw InputError(project_path.string() + "#" + pointer, e.what());
+    }
+    const auto fp = std::find_if(out.model.parts.begin(), out.model.parts.end(),
+                                 [&](const FePart& x) { return x.name == b.name; });
+    assign_ct_materials(out.model, static_cast<size_t>(fp - out.model.parts.begin()),
+                        b.ct->bins.element_bin, b.ct->bins.bins, {.density = s.density});
+  }
   return out;
 }
 

@@ -8,6 +8,13 @@
 // and evaluates the definition. For C3D20 / C3D20R parts the surface is read
 // once more to put the boundary mid-edge nodes on it.
 //
+// A part with CT materials (ProjectPart::materials, image/ct_materials.hpp)
+// then gets them: its image (relative to the project file) read once for all
+// parts that name it, every element sampled, the moduli binned, and one
+// element set, material and section per bin in place of the part's sections
+// (image/ct_material_sections.hpp). A mesh outside its image is refused,
+// naming "FILE#/parts/<i>/materials" and both boxes.
+//
 // options.parts names the parts to build (empty: all): an edit of one part's
 // sets meshes only that part, and items of the other parts are skipped.
 // Errors (InputError): those of build_project (naming the surface file, the
@@ -18,9 +25,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "femesh/image/ct_materials.hpp"
 #include "femesh/mesh/build_project.hpp"
 #include "femesh/model/fe_model.hpp"
 
@@ -34,6 +43,8 @@ struct ProjectModelBuildOptions {
 struct PartBuild {
   std::string name;
   ProjectBuildResult result;
+  std::optional<CtMaterialSettings> ct_settings;  // as applied, image path resolved
+  std::optional<CtMaterialsResult> ct;            // the part's CT materials, if it has them
 };
 
 struct ProjectModelBuild {

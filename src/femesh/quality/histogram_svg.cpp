@@ -45,10 +45,20 @@ std::string html_escape(const std::string& s) {
 }
 
 std::string histogram_svg(const Histogram& h, const HexMetricInfo& info) {
+  return histogram_svg(
+      h, info.name,
+      info.has_acceptable ? std::optional<MetricRange>(info.acceptable) : std::nullopt);
+}
+
+std::string histogram_svg(const Histogram& h, std::string_view name,
+                          const std::optional<MetricRange>& acceptable_range) {
+  const bool has_acceptable = acceptable_range.has_value();
+  const MetricRange acceptable = acceptable_range.value_or(MetricRange{});
+  const std::string escaped = html_escape(std::string(name));
   std::string svg = fmt::format(
       "<svg class=\"histogram\" data-metric=\"{}\" viewBox=\"0 0 {} {}\" role=\"img\" "
       "aria-label=\"histogram of {}\">",
-      info.name, kWidth, kHeight, info.name);
+      escaped, kWidth, kHeight, escaped);
   const double plot_w = kRight - kLeft, plot_h = kBottom - kTop;
   if (h.counts.empty()) {
     svg += fmt::format(
@@ -62,22 +72,22 @@ std::string histogram_svg(const Histogram& h, const HexMetricInfo& info) {
   auto x_of = [&](double v) {
     return single ? kLeft + 0.5 * plot_w : kLeft + (v - h.lo) / (h.hi - h.lo) * plot_w;
   };
-  if (info.has_acceptable) {
+  if (has_acceptable) {
     if (single) {
-      if (info.acceptable.contains(h.lo)) {
+      if (acceptable.contains(h.lo)) {
         svg += fmt::format(
             "<rect class=\"acceptable\" x=\"{:.2f}\" y=\"{}\" width=\"{:.2f}\" "
             "height=\"{}\"/>",
             kLeft, kTop, plot_w, plot_h);
       }
     } else {
-      const double a = std::clamp(x_of(std::max(info.acceptable.lo, h.lo)), kLeft, kRight);
-      const double b = std::clamp(x_of(std::min(info.acceptable.hi, h.hi)), kLeft, kRight);
+      const double a = std::clamp(x_of(std::max(acceptable.lo, h.lo)), kLeft, kRight);
+      const double b = std::clamp(x_of(std::min(acceptable.hi, h.hi)), kLeft, kRight);
       if (b > a) {
         svg += fmt::format(
             "<rect class=\"acceptable\" x=\"{:.2f}\" y=\"{}\" width=\"{:.2f}\" "
             "height=\"{}\"><title>acceptable {}</title></rect>",
-            a, kTop, b - a, plot_h, format_range(info.acceptable));
+            a, kTop, b - a, plot_h, format_range(acceptable));
       }
     }
   }
@@ -88,7 +98,7 @@ std::string histogram_svg(const Histogram& h, const HexMetricInfo& info) {
     if (h.counts[i] == 0) continue;
     const double from = h.lo + static_cast<double>(i) * width, to = from + width;
     const double centre = single ? h.lo : 0.5 * (from + to);
-    const bool outside = info.has_acceptable && !info.acceptable.contains(centre);
+    const bool outside = has_acceptable && !acceptable.contains(centre);
     const double bar_h = plot_h * static_cast<double>(h.counts[i]) / static_cast<double>(max_count);
     // A bar of one element stays visible at any scale.
     const double drawn_h = std::max(bar_h, 1.0);

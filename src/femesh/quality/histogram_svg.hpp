@@ -9,7 +9,9 @@
 // they are: the caller describes clipped tails and undefined values.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "femesh/quality/hex_metric.hpp"
 #include "femesh/quality/quality_histogram.hpp"
@@ -17,6 +19,11 @@
 namespace femesh {
 
 std::string histogram_svg(const Histogram& h, const HexMetricInfo& info);
+
+// The same for any quantity (the CT modulus): data-metric="<name>", the
+// acceptable range shaded if given.
+std::string histogram_svg(const Histogram& h, std::string_view name,
+                          const std::optional<MetricRange>& acceptable);
 
 // Escapes &, <, >, " and ' for HTML text and attributes.
 std::string html_escape(const std::string& s);

@@ -59,6 +59,21 @@ nlohmann::json to_json(const QualityReport& r) {
       h[std::string(metric_name(m))] = to_json(r.histograms[index_of(m)]);
     j["histograms"] = h;
   }
+  if (r.materials) {
+    nlohmann::json table = nlohmann::json::array();
+    for (const ReportMaterial& m : r.materials->materials) {
+      table.push_back({{"name", m.name},
+                       {"modulus", m.modulus},
+                       {"poisson_ratio", m.poisson_ratio},
+                       {"density", m.density},
+                       {"num_elements", m.num_elements},
+                       {"modulus_min", m.modulus_min},
+                       {"modulus_max", m.modulus_max}});
+    }
+    j["materials"] = {{"source", r.materials->source},
+                      {"modulus_histogram", to_json(r.materials->modulus)},
+                      {"materials", table}};
+  }
   return j;
 }
 

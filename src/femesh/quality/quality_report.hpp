@@ -16,6 +16,7 @@
 
 #include <array>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,25 @@ struct QualityReportOptions {
   HistogramOptions binning = {};  // of each histogram
 };
 
+// One material of the model the report describes (CT materials: one per bin).
+struct ReportMaterial {
+  std::string name;
+  double modulus = 0;  // MPa
+  double poisson_ratio = 0;
+  double density = 0;  // g/cm^3, 0 unknown
+  Index num_elements = 0;
+  double modulus_min = 0, modulus_max = 0;  // of its elements, MPa
+};
+
+// The materials part of a report, when the elements carry CT moduli
+// (image/ct_materials.hpp): the histogram of the element moduli and the
+// table of materials.
+struct ReportMaterials {
+  std::string source;  // e.g. "ct.nii.gz, gauss_hu, morgan2003_femoral_neck"
+  Histogram modulus;   // of the elements' moduli, MPa
+  std::vector<ReportMaterial> materials;
+};
+
 struct QualityReport {
   std::string file;  // as given, for display
   Index num_nodes = 0;
@@ -45,6 +65,7 @@ struct QualityReport {
   std::vector<Histogram> histograms;  // by index_of(HexMetric), or empty
   std::vector<WorstElement> worst;
   bool valid = false;
+  std::optional<ReportMaterials> materials;  // set by the caller (femesh materials)
 };
 
 QualityReport make_quality_report(std::string file, const HexMesh& mesh, const HexQuality& quality,
@@ -55,7 +76,9 @@ QualityReport make_quality_report(std::string file, const HexMesh& mesh, const H
 // (to_json(QualitySummary)), "topology", "worst_elements": [{"element_id",
 // "hex", "block" (or null), "centroid": [x, y, z], "scaled_jacobian",
 // "min_corner_det", "min_jacobian_bound", "valid"}, ...], "histograms":
-// {"<metric>": to_json(Histogram), ...} when computed}.
+// {"<metric>": to_json(Histogram), ...} when computed, "materials": {"source",
+// "modulus_histogram", "materials": [{"name", "modulus", "poisson_ratio",
+// "density", "num_elements", "modulus_min", "modulus_max"}, ...]} when set}.
 nlohmann::json to_json(const QualityReport& r);
 
 }  // namespace femesh

@@ -194,6 +194,36 @@ std::string worst_html(const QualityReport& r) {
   return out + "</tbody></table></section>";
 }
 
+// The CT moduli: their histogram and the table of materials.
+std::string materials_html(const ReportMaterials& m, Index num_hexes) {
+  std::string out = "<section id=\"materials\"><h2>Materials</h2>";
+  out += "<p class=\"note\">Element moduli from " + html_escape(m.source) + ".</p>";
+  out +=
+      "<div class=\"grid\"><figure id=\"histogram-modulus\"><figcaption>modulus "
+      "(MPa)</figcaption>";
+  out += histogram_svg(m.modulus, "modulus", std::nullopt);
+  std::string note = fmt::format("{} bins", m.modulus.counts.size());
+  if (m.modulus.num_below + m.modulus.num_above > 0) {
+    note += fmt::format("; {} below and {} above the drawn range, not drawn", m.modulus.num_below,
+                        m.modulus.num_above);
+  }
+  out += "<p>" + note + "</p></figure></div>";
+  out +=
+      "<table class=\"materials\"><thead><tr><th class=\"name\">material</th><th>E (MPa)</th>"
+      "<th>&nu;</th><th>&rho; (g/cm&sup3;)</th><th>elements</th><th>E of its elements "
+      "(MPa)</th></tr></thead><tbody>";
+  for (const ReportMaterial& r : m.materials) {
+    out +=
+        "<tr>" + td(html_escape(r.name), "name") + td(format_quality_number(r.modulus)) +
+        td(format_quality_number(r.poisson_ratio)) +
+        td(r.density > 0 ? format_quality_number(r.density) : "\u2014") +
+        td(std::to_string(r.num_elements) + percent(r.num_elements, num_hexes)) +
+        td(format_quality_number(r.modulus_min) + " .. " + format_quality_number(r.modulus_max)) +
+        "</tr>";
+  }
+  return out + "</tbody></table></section>";
+}
+
 }  // namespace
 
 std::string quality_report_html(const QualityReport& r) {
@@ -204,6 +234,7 @@ std::string quality_report_html(const QualityReport& r) {
   page += header_html(r);
   page += summary_html(r);
   page += histograms_html(r);
+  if (r.materials) page += materials_html(*r.materials, r.num_hexes);
   page += worst_html(r);
   page +=
       "<footer><p class=\"note\">Written by femesh quality. Definitions: docs/quality.md and the "
