@@ -3,6 +3,7 @@ femesh_add_test_exe(test_image
   femur_ct_test.cpp
   read_image_test.cpp
   read_nrrd_dicom_test.cpp
-  sample_elements_test.cpp)
+  sample_elements_test.cpp
+  voxel_inside_test.cpp)
 # read_nrrd_dicom_test writes its DICOM series with GDCM.
 target_link_libraries(test_image PRIVATE gdcmMSFF)

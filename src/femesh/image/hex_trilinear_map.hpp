@@ -79,6 +79,13 @@ class HexTrilinearMap {
     return inverse(p, xi) && xi.cwiseAbs().maxCoeff() <= 1.0 + slack;
   }
 
+  // c0..c7 of the monomial form above (voxels_inside_hex.hpp iterates on them).
+  const std::array<Vec3, 8>& coefficients() const { return c_; }
+  // The inverse of [c1 c2 c3], the first guess of inverse(); valid if
+  // affine_inverse_ok().
+  const Mat3& affine_inverse() const { return affine_inverse_; }
+  bool affine_inverse_ok() const { return affine_inverse_ok_; }
+
  private:
   std::array<Vec3, 8> c_;
   Mat3 affine_inverse_ = Mat3::Identity();

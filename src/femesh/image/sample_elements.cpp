@@ -12,6 +12,7 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/image/hex_trilinear_map.hpp"
+#include "femesh/image/voxels_inside_hex.hpp"
 
 namespace femesh {
 namespace {
@@ -79,24 +80,6 @@ struct Interpolator {
     return c0 + t[2] * (c1 - c0);
   }
 };
-
-struct IndexBox {
-  std::array<Index, 3> lo, hi;  // inclusive; empty if lo > hi on an axis
-};
-
-IndexBox voxel_range(const std::array<Vec3, 8>& x, const CtImage& im) {
-  Vec3 mn = x[0], mx = x[0];
-  for (const Vec3& p : x) {
-    mn = mn.cwiseMin(p);
-    mx = mx.cwiseMax(p);
-  }
-  IndexBox b;
-  for (int a = 0; a < 3; ++a) {
-    b.lo[a] = std::max<Index>(0, static_cast<Index>(std::ceil(mn[a] - 1e-9)));
-    b.hi[a] = std::min<Index>(im.dims[a] - 1, static_cast<Index>(std::floor(mx[a] + 1e-9)));
-  }
-  return b;
-}
 
 std::string bounds_text(const Bounds& b) {
   return fmt::format("[{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]", b.min[0], b.min[1],
@@ -237,7 +220,7 @@ ElementCtValues sample_elements(const HexMesh& mesh, const CtImage& image, const
       std::array<Vec3, 8> x;
       for (int a = 0; a < 8; ++a) x[a] = u[mesh.hexes[h][a]];
       const HexTrilinearMap map(x);
-      const IndexBox box = voxel_range(x, image);
+      const IndexBox box = voxel_range(x, image.dims);
 
       if (metal.any) {
         bool touches = false;
@@ -272,19 +255,16 @@ ElementCtValues sample_elements(const HexMesh& mesh, const CtImage& image, const
         double sum = 0, mx = -std::numeric_limits<double>::infinity();
         std::int32_t count = 0;
         buffer.clear();
-        Vec3 xi;
-        for (Index k = box.lo[2]; k <= box.hi[2]; ++k)
-          for (Index j = box.lo[1]; j <= box.hi[1]; ++j)
-            for (Index i = box.lo[0]; i <= box.hi[0]; ++i) {
-              if (!map.inverse(Vec3(i, j, k), xi) || xi.cwiseAbs().maxCoeff() > 1.0 + 1e-9) {
-                continue;
-              }
-              const float v = image.at(i, j, k);
-              sum += v;
-              mx = std::max(mx, static_cast<double>(v));
-              ++count;
-              if (method == SamplingMethod::voxel_median) buffer.push_back(v);
-            }
+        for_each_voxel_run_inside_hex(x, map, box, [&](Index i0, Index i1, Index j, Index k) {
+          const float* row = image.values.data() + image.linear_index(0, j, k);
+          for (Index i = i0; i <= i1; ++i) {
+            sum += row[i];
+            mx = std::max(mx, static_cast<double>(row[i]));
+          }
+          count += i1 - i0 + 1;
+          if (method == SamplingMethod::voxel_median)
+            buffer.insert(buffer.end(), row + i0, row + i1 + 1);
+        });
         out.num_voxels[h] = count;
         if (count > 0) {
           double hu = 0;
