@@ -2,12 +2,29 @@
 // the voxel index, any geometry.
 #pragma once
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include "femesh/image/ct_image.hpp"
 #include "femesh/image/density_modulus.hpp"
 
 namespace femesh::test {
+
+// Writes `im` as a MetaImage (.mha, float voxels, its direction as TransformMatrix).
+inline void write_mha(const std::filesystem::path& path, const CtImage& im) {
+  std::ofstream out(path, std::ios::binary);
+  out << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n";
+  out << "TransformMatrix =";
+  for (int axis = 0; axis < 3; ++axis)
+    for (int r = 0; r < 3; ++r) out << " " << im.direction(r, axis);
+  out << "\nOffset = " << im.origin[0] << " " << im.origin[1] << " " << im.origin[2] << "\n";
+  out << "ElementSpacing = " << im.spacing[0] << " " << im.spacing[1] << " " << im.spacing[2]
+      << "\nDimSize = " << im.dims[0] << " " << im.dims[1] << " " << im.dims[2]
+      << "\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n";
+  out.write(reinterpret_cast<const char*>(im.values.data()),
+            static_cast<std::streamsize>(im.values.size() * sizeof(float)));
+}
 
 inline CtImage make_image(std::array<Index, 3> dims, const Vec3& spacing, const Vec3& origin,
                           const Mat3& direction,

@@ -28,24 +28,6 @@ CtImage sample_image() {
       [](Index i, Index j, Index k) { return float(i + 10 * j + 100 * k - 300); });
 }
 
-void write_raw_floats(std::ofstream& out, const CtImage& im) {
-  out.write(reinterpret_cast<const char*>(im.values.data()),
-            static_cast<std::streamsize>(im.values.size() * sizeof(float)));
-}
-
-void write_mha(const fs::path& path, const CtImage& im) {
-  std::ofstream out(path, std::ios::binary);
-  out << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n";
-  out << "TransformMatrix =";
-  for (int axis = 0; axis < 3; ++axis)
-    for (int r = 0; r < 3; ++r) out << " " << im.direction(r, axis);
-  out << "\nOffset = " << im.origin[0] << " " << im.origin[1] << " " << im.origin[2] << "\n";
-  out << "ElementSpacing = " << im.spacing[0] << " " << im.spacing[1] << " " << im.spacing[2]
-      << "\nDimSize = " << im.dims[0] << " " << im.dims[1] << " " << im.dims[2]
-      << "\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n";
-  write_raw_floats(out, im);
-}
-
 void expect_same_image(const CtImage& a, const CtImage& b) {
   EXPECT_EQ(a.dims, b.dims);
   EXPECT_TRUE(a.origin.isApprox(b.origin, 1e-9))
@@ -60,7 +42,7 @@ TEST(ReadImage, MetaImageDirectionMatrixIsKept) {
   CtImage im = sample_image();
   // Axes permuted and flipped: i along -y, j along +x, k along -z.
   im.direction << 0, 1, 0, -1, 0, 0, 0, 0, -1;
-  write_mha(dir.path / "flipped.mha", im);
+  test::write_mha(dir.path / "flipped.mha", im);
   const ImageReadResult r = read_image_with_report(dir.path / "flipped.mha");
   EXPECT_EQ(r.format, "metaimage");
   EXPECT_EQ(r.file_frame, Frame::lps);

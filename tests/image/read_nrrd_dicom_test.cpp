@@ -119,20 +119,6 @@ std::string input_error(F&& f, const fs::path& where) {
 
 // ---------------------------------------------------------------- writers
 
-void write_mha(const fs::path& path, const CtImage& im) {
-  std::ofstream out(path, std::ios::binary);
-  out << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n";
-  out << "TransformMatrix =";
-  for (int axis = 0; axis < 3; ++axis)
-    for (int r = 0; r < 3; ++r) out << " " << im.direction(r, axis);
-  out << "\nOffset = " << im.origin[0] << " " << im.origin[1] << " " << im.origin[2] << "\n";
-  out << "ElementSpacing = " << im.spacing[0] << " " << im.spacing[1] << " " << im.spacing[2]
-      << "\nDimSize = " << im.dims[0] << " " << im.dims[1] << " " << im.dims[2]
-      << "\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n";
-  out.write(reinterpret_cast<const char*>(im.values.data()),
-            static_cast<std::streamsize>(im.values.size() * sizeof(float)));
-}
-
 std::string gzip(const std::string& bytes) {
   z_stream zs{};
   EXPECT_EQ(deflateInit2(&zs, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY),
@@ -348,7 +334,7 @@ TEST(ReadNrrd, AttachedRawHeaderGivesTheExactVolume) {
 TEST(ReadNrrd, GzipAndDetachedHeadersMatchTheMetaImageCopy) {
   TempDir dir;
   const CtImage im = test_volume(mirrored_direction());
-  write_mha(dir.path / "v.mha", im);
+  test::write_mha(dir.path / "v.mha", im);
   const CtImage mha = read_image(dir.path / "v.mha");
   expect_test_volume(mha, mirrored_direction());
   struct Case {
@@ -529,7 +515,7 @@ TEST(ReadDicomSeries, UncompressedSeriesGivesTheExactVolume) {
 TEST(ReadDicomSeries, CompressedSeriesAndNrrdMatchTheMetaImageCopy) {
   TempDir dir;
   const CtImage im = test_volume(rotated_direction());
-  write_mha(dir.path / "v.mha", im);
+  test::write_mha(dir.path / "v.mha", im);
   write_nrrd(dir.path / "v.nrrd", im, {.encoding = "gzip"});
   const CtImage mha = read_image(dir.path / "v.mha");
   expect_same_image(read_image(dir.path / "v.nrrd"), mha);
