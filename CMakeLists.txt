@@ -22,6 +22,16 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel IOGeometry IOImage IOLegacy IOPLY IOXML FiltersCore FiltersVerdict)
 # DICOM series (any transfer syntax, compressed ones too) are read with GDCM.
 find_package(GDCM 3 REQUIRED)
+# `femesh serve`'s HTTP server: cpp-httplib. Debian 12 ships it as a compiled
+# library with a pkg-config file (no CMake package); other installs may have
+# httplibConfig.cmake. Either way the target is httplib::httplib, linked only
+# by femesh_http (src/femesh/server) and what uses it.
+find_package(httplib CONFIG QUIET)
+if(NOT TARGET httplib::httplib)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+  add_library(httplib::httplib ALIAS PkgConfig::CPP_HTTPLIB)
+endif()
 
 add_subdirectory(src/femesh)
 add_subdirectory(apps/femesh)

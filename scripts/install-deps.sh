@@ -11,6 +11,8 @@ packages=(
   libcgal-dev libgtest-dev libgmock-dev libbenchmark-dev
   # CT images: DICOM series through GDCM (compressed transfer syntaxes too)
   libgdcm-dev libvtkgdcm-dev libgdcm-tools  # the tools: GDCM's CMake targets name them
+  # `femesh serve`: the editor's HTTP server (cpp-httplib; Debian ships it compiled, found by pkg-config)
+  libcpp-httplib-dev
   # real tools used by the tests and benchmarks
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
   # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)
