@@ -67,29 +67,38 @@ std::optional<fs::path> project_surface_path(const ProjectFile& p, const fs::pat
   return project_path.parent_path() / s;
 }
 
-ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_path,
-                                 PhaseLog& log) {
-  const MeshingOptions options = project_meshing_options(p.meshing, project_path.string());
-  const BlockStructure& s = p.blocks();
-  if (s.num_blocks() == 0) throw InputError(project_path.string(), "the project has no blocks");
-  ProjectBuildResult r;
+std::optional<ProjectSurface> load_project_surface(const ProjectFile& p,
+                                                   const fs::path& project_path, PhaseLog& log) {
   const std::optional<fs::path> surface_path = project_surface_path(p, project_path);
-  if (!surface_path) {
-    static_cast<MeshingResult&>(r) = mesh_block_structure(s, nullptr, options, log);
-    return r;
-  }
+  if (!surface_path) return std::nullopt;
   if (!fs::exists(*surface_path)) {
     throw InputError(surface_path->string(),
                      "surface file of project " + project_path.string() + " does not exist");
   }
-  const LoadedSurface loaded =
+  LoadedSurface loaded =
       log.run("read surface", [&] { return read_surface(*surface_path, {.scale = p.scale}); });
   if (loaded.surface.triangles.empty())
     throw InputError(surface_path->string(), "has no triangles");
-  r.diagnosis = log.run("diagnose surface", [&] { return diagnose_surface(loaded.surface); });
-  const ClosestPointIndex index =
+  SurfaceDiagnosis diagnosis =
+      log.run("diagnose surface", [&] { return diagnose_surface(loaded.surface); });
+  ClosestPointIndex index =
       log.run("build closest-point index", [&] { return ClosestPointIndex(loaded.surface); });
-  const SurfaceConstraint constraint{loaded.surface, index};
+  return ProjectSurface{*surface_path, p.scale, std::move(loaded.surface), std::move(diagnosis),
+                        std::move(index)};
+}
+
+ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_path,
+                                 const ProjectSurface* surface, const MeshingOptions& options,
+                                 PhaseLog& log) {
+  const BlockStructure& s = p.blocks();
+  if (s.num_blocks() == 0) throw InputError(project_path.string(), "the project has no blocks");
+  ProjectBuildResult r;
+  if (surface == nullptr) {
+    static_cast<MeshingResult&>(r) = mesh_block_structure(s, nullptr, options, log);
+    return r;
+  }
+  r.diagnosis = surface->diagnosis;
+  const SurfaceConstraint constraint{surface->surface, surface->index};
   static_cast<MeshingResult&>(r) = mesh_block_structure(s, &constraint, options, log);
   std::vector<std::string> defects;
   for (const std::string& defect : r.diagnosis->defects()) {
@@ -97,6 +106,16 @@ ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_p
   }
   r.warnings.insert(r.warnings.begin(), defects.begin(), defects.end());
   return r;
+}
+
+ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_path,
+                                 PhaseLog& log) {
+  const MeshingOptions options = project_meshing_options(p.meshing, project_path.string());
+  if (p.blocks().num_blocks() == 0) {
+    throw InputError(project_path.string(), "the project has no blocks");
+  }
+  const std::optional<ProjectSurface> surface = load_project_surface(p, project_path, log);
+  return build_project(p, project_path, surface ? &*surface : nullptr, options, log);
 }
 
 std::string path_for_project(const fs::path& file, const fs::path& project_path) {

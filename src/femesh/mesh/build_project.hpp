@@ -21,6 +21,10 @@
 // Errors (InputError): a missing or unreadable surface (naming the file), bad
 // meshing options ("FILE#/meshing/smooth: ..."), a block structure that cannot
 // be meshed (naming the edge or block).
+//
+// The surface stage (read, diagnose, index) can be done once and reused:
+// load_project_surface + the build_project overload taking it, as the editor's
+// server does to rebuild after every edit (server/editor_session.hpp).
 #pragma once
 
 #include <filesystem>
@@ -33,7 +37,9 @@
 #include "femesh/core/phase_log.hpp"
 #include "femesh/io/project_json.hpp"
 #include "femesh/mesh/mesh_block_structure.hpp"
+#include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
+#include "femesh/surface/triangle_surface.hpp"
 
 namespace femesh {
 
@@ -52,6 +58,29 @@ std::optional<std::filesystem::path> project_surface_path(
     const ProjectFile& p, const std::filesystem::path& project_path);
 
 ProjectBuildResult build_project(const ProjectFile& p, const std::filesystem::path& project_path,
+                                 PhaseLog& log);
+
+// A project's surface read (scaled), diagnosed and indexed: what a build needs
+// of it. Building the closest-point index is O(#T log #T).
+struct ProjectSurface {
+  std::filesystem::path path;  // as resolved by project_surface_path
+  double scale = 1.0;
+  TriangleSurface surface;
+  SurfaceDiagnosis diagnosis;
+  ClosestPointIndex index;
+};
+
+// The project's surface; none if it has none. Errors: a missing file, one
+// without triangles, an unreadable one (naming the file).
+std::optional<ProjectSurface> load_project_surface(const ProjectFile& p,
+                                                   const std::filesystem::path& project_path,
+                                                   PhaseLog& log);
+
+// build_project with the surface already loaded (load_project_surface of this
+// project, or null when it has none) and the meshing options given (e.g.
+// project_meshing_options(p.meshing) with optimize = false for a quick preview).
+ProjectBuildResult build_project(const ProjectFile& p, const std::filesystem::path& project_path,
+                                 const ProjectSurface* surface, const MeshingOptions& options,
                                  PhaseLog& log);
 
 // `file` as a path relative to the directory of `project_path` (to be stored
