@@ -9,7 +9,7 @@ target_link_libraries(femesh_lib
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE ${VTK_LIBRARIES})
 
-foreach(area core surface blocks mesh quality image model io)
+foreach(area core surface blocks mesh quality image model io server)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,364 @@
+// See editor_session.hpp.
+#include "femesh/server/editor_session.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+
+#include "femesh/blocks/blocks_json.hpp"
+#include "femesh/core/atomic_write.hpp"
+#include "femesh/core/error.hpp"
+#include "femesh/model/check_model_definition.hpp"
+#include "femesh/model/model_json.hpp"
+#include "femesh/server/safe_path.hpp"
+
+namespace femesh {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Builds and surfaces kept: a few structures back (undo finds its mesh again)
+// and a draft and a full build of each; a 10^5-hex build holds about 25 MB.
+constexpr std::size_t kMaxCachedBuilds = 6;
+constexpr std::size_t kMaxCachedSurfaces = 4;
+
+// What a build of a part depends on.
+struct BuildKey {
+  std::optional<fs::path> surface;  // resolved
+  double scale = 1.0;
+  nlohmann::json meshing;
+  BlockStructure blocks;
+  bool draft = false;
+  bool operator==(const BuildKey&) const = default;
+};
+
+// What a loaded surface depends on: the file (as it is now) and the scale.
+struct SurfaceKey {
+  fs::path path;
+  double scale = 1.0;
+  fs::file_time_type modified;
+  std::uintmax_t size = 0;
+  bool operator==(const SurfaceKey&) const = default;
+};
+
+// Most recent first, at most `capacity` entries.
+template <class Key, class Value>
+class RecentCache {
+ public:
+  explicit RecentCache(std::size_t capacity) : capacity_(capacity) {}
+
+  std::shared_ptr<const Value> find(const Key& key) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first == key) {
+        std::rotate(entries_.begin(), it, it + 1);
+        return entries_.front().second;
+      }
+    }
+    return nullptr;
+  }
+  void insert(Key key, std::shared_ptr<const Value> value) {
+    entries_.insert(entries_.begin(), {std::move(key), std::move(value)});
+    if (entries_.size() > capacity_) entries_.resize(capacity_);
+  }
+
+ private:
+  std::size_t capacity_;
+  std::vector<std::pair<Key, std::shared_ptr<const Value>>> entries_;
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A one-part project of part `part` with only its current structure: what a
+// build of it reads (build_project meshes the first part).
+ProjectFile single_part(const ProjectPart& part) {
+  ProjectFile one;
+  one.name = part.name;
+  one.surface = part.surface;
+  one.scale = part.scale;
+  one.meshing = part.meshing;
+  one.element_type = part.element_type;
+  one.history = History(part.blocks());
+  return one;
+}
+
+}  // namespace
+
+struct EditorSession::Caches {
+  RecentCache<BuildKey, SessionBuild> builds{kMaxCachedBuilds};
+  RecentCache<SurfaceKey, ProjectSurface> surfaces{kMaxCachedSurfaces};
+};
+
+EditorSession::EditorSession(const fs::path& project_path, const fs::path& root)
+    : caches_(std::make_unique<Caches>()) {
+  std::error_code ec;
+  const fs::path path = fs::weakly_canonical(fs::absolute(project_path), ec);
+  if (ec || !fs::is_regular_file(path, ec)) {
+    throw InputError(project_path.string(), "no such project file");
+  }
+  root_ = canonical_directory(root.empty() ? path.parent_path() : root, "--root");
+  if (!is_within(root_, path)) {
+    throw InputError("--root", "the project " + path.string() + " is not under the root folder " +
+                                   root_.string());
+  }
+  project_ = read_project(path);
+  check_writable(path);  // autosave must work: fail now, not at the first edit
+  project_path_ = path;
+}
+
+EditorSession::~EditorSession() = default;
+
+fs::path EditorSession::project_path() const {
+  std::lock_guard lock(mutex_);
+  return project_path_;
+}
+
+ProjectFile EditorSession::project() const {
+  std::lock_guard lock(mutex_);
+  return project_;
+}
+
+std::uint64_t EditorSession::revision() const {
+  std::lock_guard lock(mutex_);
+  return revision_;
+}
+
+void EditorSession::inspect(
+    const std::function<void(const ProjectFile&, const fs::path&, std::uint64_t)>& f) const {
+  std::lock_guard lock(mutex_);
+  f(project_, project_path_, revision_);
+}
+
+Index EditorSession::part_index(const ProjectFile& p, const std::string& name) const {
+  if (name.empty()) return 0;
+  const Index i = p.find_part(name);
+  if (i < 0) {
+    throw InputError(
+        "part", fmt::format("no part \"{}\"; parts: {}", name, fmt::join(p.part_names(), ", ")));
+  }
+  return i;
+}
+
+SessionChange EditorSession::change_of(const std::string& action, Index part, bool merged) const {
+  const ProjectPart& p = project_.part(part);
+  SessionChange c;
+  c.action = action;
+  c.part = p.name;
+  c.revision = revision_;
+  c.merged = merged;
+  c.cursor = p.history.cursor();
+  c.num_states = p.history.states().size();
+  c.can_undo = p.history.can_undo();
+  c.can_redo = p.history.can_redo();
+  c.blocks = p.blocks();
+  c.diagnostics = check_block_structure(c.blocks);
+  return c;
+}
+
+template <class F>
+SessionChange EditorSession::change_part(const std::string& part, F&& change) {
+  std::lock_guard lock(mutex_);
+  const Index i = part_index(project_, part);
+  History& history = project_.part(i).history;
+  History before = history;  // to roll back if the save fails
+  const std::size_t cursor_before = history.cursor();
+  const std::string action = change(history);  // History's own guarantee: unchanged on error
+  try {
+    write_project(project_path_, project_);
+  } catch (...) {
+    history = std::move(before);
+    throw;
+  }
+  ++revision_;
+  return change_of(action, i, history.cursor() == cursor_before);
+}
+
+SessionChange EditorSession::apply(const Edit& edit, const std::string& gesture,
+                                   const std::string& part) {
+  return change_part(part, [&](History& h) {
+    h.apply(edit, gesture);
+    return edit_type_name(edit);
+  });
+}
+
+SessionChange EditorSession::apply(const nlohmann::json& edit, const std::string& gesture,
+                                   const std::string& part) {
+  Edit e;
+  try {
+    e = edit_from_json(edit);
+  } catch (const InputError& error) {
+    throw InputError("edit" + error.where(), error.reason());
+  }
+  return apply(e, gesture, part);
+}
+
+SessionChange EditorSession::undo(const std::string& part) {
+  return change_part(part, [](History& h) {
+    h.undo();
+    return std::string("undo");
+  });
+}
+
+SessionChange EditorSession::redo(const std::string& part) {
+  return change_part(part, [](History& h) {
+    h.redo();
+    return std::string("redo");
+  });
+}
+
+SessionChange EditorSession::set_model(const nlohmann::json& model) {
+  ModelDefinition m = model_definition_from_json(model, "model");
+  std::lock_guard lock(mutex_);
+  check_model_definition(m, project_.part_names());
+  ModelDefinition before = std::move(project_.model);
+  project_.model = std::move(m);
+  try {
+    write_project(project_path_, project_);
+  } catch (...) {
+    project_.model = std::move(before);
+    throw;
+  }
+  ++revision_;
+  return change_of("model", 0, false);
+}
+
+SessionChange EditorSession::load(const std::string& relative) {
+  const fs::path path = resolve_under_root(root_, relative, "path");
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw InputError("path", "\"" + relative + "\": no such project file under the root");
+  }
+  ProjectFile p = read_project(path);
+  check_writable(path);
+  std::lock_guard lock(mutex_);
+  project_ = std::move(p);
+  project_path_ = path;
+  ++revision_;
+  return change_of("load", 0, false);
+}
+
+fs::path EditorSession::save_copy(const std::string& relative) const {
+  if (!ends_with(relative, ".femesh.json")) {
+    throw InputError("path", "\"" + relative + "\": a project file's name ends in .femesh.json");
+  }
+  const fs::path path = resolve_under_root(root_, relative, "path");
+  ProjectFile p;
+  fs::path from;
+  {
+    std::lock_guard lock(mutex_);
+    p = project_;
+    from = project_path_;
+  }
+  for (Index i = 0; i < p.num_parts(); ++i) {
+    ProjectPart& part = p.part(i);
+    if (part.surface && !fs::path(*part.surface).is_absolute()) {
+      part.surface = path_for_project(from.parent_path() / *part.surface, path);
+    }
+  }
+  write_project(path, p);
+  return path;
+}
+
+std::shared_ptr<const ProjectSurface> EditorSession::surface_of(const ProjectFile& one,
+                                                                const fs::path& project_path,
+                                                                PhaseLog& log) {
+  const std::optional<fs::path> path = project_surface_path(one, project_path);
+  if (!path) return nullptr;
+  std::error_code ec1, ec2;
+  SurfaceKey key{*path, one.scale, fs::last_write_time(*path, ec1), fs::file_size(*path, ec2)};
+  if (!ec1 && !ec2) {
+    if (auto hit = caches_->surfaces.find(key)) return hit;
+  }
+  std::optional<ProjectSurface> loaded = load_project_surface(one, project_path, log);
+  auto s = std::make_shared<const ProjectSurface>(std::move(*loaded));
+  caches_->surfaces.insert(std::move(key), s);
+  return s;
+}
+
+std::shared_ptr<const ProjectSurface> EditorSession::surface(const std::string& part) {
+  std::lock_guard build_lock(build_mutex_);
+  ProjectFile one;
+  fs::path project_path;
+  {
+    std::lock_guard lock(mutex_);
+    one = single_part(project_.part(part_index(project_, part)));
+    project_path = project_path_;
+  }
+  PhaseLog log;
+  return surface_of(one, project_path, log);
+}
+
+BuildOutcome EditorSession::build(const BuildRequest& request) {
+  std::lock_guard build_lock(build_mutex_);
+  ProjectFile one;
+  fs::path project_path;
+  std::uint64_t revision = 0;
+  {
+    std::lock_guard lock(mutex_);
+    one = single_part(project_.part(part_index(project_, request.part)));
+    project_path = project_path_;
+    revision = revision_;
+  }
+  BuildKey key{project_surface_path(one, project_path), one.scale, one.meshing, one.blocks(),
+               false};
+  if (auto full = caches_->builds.find(key)) return {full, true};  // a full build serves drafts too
+  key.draft = request.draft;
+  if (request.draft) {
+    if (auto draft = caches_->builds.find(key)) return {draft, true};
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  MeshingOptions options = project_meshing_options(one.meshing, project_path.string());
+  if (request.draft) options.optimize = false;
+  PhaseLog log;
+  const std::shared_ptr<const ProjectSurface> surface = surface_of(one, project_path, log);
+  auto b = std::make_shared<SessionBuild>();
+  b->part = one.name;
+  b->draft = request.draft;
+  b->revision = revision;
+  b->result = build_project(one, project_path, surface.get(), options, log);
+  b->boundary = log.run("boundary quads", [&] { return mesh_boundary_quads(b->result.mesh); });
+  b->mesh_buffer = log.run("encode mesh", [&] {
+    return encode_mesh_buffer(b->result.mesh, b->boundary.quads, b->boundary.hex, b->draft);
+  });
+  b->phases = log.phases();
+  b->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  caches_->builds.insert(std::move(key), b);
+  return {b, false};
+}
+
+std::string EditorSession::export_bytes(ExportFormat format) {
+  ProjectFile p;
+  fs::path path;
+  inspect([&](const ProjectFile& project, const fs::path& project_path, std::uint64_t) {
+    p = project;
+    path = project_path;
+  });
+  std::shared_ptr<const SessionBuild> b;
+  return project_export_bytes(format, p, path, [&]() -> const MeshingResult& {
+    b = build({}).build;
+    return b->result;
+  });
+}
+
+fs::path EditorSession::export_to(const std::string& relative) {
+  const fs::path out = resolve_under_root(root_, relative, "path");
+  const ExportFormat format = export_format_of_path(out);
+  ProjectFile p;
+  fs::path path;
+  inspect([&](const ProjectFile& project, const fs::path& project_path, std::uint64_t) {
+    p = project;
+    path = project_path;
+  });
+  std::shared_ptr<const SessionBuild> b;
+  write_project_export(out, format, p, path, [&]() -> const MeshingResult& {
+    b = build({}).build;
+    return b->result;
+  });
+  return out;
+}
+
+}  // namespace femesh

@@ -1,0 +1,137 @@
+// See export_project.hpp.
+#include "femesh/server/export_project.hpp"
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "femesh/core/error.hpp"
+#include "femesh/io/write_feb.hpp"
+#include "femesh/io/write_inp.hpp"
+#include "femesh/io/write_inp_model.hpp"
+#include "femesh/io/write_model_vtu.hpp"
+#include "femesh/io/write_msh.hpp"
+#include "femesh/io/write_vtu.hpp"
+#include "femesh/model/build_project_model.hpp"
+
+namespace femesh {
+
+namespace fs = std::filesystem;
+
+ExportFormat export_format_from_name(const std::string& name, const std::string& where) {
+  if (name == "inp") return ExportFormat::inp;
+  if (name == "vtu") return ExportFormat::vtu;
+  if (name == "feb") return ExportFormat::feb;
+  if (name == "msh") return ExportFormat::msh;
+  throw InputError(where, "unknown format \"" + name + "\"; valid: inp, vtu, feb, msh");
+}
+
+ExportFormat export_format_of_path(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext.size() < 2) {
+    throw InputError(path.string(), "has no extension; give .inp, .vtu, .feb or .msh");
+  }
+  return export_format_from_name(ext.substr(1), path.string());
+}
+
+std::string export_format_name(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::inp:
+      return "inp";
+    case ExportFormat::vtu:
+      return "vtu";
+    case ExportFormat::feb:
+      return "feb";
+    case ExportFormat::msh:
+      return "msh";
+  }
+  return "inp";
+}
+
+std::string export_content_type(ExportFormat f) {
+  return f == ExportFormat::vtu || f == ExportFormat::feb ? "application/xml"
+                                                          : "text/plain; charset=utf-8";
+}
+
+bool export_needs_model(const ProjectFile& p, ExportFormat f) {
+  return f == ExportFormat::feb || f == ExportFormat::msh || p.num_parts() > 1 || !p.model.empty();
+}
+
+void write_project_export(const fs::path& out, ExportFormat f, const ProjectFile& p,
+                          const fs::path& project_path,
+                          const std::function<const MeshingResult&()>& mesh_build) {
+  if (!export_needs_model(p, f)) {
+    const MeshingResult& r = mesh_build();
+    if (f == ExportFormat::inp) {
+      write_inp(out, r.mesh, {.heading = "femesh project build of " + project_path.string()});
+    } else {
+      write_vtu(out, r.mesh, &r.quality);
+    }
+    return;
+  }
+  PhaseLog log;
+  const bool for_solving = f == ExportFormat::inp || f == ExportFormat::feb;
+  const ProjectModelBuild b =
+      build_project_model(p, project_path, log, {.parts = {}, .for_solving = for_solving});
+  switch (f) {
+    case ExportFormat::inp:
+      write_inp_model(out, b.model);
+      break;
+    case ExportFormat::vtu:
+      write_model_vtu(out, b.model);
+      break;
+    case ExportFormat::feb:
+      write_feb(out, b.model);
+      break;
+    case ExportFormat::msh:
+      write_msh(out, b.model);
+      break;
+  }
+}
+
+namespace {
+
+// A private temporary folder, removed with everything in it.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    std::string pattern = (fs::temp_directory_path() / "femesh-export-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw InputError("export",
+                       "cannot create a temporary folder in " + fs::temp_directory_path().string());
+    }
+    path_ = pattern;
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+}  // namespace
+
+std::string project_export_bytes(ExportFormat f, const ProjectFile& p, const fs::path& project_path,
+                                 const std::function<const MeshingResult&()>& mesh_build) {
+  const TemporaryFolder dir;
+  const fs::path out =
+      dir.path() / (project_path.stem().stem().string() + "." + export_format_name(f));
+  write_project_export(out, f, p, project_path, mesh_build);
+  std::ifstream in(out, std::ios::binary);
+  if (!in) throw InputError("export", "cannot read back the written file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return std::move(bytes).str();
+}
+
+}  // namespace femesh

@@ -1,0 +1,197 @@
+// See http_server.hpp.
+#include "femesh/server/http_server.hpp"
+
+#include <httplib.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "femesh/core/error.hpp"
+#include "femesh/server/api.hpp"
+#include "femesh/server/safe_path.hpp"
+#include "femesh/server/web_files.hpp"
+
+namespace femesh {
+
+namespace fs = std::filesystem;
+
+bool is_loopback_host(const std::string& host) {
+  return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
+}
+
+namespace {
+
+// The host name of a Host header: "localhost:8080" -> "localhost", "[::1]:80" -> "[::1]".
+std::string host_name_of(const std::string& header) {
+  if (!header.empty() && header.front() == '[') {
+    const std::size_t close = header.find(']');
+    return close == std::string::npos ? header : header.substr(0, close + 1);
+  }
+  return header.substr(0, header.find(':'));
+}
+
+void send(httplib::Response& res, const ApiResponse& r) {
+  res.status = r.status;
+  for (const auto& [name, value] : r.headers) res.set_header(name, value);
+  res.set_content(r.body, r.content_type);
+}
+
+ApiRequest api_request_of(const httplib::Request& req) {
+  ApiRequest r;
+  r.method = req.method;
+  r.path = req.path;
+  for (const auto& [key, value] : req.params) r.query.emplace(key, value);  // the first of each
+  r.body = req.body;
+  r.content_type = req.get_header_value("Content-Type");
+  return r;
+}
+
+}  // namespace
+
+struct HttpServer::Impl {
+  EditorSession& session;
+  HttpServerOptions options;
+  std::optional<fs::path> web_dir;
+  httplib::Server server;
+  int port = -1;
+  std::atomic<bool> stop_requested{false};
+  std::atomic<bool> run_entered{false};
+  std::atomic<bool> run_finished{false};
+
+  Impl(EditorSession& s, const HttpServerOptions& o) : session(s), options(o) {}
+};
+
+HttpServer::HttpServer(EditorSession& session, const HttpServerOptions& options)
+    : impl_(std::make_unique<Impl>(session, options)) {
+  Impl& m = *impl_;
+  if (options.web_dir) m.web_dir = canonical_directory(*options.web_dir, "--web");
+  httplib::Server& s = m.server;
+  s.set_payload_max_length(options.max_body_bytes);
+  // SO_REUSEADDR only: cpp-httplib's default adds SO_REUSEPORT, with which a
+  // second server on the same port would share it with the first, unnoticed.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+  });
+  s.set_default_headers({{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}});
+
+  const bool loopback = is_loopback_host(options.host);
+  s.set_pre_routing_handler([loopback](const httplib::Request& req, httplib::Response& res) {
+    if (loopback && !is_loopback_host(host_name_of(req.get_header_value("Host")))) {
+      send(res, error_response(403, "Host: \"" + req.get_header_value("Host") +
+                                        "\" is not this machine's loopback name"));
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+
+  const ApiLimits limits{.max_body_bytes = options.max_body_bytes};
+  auto api = [&m, limits](const httplib::Request& req, httplib::Response& res) {
+    send(res, handle_api(m.session, api_request_of(req), limits));
+  };
+  const std::string api_pattern = R"(/api(/.*)?)";
+  s.Get(api_pattern, api);
+  s.Post(api_pattern, api);
+  s.Put(api_pattern, api);
+  s.Patch(api_pattern, api);
+  s.Delete(api_pattern, api);
+  s.Options(api_pattern, api);
+
+  s.Get(".*", [&m](const httplib::Request& req, httplib::Response& res) {
+    send(res, web_file_response(m.web_dir, req.path));
+  });
+  auto not_allowed = [](const httplib::Request& req, httplib::Response& res) {
+    ApiResponse r =
+        error_response(405, req.path + ": method " + req.method + " not allowed; allowed: GET");
+    r.headers.emplace_back("Allow", "GET");
+    send(res, r);
+  };
+  s.Post(".*", not_allowed);
+  s.Put(".*", not_allowed);
+  s.Patch(".*", not_allowed);
+  s.Delete(".*", not_allowed);
+
+  // cpp-httplib's own errors (413, 400 for a malformed request, 404) come without a body.
+  s.set_error_handler(httplib::Server::HandlerWithResponse(
+      [limits](const httplib::Request&, httplib::Response& res) {
+        if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+        std::string message = "request: HTTP " + std::to_string(res.status);
+        if (res.status == 413) {
+          message = "body: over the limit of " + std::to_string(limits.max_body_bytes) + " bytes";
+        }
+        res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
+        return httplib::Server::HandlerResponse::Handled;
+      }));
+  s.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        std::string what = "unknown exception";
+        try {
+          if (ep) std::rethrow_exception(ep);
+        } catch (const std::exception& e) {
+          what = e.what();
+        } catch (...) {
+        }
+        send(res, error_response(500, "internal error: " + what));
+      });
+  if (options.request_log) {
+    s.set_logger(
+        [log = options.request_log](const httplib::Request& req, const httplib::Response& res) {
+          log(req.method + " " + req.path + " " + std::to_string(res.status) + " " +
+              std::to_string(res.body.size()));
+        });
+  }
+
+  if (options.host.empty()) throw InputError("--host", "is empty");
+  if (options.port < 0 || options.port > 65535) {
+    throw InputError("--port", std::to_string(options.port) + ": expected 0..65535");
+  }
+  if (options.port == 0) {
+    m.port = s.bind_to_any_port(options.host);
+  } else if (s.bind_to_port(options.host, options.port)) {
+    m.port = options.port;
+  }
+  if (m.port <= 0) {
+    throw InputError(options.port == 0 ? "--host" : "--port",
+                     "cannot listen on " + options.host + ":" + std::to_string(options.port) +
+                         " (address in use, or not this machine's)");
+  }
+}
+
+HttpServer::~HttpServer() { stop(); }
+
+int HttpServer::port() const { return impl_->port; }
+
+std::string HttpServer::url() const {
+  const std::string& h = impl_->options.host;
+  const bool v6 = h.find(':') != std::string::npos && h.front() != '[';
+  const std::string host = v6 ? "[" + h + "]" : (h == "0.0.0.0" || h == "::" ? "127.0.0.1" : h);
+  return "http://" + host + ":" + std::to_string(impl_->port) + "/";
+}
+
+bool HttpServer::run() {
+  impl_->run_entered = true;
+  bool ok = true;
+  if (!impl_->stop_requested) ok = impl_->server.listen_after_bind();
+  impl_->run_finished = true;
+  return ok;
+}
+
+void HttpServer::stop() {
+  impl_->stop_requested = true;
+  if (impl_->run_entered) {
+    // run() may be between its check and listening: wait until it listens or returns.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!impl_->run_finished && !impl_->server.is_running() &&
+           std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  impl_->server.stop();
+}
+
+bool HttpServer::running() const { return impl_->server.is_running(); }
+
+}  // namespace femesh
