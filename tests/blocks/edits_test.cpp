@@ -263,6 +263,15 @@ TEST(BlocksJson, MalformedInputNamesTheField) {
   EXPECT_THROW((void)edit_from_json(
                    nlohmann::json::parse(R"({"type":"move_vertex","vertex":-1,"by":[0,0,0]})")),
                InputError);
+  // A field the type does not take (here a misspelt "t") is refused, naming it.
+  try {
+    (void)edit_from_json(
+        nlohmann::json::parse(R"({"type":"split_block","block":0,"axis":1,"tt":0.3})"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "#/tt");
+    EXPECT_NE(std::string(e.what()).find("valid: type, block, axis, edge, t"), std::string::npos);
+  }
 }
 
 TEST(BlocksEdits, ThousandBlocksApplyAndCheck) {

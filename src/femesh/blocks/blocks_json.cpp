@@ -1,8 +1,11 @@
 // See blocks_json.hpp.
 #include "femesh/blocks/blocks_json.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <vector>
 
 #include "femesh/core/error.hpp"
 
@@ -210,10 +213,48 @@ json to_json(const Edit& e) {
   return j;
 }
 
+namespace {
+
+// The fields each edit type takes besides "type"; any other key is refused
+// (a misspelt optional field would otherwise be ignored without a word).
+const std::map<std::string, std::vector<std::string>>& edit_fields() {
+  static const std::map<std::string, std::vector<std::string>> kFields = {
+      {"move_vertex", {"vertex", "by", "to"}},
+      {"move_edge", {"edge", "by"}},
+      {"move_face", {"block", "side", "by"}},
+      {"lock_vertex", {"vertex"}},
+      {"unlock_vertex", {"vertex"}},
+      {"split_block", {"block", "axis", "edge", "t"}},
+      {"extrude_face", {"block", "side", "distance"}},
+      {"delete_block", {"block"}},
+      {"mirror", {"blocks", "point", "normal", "plane", "offset", "tolerance"}},
+      {"ogrid", {"blocks", "core", "axis", "layer_divisions"}},
+      {"set_divisions", {"edge", "block", "axis", "all", "count", "element_size"}},
+      {"set_grading", {"edge", "block", "axis", "all", "ratio"}},
+  };
+  return kFields;
+}
+
+void check_edit_fields(const json& j, const std::string& p, const std::string& type) {
+  const auto it = edit_fields().find(type);
+  if (it == edit_fields().end()) return;  // an unknown type is reported below
+  const std::vector<std::string>& valid = it->second;
+  for (const auto& [key, value] : j.items()) {
+    if (key != "type" && std::find(valid.begin(), valid.end(), key) == valid.end()) {
+      std::string list;
+      for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
+      fail(sub(p, key), "unknown field of " + type + "; valid: type, " + list);
+    }
+  }
+}
+
+}  // namespace
+
 Edit edit_from_json(const json& j, const std::string& p) {
   const json& type_j = field(j, p, "type");
   if (!type_j.is_string()) fail(sub(p, "type"), "expected a string");
   const std::string type = type_j.get<std::string>();
+  check_edit_fields(j, p, type);
   if (type == "move_vertex") {
     return MoveVertex{as_vertex(field(j, p, "vertex"), sub(p, "vertex")), optional_vec3(j, p, "by"),
                       optional_vec3(j, p, "to")};
