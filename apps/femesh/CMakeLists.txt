@@ -9,8 +9,10 @@ add_executable(femesh
   cmd_demo.cpp
   cmd_materials.cpp
   cmd_project.cpp
-  cmd_project_model.cpp)
+  cmd_project_model.cpp
+  cmd_serve.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(femesh PRIVATE femesh_lib CLI11::CLI11)
+# femesh_http: `femesh serve`'s HTTP server (cpp-httplib), on top of femesh_lib.
+target_link_libraries(femesh PRIVATE femesh_lib femesh_http CLI11::CLI11)
 # `make` builds build/femesh: put the executable at the top of the build tree.
 set_target_properties(femesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

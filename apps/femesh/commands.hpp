@@ -11,5 +11,6 @@ void register_quality(CLI::App& app);    // femesh quality MESH
 void register_demo(CLI::App& app);       // femesh demo [-o DIR]
 void register_project(CLI::App& app);    // femesh project new|edit|show|build
 void register_materials(CLI::App& app);  // femesh materials MESH --image CT -o OUT...
+void register_serve(CLI::App& app);      // femesh serve [PROJECT | SURFACE]
 
 }  // namespace femesh::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   femesh::cli::register_demo(app);
   femesh::cli::register_project(app);
   femesh::cli::register_materials(app);
+  femesh::cli::register_serve(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

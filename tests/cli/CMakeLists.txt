@@ -22,3 +22,8 @@ add_test(NAME Cli.ProjectModel
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/project_model_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.ProjectModel PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.Serve
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Serve PROPERTIES TIMEOUT 300)
