@@ -139,7 +139,7 @@ void run_serve(const ServeArgs& a) {
   ::kill(::getpid(), SIGTERM);
   waiter.join();
   if (!ok) throw InputError("serve", "the server stopped: it could not accept connections");
-  if (!a.flags.json) fmt::print(stderr, "femesh serve: stopped; {} is saved\n", rel_project);
+  if (!a.flags.quiet) fmt::print(stderr, "femesh serve: stopped; {} is saved\n", rel_project);
 }
 
 }  // namespace
