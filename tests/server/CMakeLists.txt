@@ -1,4 +1,5 @@
 femesh_add_test_exe(test_server
+  mesh_buffers_test.cpp
   safe_path_test.cpp
   editor_session_test.cpp
   api_test.cpp

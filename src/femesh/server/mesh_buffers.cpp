@@ -1,9 +1,11 @@
 // See mesh_buffers.hpp.
 #include "femesh/server/mesh_buffers.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
+#include "femesh/core/error.hpp"
 #include "femesh/model/element_faces.hpp"
 
 namespace femesh {
@@ -88,16 +90,51 @@ std::string encode_quality_buffer(const std::vector<double>& values, std::uint32
 }
 
 BoundaryQuads mesh_boundary_quads(const HexMesh& mesh) {
-  const std::vector<ElementFace> faces = boundary_element_faces(mesh.hexes);
+  // A face is its 4 nodes as a sorted key. Faces are bucketed by their
+  // smallest node (a counting sort: O(#H + #N)); equal keys can only meet in
+  // one bucket, which holds a dozen faces at most in a hex mesh, so comparing
+  // within buckets is O(#H) too. (boundary_element_faces sorts all 6 #H keys:
+  // the same answer, several times slower at 10^5 hexes.)
+  const std::size_t num_faces = 6 * mesh.hexes.size();
+  std::vector<std::array<Index, 4>> keys(num_faces);
+  std::vector<Index> bucket_size(mesh.nodes.size() + 1, 0);
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
+    for (std::size_t f = 0; f < 6; ++f) {
+      std::array<Index, 4>& k = keys[6 * h + f];
+      for (int i = 0; i < 4; ++i) k[i] = mesh.hexes[h][kFaceCorners[f][i]];
+      std::sort(k.begin(), k.end());
+      if (k[0] < 0 || k[3] >= mesh.num_nodes()) {
+        throw InputError("hex " + std::to_string(h), "refers to a node outside the mesh");
+      }
+      ++bucket_size[static_cast<std::size_t>(k[0]) + 1];
+    }
+  }
+  std::vector<Index>& start = bucket_size;  // prefix sums: bucket n is [start[n], start[n+1])
+  for (std::size_t n = 1; n < start.size(); ++n) start[n] += start[n - 1];
+  std::vector<Index> fill(start.begin(), start.end() - 1);
+  std::vector<Index> faces(num_faces);  // face indices 6 h + f, by bucket
+  for (std::size_t i = 0; i < num_faces; ++i) {
+    faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(keys[i][0])]++)] =
+        static_cast<Index>(i);
+  }
+  std::vector<std::uint8_t> shared(num_faces, 0);
+  for (std::size_t n = 0; n + 1 < start.size(); ++n) {
+    for (Index a = start[n]; a < start[n + 1]; ++a) {
+      for (Index b = a + 1; b < start[n + 1]; ++b) {
+        const auto fa = static_cast<std::size_t>(faces[static_cast<std::size_t>(a)]);
+        const auto fb = static_cast<std::size_t>(faces[static_cast<std::size_t>(b)]);
+        if (keys[fa] == keys[fb]) shared[fa] = shared[fb] = 1;
+      }
+    }
+  }
   BoundaryQuads b;
-  b.quads.reserve(faces.size());
-  b.hex.reserve(faces.size());
-  for (const ElementFace& f : faces) {
-    const Hex& hex = mesh.hexes[static_cast<std::size_t>(f.element)];
+  for (std::size_t i = 0; i < num_faces; ++i) {
+    if (shared[i]) continue;
+    const Hex& hex = mesh.hexes[i / 6];
     std::array<Index, 4> quad;
-    for (int c = 0; c < 4; ++c) quad[c] = hex[kFaceCorners[f.face][c]];
+    for (int c = 0; c < 4; ++c) quad[c] = hex[kFaceCorners[i % 6][c]];
     b.quads.push_back(quad);
-    b.hex.push_back(f.element);
+    b.hex.push_back(static_cast<Index>(i / 6));
   }
   return b;
 }

@@ -62,8 +62,11 @@ std::string encode_surface_buffer(const TriangleSurface& surface);
 // values: one per hex (converted to float); metric_index as in the header.
 std::string encode_quality_buffer(const std::vector<double>& values, std::uint32_t metric_index);
 
-// The boundary faces of a mesh (faces no other hex shares), outward, with
-// their hexes, in hex order: what encode_mesh_buffer takes. O(#H log #H).
+// The boundary faces of a mesh (faces no other hex shares), outward
+// (counter-clockwise seen from outside, model/element_faces.hpp's order of a
+// hex's faces), with their hexes, in (hex, face) order: what
+// encode_mesh_buffer takes; the same faces as boundary_element_faces.
+// O(#H + #N). Throws InputError if a hex refers to a node outside [0, #N).
 struct BoundaryQuads {
   std::vector<std::array<Index, 4>> quads;
   std::vector<Index> hex;
