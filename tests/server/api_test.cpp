@@ -162,6 +162,7 @@ TEST(ServerApi, BadRequestsAreRefusedAndChangeNothing) {
   expect_refused(session, make_api_request("GET", "/api/project", "{}"), 400, "body");
   expect_refused(session, make_api_request("PUT", "/api/model", R"({"materials": 3})"), 400,
                  "model#/materials");
+  expect_refused(session, make_api_request("PUT", "/api/model", ""), 400, "body");
   // The server still works.
   EXPECT_EQ(post(session, "/api/edit", {{"type", "lock_vertex"}, {"vertex", 0}}).status, 200);
 }

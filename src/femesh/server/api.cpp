@@ -217,7 +217,10 @@ ApiResponse get_model(EditorSession& s, const ApiRequest& r, const json&) {
   return json_response(j);
 }
 
-ApiResponse put_model(EditorSession& s, const ApiRequest&, const json& body) {
+ApiResponse put_model(EditorSession& s, const ApiRequest& r, const json& body) {
+  // An empty body would silently clear the definition: "{}" says so on purpose.
+  if (r.body.empty())
+    throw InputError("body", "missing; expected the model definition ({} clears it)");
   return json_response(change_json(s.set_model(body)));
 }
 
