@@ -27,3 +27,7 @@ add_test(NAME Cli.ProjectMaterials
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/project_materials_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.ProjectMaterials PROPERTIES TIMEOUT 600)
+add_test(NAME Cli.Serve
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Serve PROPERTIES TIMEOUT 300)
