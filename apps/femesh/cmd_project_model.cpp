@@ -32,6 +32,7 @@
 #include "femesh/model/build_project_model.hpp"
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
+#include "femesh/model/ct_cell_arrays.hpp"
 #include "femesh/model/model_json.hpp"
 
 namespace femesh::cli {
@@ -557,48 +558,6 @@ void register_project_model(CLI::App& project) {
   register_sets(project);
   register_material_verbs(project);
   register_loads(project);
-}
-
-// The CT values of the parts that have them as model-wide cell arrays (NaN
-// and -1 on the elements of parts without), for the .vtu; none if no part has any.
-struct CtCellArrays {
-  std::vector<double> hu, density, modulus;
-  std::vector<std::int32_t> num_voxels;
-  // Views of the arrays above (valid while this value lives where it is).
-  VtuWriteOptions options() const {
-    VtuWriteOptions o;
-    if (!hu.empty()) {
-      o.cell_arrays = {{"hu", 1, &hu},
-                       {"density", 1, &density},
-                       {"modulus", 1, &modulus},
-                       {"num_voxels", 1, &num_voxels}};
-    }
-    return o;
-  }
-};
-
-CtCellArrays ct_cell_arrays(const ProjectModelBuild& b) {
-  CtCellArrays a;
-  const bool any = std::any_of(b.parts.begin(), b.parts.end(),
-                               [](const PartBuild& p) { return p.ct.has_value(); });
-  if (!any) return a;
-  const auto n = static_cast<size_t>(b.model.num_elements());
-  a.hu.assign(n, NAN);
-  a.density.assign(n, NAN);
-  a.modulus.assign(n, NAN);
-  a.num_voxels.assign(n, -1);
-  for (const PartBuild& part : b.parts) {
-    if (!part.ct) continue;
-    const FePart& fp = *std::find_if(b.model.parts.begin(), b.model.parts.end(),
-                                     [&](const FePart& x) { return x.name == part.name; });
-    const ElementCtValues& v = part.ct->values;
-    const auto first = static_cast<size_t>(fp.first_element);
-    std::copy(v.hu.begin(), v.hu.end(), a.hu.begin() + first);
-    std::copy(v.density.begin(), v.density.end(), a.density.begin() + first);
-    std::copy(v.modulus.begin(), v.modulus.end(), a.modulus.begin() + first);
-    std::copy(v.num_voxels.begin(), v.num_voxels.end(), a.num_voxels.begin() + first);
-  }
-  return a;
 }
 
 bool build_as_model(const std::string& project, const std::vector<std::string>& outputs) {

@@ -2,6 +2,7 @@
 target_sources(femesh_lib PRIVATE
   add_part.cpp
   build_project_model.cpp
+  ct_cell_arrays.cpp
   check_model_definition.cpp
   distribute_force.cpp
   evaluate_model.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "femesh/core/error.hpp"
 #include "femesh/model/add_part.hpp"
@@ -36,7 +37,7 @@ class Evaluator {
  public:
   Evaluator(const std::vector<MeshedPart>& parts, const ModelDefinition& def,
             const EvaluateOptions& options)
-      : def_(def), all_parts_(options.all_parts) {
+      : def_(def), all_parts_(options.all_parts), item_errors_(options.item_errors) {
     if (all_parts_.empty())
       for (const MeshedPart& p : parts) all_parts_.push_back(p.name);
     check_model_definition(def, all_parts_, {.for_solving = options.for_solving});
@@ -71,10 +72,12 @@ class Evaluator {
       PartState* s = part(d.part);
       if (s == nullptr) continue;
       const std::string& p = resolved_part(d.part, all_parts_);
-      std::vector<Index> nodes =
-          select_nodes(d.rule, model_, s->topology, s->node_sets, item_name("node set", d.name, p));
-      s->node_sets[d.name] = nodes;
-      model_.node_sets.push_back({full_name(p, d.name), std::move(nodes)});
+      guarded(p, "node set", d.name, [&] {
+        std::vector<Index> nodes = select_nodes(d.rule, model_, s->topology, s->node_sets,
+                                                item_name("node set", d.name, p));
+        s->node_sets[d.name] = nodes;
+        model_.node_sets.push_back({full_name(p, d.name), std::move(nodes)});
+      });
     }
     for (const ElementSetDef& d : def_.element_sets) {
       if (std::holds_alternative<element_rule::Material>(d.rule)) continue;
@@ -84,10 +87,12 @@ class Evaluator {
       PartState* s = part(d.part);
       if (s == nullptr) continue;
       const std::string& p = resolved_part(d.part, all_parts_);
-      model_.surfaces.push_back(
-          {full_name(p, d.name),
-           select_faces(d.rule, model_, s->topology, item_name("surface", d.name, p))});
-      s->surfaces[d.name] = true;
+      guarded(p, "surface", d.name, [&] {
+        model_.surfaces.push_back(
+            {full_name(p, d.name),
+             select_faces(d.rule, model_, s->topology, item_name("surface", d.name, p))});
+        s->surfaces[d.name] = true;
+      });
     }
     for (const MaterialDef& m : def_.materials)
       model_.materials.push_back({m.name, m.youngs_modulus, m.poisson_ratio, m.density});
@@ -95,6 +100,12 @@ class Evaluator {
     for (const ElementSetDef& d : def_.element_sets) {
       if (!std::holds_alternative<element_rule::Material>(d.rule)) continue;
       const std::string& p = resolved_part(d.part, all_parts_);
+      if (failed_sections_.count(p) != 0) {
+        item_errors_->push_back(
+            {p, "element set", d.name,
+             item_name("element set", d.name, p) + ": the part's sections failed"});
+        continue;
+      }
       add_element_set(d, by_material[p]);
     }
     for (const BoundaryDef& b : def_.boundaries) {
@@ -114,10 +125,29 @@ class Evaluator {
     PartState* s = part(d.part);
     if (s == nullptr) return;
     const std::string& p = resolved_part(d.part, all_parts_);
-    std::vector<Index> elements = select_elements(d.rule, model_, s->topology, by_material,
-                                                  item_name("element set", d.name, p));
-    s->element_sets[d.name] = elements;
-    model_.element_sets.push_back({full_name(p, d.name), std::move(elements)});
+    guarded(p, "element set", d.name, [&] {
+      std::vector<Index> elements = select_elements(d.rule, model_, s->topology, by_material,
+                                                    item_name("element set", d.name, p));
+      s->element_sets[d.name] = elements;
+      model_.element_sets.push_back({full_name(p, d.name), std::move(elements)});
+    });
+  }
+
+  // Runs f; with item_errors_, an InputError from it is recorded, not thrown.
+  // Returns whether f succeeded.
+  template <class F>
+  bool guarded(const std::string& part, const char* kind, const std::string& name, F&& f) {
+    if (item_errors_ == nullptr) {
+      f();
+      return true;
+    }
+    try {
+      f();
+      return true;
+    } catch (const InputError& e) {
+      item_errors_->push_back({part, kind, name, e.what()});
+      return false;
+    }
   }
 
   // The sections (with the default one), each element's once checked; returns
@@ -126,49 +156,67 @@ class Evaluator {
     std::map<std::string, NamedIds> by_material;
     for (const std::string& name : all_parts_) {
       if (state_.count(name) == 0) continue;
-      PartState& s = state_.at(name);
-      const FePart& fp = model_.parts[s.topology.part];
-      std::vector<const SectionDef*> defs;
-      for (const SectionDef& d : def_.sections)
-        if (resolved_part(d.part, all_parts_) == name) defs.push_back(&d);
-      if (defs.empty()) {
-        if (def_.materials.empty()) continue;
-        const std::string& m = def_.materials.front().name;
-        model_.sections.push_back({full_name(name, std::string(kPartElementsSet)), m});
-        by_material[name][m] = s.element_sets.at(std::string(kPartElementsSet));
-        continue;
-      }
-      std::vector<Index> owner(fp.num_elements, -1);  // index into defs
-      for (size_t k = 0; k < defs.size(); ++k) {
-        const std::vector<Index>& elements = s.element_sets.at(defs[k]->element_set);
-        for (Index e : elements) {
-          Index& o = owner[e - fp.first_element];
-          if (o >= 0) {
-            throw InputError(fmt::format("part '{}'", name),
-                             fmt::format("element {} is in two sections: {} ({}) and {} ({})",
-                                         e + 1, defs[o]->element_set, defs[o]->material,
-                                         defs[k]->element_set, defs[k]->material));
-          }
-          o = static_cast<Index>(k);
-        }
-        std::vector<Index>& m = by_material[name][defs[k]->material];
-        std::vector<Index> merged;
-        std::set_union(m.begin(), m.end(), elements.begin(), elements.end(),
-                       std::back_inserter(merged));
-        m = std::move(merged);
-        model_.sections.push_back({full_name(name, defs[k]->element_set), defs[k]->material});
-      }
-      const auto missing = std::find(owner.begin(), owner.end(), -1);
-      if (missing != owner.end()) {
-        const auto count = std::count(owner.begin(), owner.end(), -1);
-        throw InputError(
-            fmt::format("part '{}'", name),
-            fmt::format("{} element(s) have no section (e.g. element {}); every element needs "
-                        "exactly one (a section over 'elements' covers the whole part)",
-                        count, fp.first_element + (missing - owner.begin()) + 1));
+      const size_t sections_before = model_.sections.size();
+      NamedIds mine;
+      if (guarded(name, "sections", "", [&] { part_sections(name, mine); })) {
+        if (!mine.empty()) by_material[name] = std::move(mine);
+      } else {
+        model_.sections.resize(sections_before);  // a failed part keeps none of its sections
+        failed_sections_.insert(name);
       }
     }
     return by_material;
+  }
+
+  // One part's sections into model_.sections; material -> its elements into by_material.
+  void part_sections(const std::string& name, NamedIds& by_material) {
+    PartState& s = state_.at(name);
+    const FePart& fp = model_.parts[s.topology.part];
+    std::vector<const SectionDef*> defs;
+    for (const SectionDef& d : def_.sections)
+      if (resolved_part(d.part, all_parts_) == name) defs.push_back(&d);
+    if (defs.empty()) {
+      if (def_.materials.empty()) return;
+      const std::string& m = def_.materials.front().name;
+      model_.sections.push_back({full_name(name, std::string(kPartElementsSet)), m});
+      by_material[m] = s.element_sets.at(std::string(kPartElementsSet));
+      return;
+    }
+    std::vector<Index> owner(fp.num_elements, -1);  // index into defs
+    for (size_t k = 0; k < defs.size(); ++k) {
+      const auto set = s.element_sets.find(defs[k]->element_set);
+      if (set == s.element_sets.end()) {  // only when that set failed (item_errors_)
+        throw InputError(fmt::format("part '{}'", name),
+                         fmt::format("section on '{}': the element set was not evaluated",
+                                     defs[k]->element_set));
+      }
+      const std::vector<Index>& elements = set->second;
+      for (Index e : elements) {
+        Index& o = owner[e - fp.first_element];
+        if (o >= 0) {
+          throw InputError(fmt::format("part '{}'", name),
+                           fmt::format("element {} is in two sections: {} ({}) and {} ({})", e + 1,
+                                       defs[o]->element_set, defs[o]->material,
+                                       defs[k]->element_set, defs[k]->material));
+        }
+        o = static_cast<Index>(k);
+      }
+      std::vector<Index>& m = by_material[defs[k]->material];
+      std::vector<Index> merged;
+      std::set_union(m.begin(), m.end(), elements.begin(), elements.end(),
+                     std::back_inserter(merged));
+      m = std::move(merged);
+      model_.sections.push_back({full_name(name, defs[k]->element_set), defs[k]->material});
+    }
+    const auto missing = std::find(owner.begin(), owner.end(), -1);
+    if (missing != owner.end()) {
+      const auto count = std::count(owner.begin(), owner.end(), -1);
+      throw InputError(
+          fmt::format("part '{}'", name),
+          fmt::format("{} element(s) have no section (e.g. element {}); every element needs "
+                      "exactly one (a section over 'elements' covers the whole part)",
+                      count, fp.first_element + (missing - owner.begin()) + 1));
+    }
   }
 
   static const std::vector<Index>& node_set(const PartState& s, const std::string& name,
@@ -230,6 +278,8 @@ class Evaluator {
   FeModel model_;
   std::map<std::string, PartState> state_;
   std::vector<std::string> printed_;  // node sets constrained in a step so far
+  std::vector<ItemError>* item_errors_ = nullptr;
+  std::set<std::string> failed_sections_;  // parts whose sections failed (item_errors_)
 };
 
 }  // namespace

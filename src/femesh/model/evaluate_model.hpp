@@ -47,10 +47,23 @@ struct MeshedPart {
   const SurfaceConstraint* surface = nullptr;     // optional: C3D20 mid-edge nodes onto it
 };
 
+// A set or surface that could not be evaluated (EvaluateOptions::item_errors).
+struct ItemError {
+  std::string part;     // the part's name
+  std::string kind;     // "node set", "element set", "surface" or "sections"
+  std::string name;     // the item's local name ("" for sections)
+  std::string message;  // the InputError, "where: reason"
+};
+
 struct EvaluateOptions {
   std::vector<std::string> all_parts;  // the project's parts in order; empty: those given
   bool for_solving = false;            // check_model_definition's option
   std::string heading;                 // FeModel::heading
+  // When set, a node set, element set or surface whose selection fails (an
+  // empty box, a set it builds on that failed) and a part's failing sections
+  // are left out of the model and recorded here instead of thrown, so the
+  // editor can show every set that does evaluate. Other errors still throw.
+  std::vector<ItemError>* item_errors = nullptr;
 };
 
 FeModel evaluate_model(const std::vector<MeshedPart>& parts, const ModelDefinition& definition,

@@ -3,6 +3,7 @@
 target_sources(femesh_lib PRIVATE
   api.cpp
   editor_session.cpp
+  evaluated_sets.cpp
   export_project.cpp
   mesh_buffers.cpp
   quality_arrays.cpp

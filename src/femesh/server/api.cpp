@@ -16,6 +16,7 @@
 #include "femesh/io/project_description.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/model/model_json.hpp"
+#include "femesh/server/evaluated_sets.hpp"
 #include "femesh/server/quality_arrays.hpp"
 #include "femesh/server/safe_path.hpp"
 
@@ -242,13 +243,36 @@ ApiResponse get_mesh(EditorSession& s, const ApiRequest& r, const json&) {
   return out;
 }
 
+// The per-hex arrays of CT materials, after the quality metrics in the list.
+constexpr std::array<std::string_view, 3> kCtArrays = {"modulus", "density", "hu"};
+
+const std::vector<double>& ct_array(const ElementCtValues& v, const std::string& name) {
+  return name == "modulus" ? v.modulus : name == "density" ? v.density : v.hu;
+}
+
 ApiResponse get_quality(EditorSession& s, const ApiRequest& r, const json&) {
   check_query(r, {"metric", "part", "draft"});
   const std::string metric = query_string(r, "metric", "scaled_jacobian");
-  quality_array(HexQuality{}, metric);  // an unknown name fails before any build
+  const auto ct_at = std::find(kCtArrays.begin(), kCtArrays.end(), metric);
+  if (ct_at == kCtArrays.end()) {
+    quality_array(HexQuality{}, metric);  // an unknown name fails before any build
+  } else if (s.materials(query_string(r, "part")).second.is_null()) {
+    throw InputError(
+        "metric",
+        "\"" + metric + "\": the part has no CT materials (PUT /api/materials sets them)");
+  }
   const BuildOutcome o = build_of_query(s, r);
-  const QualityArray a = quality_array(o.build->result.quality, metric);
-  ApiResponse out = binary_response(encode_quality_buffer(*a.values, a.index));
+  ApiResponse out;
+  if (ct_at == kCtArrays.end()) {
+    const QualityArray a = quality_array(o.build->result.quality, metric);
+    out = binary_response(encode_quality_buffer(*a.values, a.index));
+  } else {
+    const std::shared_ptr<const SessionCt> ct = s.ct_materials(o.build);
+    if (!ct) throw InputError("metric", "\"" + metric + "\": the part has no CT materials");
+    const auto index = quality_array_names().size() + (ct_at - kCtArrays.begin());
+    out = binary_response(encode_quality_buffer(ct_array(ct->result.values, metric),
+                                                static_cast<std::uint32_t>(index)));
+  }
   add_build_headers(out, *o.build);
   return out;
 }
@@ -256,11 +280,59 @@ ApiResponse get_quality(EditorSession& s, const ApiRequest& r, const json&) {
 ApiResponse get_quality_summary(EditorSession& s, const ApiRequest& r, const json&) {
   check_query(r, {"part", "draft"});
   const BuildOutcome o = build_of_query(s, r);
+  json metrics = quality_array_names();
+  if (!s.materials(o.build->part).second.is_null()) {
+    for (std::string_view name : kCtArrays) metrics.push_back(name);
+  }
   return json_response({{"part", o.build->part},
                         {"draft", o.build->draft},
                         {"revision", o.build->revision},
                         {"quality", to_json(o.build->result.summary)},
-                        {"metrics", quality_array_names()}});
+                        {"metrics", std::move(metrics)}});
+}
+
+ApiResponse get_sets(EditorSession& s, const ApiRequest& r, const json&) {
+  check_query(r, {"part", "draft"});
+  const BuildOutcome o = build_of_query(s, r);
+  json j;
+  s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t) {
+    const Index i = p.find_part(o.build->part);
+    if (i < 0) throw InputError("part", "\"" + o.build->part + "\": no such part now");
+    j = evaluated_sets_json(p, i, o.build->result);
+  });
+  j["part"] = o.build->part;
+  j["draft"] = o.build->draft;
+  j["revision"] = o.build->revision;
+  return json_response(j);
+}
+
+ApiResponse get_materials(EditorSession& s, const ApiRequest& r, const json&) {
+  check_query(r, {"part"});
+  const auto [part, materials] = s.materials(query_string(r, "part"));
+  return json_response({{"part", part}, {"materials", materials}});
+}
+
+ApiResponse put_materials(EditorSession& s, const ApiRequest&, const json& body) {
+  check_keys(body, {"part", "materials"});
+  if (!body.contains("materials")) {
+    throw InputError("body#/materials", "missing; expected the settings (or null to clear them)");
+  }
+  const auto [change, ct] = s.set_materials(body["materials"], body_string(body, "part"));
+  json j = change_json(change);
+  j["summary"] = ct ? to_json(ct->result, ct->settings) : json(nullptr);
+  return json_response(j);
+}
+
+ApiResponse get_build_status(EditorSession& s, const ApiRequest& r, const json&) {
+  check_query(r, {});
+  const BuildStatus b = s.build_status();
+  return json_response({{"running", b.running},
+                        {"part", b.part},
+                        {"draft", b.draft},
+                        {"phase", b.phases.empty() ? std::string() : b.phases.back()},
+                        {"phases", b.phases},
+                        {"elapsed", b.elapsed},
+                        {"revision", b.revision}});
 }
 
 ApiResponse get_surface(EditorSession& s, const ApiRequest& r, const json&) {
@@ -317,10 +389,14 @@ constexpr std::array kRoutes = {
     Route{"/api/model", "GET", get_model, "the model definition"},
     Route{"/api/model", "PUT", put_model, "replace the model definition (docs/model.md)"},
     Route{"/api/build", "POST", post_build, "{part, draft}: mesh; counts, quality, timings"},
+    Route{"/api/build/status", "GET", get_build_status, "the build running now, its phase"},
     Route{"/api/mesh", "GET", get_mesh, "?part=&draft=: binary mesh (FMSH)"},
     Route{"/api/quality", "GET", get_quality, "?metric=&part=&draft=: binary Float32 per hex"},
     Route{"/api/quality/summary", "GET", get_quality_summary, "?part=&draft=: quality JSON"},
     Route{"/api/surface", "GET", get_surface, "?part=: binary surface (FSRF)"},
+    Route{"/api/sets", "GET", get_sets, "?part=&draft=: the model's sets on the mesh"},
+    Route{"/api/materials", "GET", get_materials, "?part=: the part's CT-material settings"},
+    Route{"/api/materials", "PUT", put_materials, "{part, materials}: set (null: clear) them"},
     Route{"/api/save", "POST", post_save, "{path}: write a copy under the root"},
     Route{"/api/export", "GET", get_export, "?format=inp|vtu|feb|msh: the file"},
     Route{"/api/export", "POST", post_export, "{path}: write the file under the root"},

@@ -14,10 +14,13 @@
 //   GET  /api/history           ?part=: cursor, states, the steps' edits
 //   GET  /api/model, PUT /api/model   the model definition (sets, materials, ...)
 //   POST /api/build             {"part", "draft"}: mesh; counts, quality, timings
+//   GET  /api/build/status      the build running now: phase, elapsed seconds
 //   GET  /api/mesh              ?part=&draft=: binary mesh (mesh_buffers.hpp)
 //   GET  /api/quality           ?metric=&part=&draft=: binary Float32 per hex
 //   GET  /api/quality/summary   ?part=&draft=: the quality summary as JSON
 //   GET  /api/surface           ?part=: binary surface
+//   GET  /api/sets              ?part=&draft=: the model's sets on the mesh
+//   GET  /api/materials, PUT /api/materials   a part's CT-material settings
 //   POST /api/save              {"path"}: a copy of the project under the root
 //   GET  /api/export            ?format=inp|vtu|feb|msh: the file's bytes
 //   POST /api/export            {"path"}: the file written under the root

@@ -23,6 +23,7 @@ namespace {
 // and a draft and a full build of each; a 10^5-hex build holds about 25 MB.
 constexpr std::size_t kMaxCachedBuilds = 6;
 constexpr std::size_t kMaxCachedSurfaces = 4;
+constexpr std::size_t kMaxCachedCt = 4;
 
 // What a build of a part depends on.
 struct BuildKey {
@@ -68,6 +69,25 @@ class RecentCache {
   std::vector<std::pair<Key, std::shared_ptr<const Value>>> entries_;
 };
 
+// What a part's CT materials depend on: the build (by identity) and the settings.
+struct CtKey {
+  std::shared_ptr<const SessionBuild> build;
+  nlohmann::json settings;  // to_json of the settings as applied
+  bool operator==(const CtKey&) const = default;
+};
+
+// The part's "materials" object as settings, its image resolved against the
+// project's folder. Errors name "<project>#/parts/<i>/materials/...".
+CtMaterialSettings part_ct_settings(const nlohmann::json& materials, Index part,
+                                    const fs::path& project_path) {
+  CtMaterialSettings s = ct_material_settings_from_json(
+      materials, project_path.string(), "/parts/" + std::to_string(part) + "/materials");
+  const fs::path image = s.image;
+  if (image.is_relative())
+    s.image = (project_path.parent_path() / image).lexically_normal().string();
+  return s;
+}
+
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -90,6 +110,8 @@ ProjectFile single_part(const ProjectPart& part) {
 struct EditorSession::Caches {
   RecentCache<BuildKey, SessionBuild> builds{kMaxCachedBuilds};
   RecentCache<SurfaceKey, ProjectSurface> surfaces{kMaxCachedSurfaces};
+  RecentCache<CtKey, SessionCt> ct{kMaxCachedCt};
+  CtImageCache images;  // each CT read once
 };
 
 EditorSession::EditorSession(const fs::path& project_path, const fs::path& root)
@@ -311,9 +333,34 @@ BuildOutcome EditorSession::build(const BuildRequest& request) {
   }
 
   const auto start = std::chrono::steady_clock::now();
+  {
+    std::lock_guard status_lock(status_mutex_);
+    status_ = {.running = true, .part = one.name, .draft = request.draft, .revision = revision};
+    status_start_ = start;
+  }
+  struct StatusReset {
+    EditorSession& s;
+    ~StatusReset() {
+      std::lock_guard status_lock(s.status_mutex_);
+      s.status_.running = false;
+      s.status_.phases.clear();
+    }
+  } reset{*this};
   MeshingOptions options = project_meshing_options(one.meshing, project_path.string());
   if (request.draft) options.optimize = false;
-  PhaseLog log;
+  // PhaseLog notes "<phase> ..." when a phase starts and "<phase> done (...)"
+  // when it ends: the running phases are a stack.
+  PhaseLog log([this](const std::string& message) {
+    static const std::string kStart = " ...", kDone = " done (";
+    std::lock_guard status_lock(status_mutex_);
+    std::vector<std::string>& phases = status_.phases;
+    if (ends_with(message, kStart)) {
+      phases.push_back(message.substr(0, message.size() - kStart.size()));
+    } else if (const auto at = message.rfind(kDone); at != std::string::npos && !phases.empty() &&
+                                                     phases.back() == message.substr(0, at)) {
+      phases.pop_back();
+    }
+  });
   const std::shared_ptr<const ProjectSurface> surface = surface_of(one, project_path, log);
   auto b = std::make_shared<SessionBuild>();
   b->part = one.name;
@@ -328,6 +375,107 @@ BuildOutcome EditorSession::build(const BuildRequest& request) {
   b->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   caches_->builds.insert(std::move(key), b);
   return {b, false};
+}
+
+BuildStatus EditorSession::build_status() const {
+  std::lock_guard status_lock(status_mutex_);
+  BuildStatus s = status_;
+  if (s.running) {
+    s.elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - status_start_).count();
+  }
+  return s;
+}
+
+std::pair<std::string, nlohmann::json> EditorSession::materials(const std::string& part) const {
+  std::lock_guard lock(mutex_);
+  const ProjectPart& p = project_.part(part_index(project_, part));
+  nlohmann::json m = p.materials;
+  if (m.is_object() && m.contains("image") && m["image"].is_string()) {
+    const fs::path image = m["image"].get<std::string>();
+    const fs::path absolute =
+        image.is_absolute() ? image : (project_path_.parent_path() / image).lexically_normal();
+    m["image"] = relative_to_root(root_, absolute);
+  }
+  return {p.name, m};
+}
+
+std::shared_ptr<const SessionCt> EditorSession::ct_materials(
+    const std::shared_ptr<const SessionBuild>& build) {
+  std::optional<CtMaterialSettings> settings;
+  {
+    std::lock_guard lock(mutex_);
+    const Index i = project_.find_part(build->part);
+    if (i < 0 || project_.part(i).materials.is_null()) return nullptr;
+    settings = part_ct_settings(project_.part(i).materials, i, project_path_);
+  }
+  std::lock_guard build_lock(build_mutex_);
+  return ct_of(build, std::move(*settings));
+}
+
+std::shared_ptr<const SessionCt> EditorSession::ct_of(
+    const std::shared_ptr<const SessionBuild>& build, CtMaterialSettings settings) {
+  CtKey key{build, to_json(settings)};
+  if (auto hit = caches_->ct.find(key)) return hit;
+  const ImageReadResult& image = caches_->images.get(settings.image, settings.image_frame);
+  auto ct = std::make_shared<SessionCt>();
+  ct->result = compute_ct_materials(build->result.mesh, settings, image);
+  ct->settings = std::move(settings);
+  caches_->ct.insert(std::move(key), ct);
+  return ct;
+}
+
+std::pair<SessionChange, std::shared_ptr<const SessionCt>> EditorSession::set_materials(
+    const nlohmann::json& materials, const std::string& part) {
+  if (!materials.is_null() && !materials.is_object()) {
+    throw InputError("materials", "expected an object (docs/materials.md) or null");
+  }
+  std::string name;
+  nlohmann::json stored = materials, current;
+  fs::path project_path;
+  Index index = 0;
+  {
+    std::lock_guard lock(mutex_);
+    index = part_index(project_, part);
+    name = project_.part(index).name;
+    project_path = project_path_;
+    current = project_.part(index).materials;
+  }
+  if (stored.is_object() && stored.contains("image") && stored["image"].is_string()) {
+    // A client path is under the root; the image the part has already (which
+    // may lie elsewhere: set from the command line) is kept when sent back as
+    // materials() shows it.
+    const std::string image = stored["image"].get<std::string>();
+    const nlohmann::json shown = this->materials(name).second;
+    if (shown.is_object() && shown.value("image", "") == image) {
+      stored["image"] = current["image"];
+    } else {
+      stored["image"] =
+          path_for_project(resolve_under_root(root_, image, "materials#/image"), project_path);
+    }
+  }
+  std::shared_ptr<const SessionCt> ct;
+  if (!stored.is_null()) {
+    // Prove the settings on the part's mesh before anything changes.
+    (void)ct_material_settings_from_json(stored, "materials", "");
+    const std::shared_ptr<const SessionBuild> b = build({.part = name, .draft = true}).build;
+    CtMaterialSettings settings = part_ct_settings(stored, index, project_path);
+    std::lock_guard build_lock(build_mutex_);
+    ct = ct_of(b, std::move(settings));
+  }
+  std::lock_guard lock(mutex_);
+  const Index i = project_.find_part(name);
+  if (i < 0) throw InputError("part", "\"" + name + "\": the part went away meanwhile");
+  nlohmann::json before = std::move(project_.part(i).materials);
+  project_.part(i).materials = stored;
+  try {
+    write_project(project_path_, project_);
+  } catch (...) {
+    project_.part(i).materials = std::move(before);
+    throw;
+  }
+  ++revision_;
+  return {change_of("materials", i, false), ct};
 }
 
 std::string EditorSession::export_bytes(ExportFormat format) {

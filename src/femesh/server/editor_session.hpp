@@ -11,6 +11,7 @@
 //                replaced, after model_definition_from_json and
 //                check_model_definition (not part of the undo history, which
 //                holds block structures);
+//   set_materials  a part's CT-material settings, proven on its mesh first;
 //   load         another project under the root becomes the session's.
 // Every change is saved at once (autosave: write_project, atomic), so a crash
 // or a closed tab loses nothing; a change that fails (a bad edit, or the save
@@ -38,6 +39,7 @@
 // Errors: InputError, naming the edit field, item, part, path or file.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -50,6 +52,7 @@
 
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edits.hpp"
+#include "femesh/image/ct_materials.hpp"
 #include "femesh/io/project_json.hpp"
 #include "femesh/mesh/build_project.hpp"
 #include "femesh/server/export_project.hpp"
@@ -91,6 +94,22 @@ struct BuildOutcome {
   bool cached = false;  // found in the cache, not meshed now
 };
 
+// What build() is doing now, for a progress indicator.
+struct BuildStatus {
+  bool running = false;
+  std::string part;
+  bool draft = false;
+  std::vector<std::string> phases;  // the phases running, outermost first
+  double elapsed = 0.0;             // seconds since the build started
+  std::uint64_t revision = 0;       // the revision it meshes
+};
+
+// A part's CT materials on a build's mesh (image/ct_materials.hpp).
+struct SessionCt {
+  CtMaterialSettings settings;  // as applied, the image path resolved
+  CtMaterialsResult result;     // values per hex, the materials table
+};
+
 class EditorSession {
  public:
   // Reads the project at `project_path`, which must lie under `root`
@@ -120,6 +139,21 @@ class EditorSession {
   SessionChange undo(const std::string& part = {});
   SessionChange redo(const std::string& part = {});
   SessionChange set_model(const nlohmann::json& model);
+  // The part's CT materials (ProjectPart::materials, docs/materials.md)
+  // replaced; null clears them. The image path is relative to the root, as
+  // every path a client gives, and stored relative to the project file. The
+  // settings are applied to the part's current mesh (its full build if cached,
+  // else a draft) before anything changes: a bad setting, an unreadable image
+  // or a mesh outside it throws, naming it, and leaves memory and file as they
+  // were. Returns the change and the materials (null when cleared).
+  std::pair<SessionChange, std::shared_ptr<const SessionCt>> set_materials(
+      const nlohmann::json& materials, const std::string& part = {});
+  // The part's "materials" object with its image path relative to the root
+  // (null when it has none), and the part's name.
+  std::pair<std::string, nlohmann::json> materials(const std::string& part = {}) const;
+  // The CT materials of the build's part as its project now says, computed
+  // once per (build, settings); null when the part has none.
+  std::shared_ptr<const SessionCt> ct_materials(const std::shared_ptr<const SessionBuild>& build);
   // Opens the project at `relative` (under the root): it becomes the session's.
   SessionChange load(const std::string& relative);
 
@@ -129,6 +163,7 @@ class EditorSession {
   std::filesystem::path save_copy(const std::string& relative) const;
 
   BuildOutcome build(const BuildRequest& request = {});
+  BuildStatus build_status() const;
 
   // The part's surface as meshed (scaled); null if the part has none.
   std::shared_ptr<const ProjectSurface> surface(const std::string& part = {});
@@ -146,6 +181,9 @@ class EditorSession {
   // Runs `change` on the project under the lock, saves, and rolls back on failure.
   template <class F>
   SessionChange change_part(const std::string& part, F&& change);
+  // The CT materials of `build` under `settings`, cached (build_mutex_ held).
+  std::shared_ptr<const SessionCt> ct_of(const std::shared_ptr<const SessionBuild>& build,
+                                         CtMaterialSettings settings);
   // The surface of a one-part project, from the cache or loaded (build_mutex_ held).
   std::shared_ptr<const ProjectSurface> surface_of(const ProjectFile& one,
                                                    const std::filesystem::path& project_path,
@@ -159,6 +197,10 @@ class EditorSession {
 
   std::mutex build_mutex_;  // one build at a time; guards caches_
   std::unique_ptr<Caches> caches_;
+
+  mutable std::mutex status_mutex_;  // guards the two below
+  BuildStatus status_;
+  std::chrono::steady_clock::time_point status_start_;
 };
 
 }  // namespace femesh

@@ -16,6 +16,7 @@
 #include "femesh/io/write_msh.hpp"
 #include "femesh/io/write_vtu.hpp"
 #include "femesh/model/build_project_model.hpp"
+#include "femesh/model/ct_cell_arrays.hpp"
 
 namespace femesh {
 
@@ -59,7 +60,9 @@ std::string export_content_type(ExportFormat f) {
 }
 
 bool export_needs_model(const ProjectFile& p, ExportFormat f) {
-  return f == ExportFormat::feb || f == ExportFormat::msh || p.num_parts() > 1 || !p.model.empty();
+  if (f == ExportFormat::feb || f == ExportFormat::msh || p.num_parts() > 1 || !p.model.empty())
+    return true;
+  return !p.part(0).materials.is_null();  // CT materials: sections per bin, cell arrays
 }
 
 void write_project_export(const fs::path& out, ExportFormat f, const ProjectFile& p,
@@ -83,7 +86,7 @@ void write_project_export(const fs::path& out, ExportFormat f, const ProjectFile
       write_inp_model(out, b.model);
       break;
     case ExportFormat::vtu:
-      write_model_vtu(out, b.model);
+      write_model_vtu(out, b.model, ct_cell_arrays(b).options());
       break;
     case ExportFormat::feb:
       write_feb(out, b.model);
