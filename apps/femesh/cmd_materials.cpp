@@ -61,14 +61,7 @@ CtMaterialSettings settings_of(const MaterialsArgs& a) {
   nlohmann::json j = nlohmann::json::object();
   std::string where = "command line";
   if (!a.settings_file.empty()) {
-    std::ifstream in(a.settings_file);
-    if (!in) throw InputError(a.settings_file, "cannot open the settings file");
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(a.settings_file, std::string("not valid JSON: ") + e.what());
-    }
-    if (j.contains("materials")) j = j["materials"];
+    j = read_ct_settings_file(a.settings_file);
     where = a.settings_file;
   }
   // Errors name the JSON pointer; on the command line, name the option too.

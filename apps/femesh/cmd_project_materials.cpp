@@ -33,18 +33,6 @@ struct ProjectMaterialsArgs {
   CommonFlags flags;
 };
 
-nlohmann::json settings_file_json(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "cannot open the settings file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, std::string("not valid JSON: ") + e.what());
-  }
-  return j.contains("materials") ? j["materials"] : j;
-}
-
 void run_project_materials(const ProjectMaterialsArgs& a) {
   PhaseLog log = make_phase_log(a.flags);
   ProjectFile p = log.run("read project", [&] { return read_project(a.project); });
@@ -57,7 +45,7 @@ void run_project_materials(const ProjectMaterialsArgs& a) {
     part.materials = nullptr;
   } else {
     nlohmann::json base =
-        a.settings_file.empty() ? part.materials : settings_file_json(a.settings_file);
+        a.settings_file.empty() ? part.materials : read_ct_settings_file(a.settings_file);
     nlohmann::json j = merge_ct_material_options(std::move(base), a.ct);
     // A path from the command line is relative to here; the file stores it
     // relative to the project.

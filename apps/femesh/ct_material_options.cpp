@@ -1,6 +1,8 @@
 // See ct_material_options.hpp.
 #include "ct_material_options.hpp"
 
+#include <fstream>
+
 #include "femesh/core/error.hpp"
 #include "option_values.hpp"
 
@@ -77,6 +79,18 @@ nlohmann::json merge_ct_material_options(nlohmann::json j, const CtMaterialArgs&
                      "(--alpha, --beta from your phantom)");
   }
   return j;
+}
+
+nlohmann::json read_ct_settings_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "cannot open the settings file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, std::string("not valid JSON: ") + e.what());
+  }
+  return j.is_object() && j.contains("materials") ? j["materials"] : j;
 }
 
 }  // namespace femesh::cli

@@ -4,6 +4,7 @@
 // merge_ct_material_options(base, args) returns `base` (a "materials" object,
 // image/ct_materials_json.hpp, possibly empty) with each option given on the
 // command line written over it; options not given leave base's keys alone.
+// read_ct_settings_file reads the --settings file both take.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -26,5 +27,9 @@ struct CtMaterialArgs {
 void add_ct_material_options(CLI::App& cmd, CtMaterialArgs& a);
 
 nlohmann::json merge_ct_material_options(nlohmann::json base, const CtMaterialArgs& a);
+
+// The "materials" object of a --settings file: the file's top level, or its
+// "materials" key (so a project file works too). Errors name the file.
+nlohmann::json read_ct_settings_file(const std::string& file);
 
 }  // namespace femesh::cli
