@@ -38,6 +38,8 @@ void add_ct_material_options(CLI::App& cmd, CtMaterialArgs& a) {
   cmd.add_option("--poisson", a.poisson, "Poisson's ratio of every material (default 0.3)");
   cmd.add_option("--poisson-ratios", a.poisson_ratios, "One Poisson's ratio per material");
   cmd.add_flag("--density", a.density, "Write *DENSITY (tonne/mm^3) for each material");
+  cmd.add_flag("--no-density", a.no_density, "Do not write *DENSITY (undoes an earlier --density)")
+      ->excludes("--density");
   cmd.add_option("--metal-threshold", a.metal_threshold,
                  "Warn about voxels above this HU inside elements (default 3000)");
 }
@@ -71,6 +73,7 @@ nlohmann::json merge_ct_material_options(nlohmann::json j, const CtMaterialArgs&
   if (!a.poisson_ratios.empty())
     j["poisson_ratios"] = parse_numbers(a.poisson_ratios, "--poisson-ratios");
   if (a.density) j["density"] = true;
+  if (a.no_density) j["density"] = false;
   if (!std::isnan(a.metal_threshold)) j["metal_threshold"] = a.metal_threshold;
   if (!j.contains("image")) throw InputError("--image", "is required (a CT image or DICOM folder)");
   if (!j.contains("calibration")) {

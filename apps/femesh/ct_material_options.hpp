@@ -21,7 +21,7 @@ struct CtMaterialArgs {
   double alpha = NAN, beta = NAN, min_density = NAN, min_modulus = NAN, gap = NAN,
          homogeneous_modulus = NAN, poisson = NAN, metal_threshold = NAN;
   int gauss_points = 0, bins = 0;
-  bool density = false;
+  bool density = false, no_density = false;
 };
 
 void add_ct_material_options(CLI::App& cmd, CtMaterialArgs& a);

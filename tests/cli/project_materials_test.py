@@ -121,6 +121,14 @@ class ProjectMaterials(unittest.TestCase):
         self.assertEqual(m["binning"]["num_bins"], 3)
         self.assertEqual(m["method"], "voxel_mean")
         self.assertEqual(m["calibration"]["beta"], 0.0008)
+        # --density on, then off again; the two together are refused.
+        for flag, expected in (("--density", True), ("--no-density", False)):
+            self.run_ok("project", "materials", project, flag, "--quiet")
+            with open(project) as f:
+                self.assertIs(json.load(f)["parts"][0]["materials"]["density"], expected, flag)
+        both = femesh("project", "materials", project, "--density", "--no-density")
+        self.assertNotEqual(both.returncode, 0)
+        self.assertIn("--density", both.stderr)
 
         inp, vtu = self.out("femur_ct.inp"), self.out("femur_ct.vtu")
         p = self.run_ok("project", "build", project, "-o", inp, "-o", vtu, "--json", "--quiet")
