@@ -5,21 +5,18 @@ Bad input: each case must exit non-zero with exactly one line on stderr that
 names the file or option, and leave no output (nor temporary) file behind.
 Good input: --help of every command, info/mesh/quality/demo with --json.
 """
-import argparse
 import json
 import os
 import struct
-import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
+from cli_support import femesh
 
 FEMESH = None
 DATA = None
 
-
-def femesh(*args):
-    return subprocess.run([FEMESH, *args], capture_output=True, text=True)
 
 
 def write_ascii_stl(path, triangles):
@@ -245,9 +242,4 @@ class GoodInput(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--femesh", required=True)
-    ap.add_argument("--data", required=True)
-    args, rest = ap.parse_known_args()
-    FEMESH, DATA = args.femesh, args.data
-    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)
+    cli_support.main(globals())

@@ -7,20 +7,17 @@ with one *MATERIAL / *SOLID SECTION per bin. Bad input: a mesh outside the
 image, a truncated image, a missing calibration: one line on stderr naming
 the problem, non-zero exit, no output file.
 """
-import argparse
 import json
 import os
-import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
+from cli_support import femesh
 
 FEMESH = None
 DATA = None
 
-
-def femesh(*args):
-    return subprocess.run([FEMESH, *args], capture_output=True, text=True)
 
 
 def ct(name):
@@ -145,9 +142,4 @@ class Materials(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--femesh", required=True)
-    parser.add_argument("--data", required=True)
-    args, rest = parser.parse_known_args()
-    FEMESH, DATA = args.femesh, args.data
-    unittest.main(argv=[sys.argv[0], *rest])
+    cli_support.main(globals())

@@ -9,23 +9,21 @@ mesh. A failed verb leaves the file byte-identical. `femesh materials -o
 x.html` writes the quality report with the moduli's histogram and the
 materials table, checked as parsed and as rendered by headless Chromium.
 """
-import argparse
 import json
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
+from cli_support import femesh
 from html.parser import HTMLParser
 
 FEMESH = None
 DATA = None
 CALIBRATION = ["--alpha", "0", "--beta", "0.0008"]
 
-
-def femesh(*args):
-    return subprocess.run([FEMESH, *args], capture_output=True, text=True)
 
 
 class MaterialsPage(HTMLParser):
@@ -238,9 +236,4 @@ class ProjectMaterials(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--femesh", required=True)
-    parser.add_argument("--data", required=True)
-    args, rest = parser.parse_known_args()
-    FEMESH, DATA = args.femesh, args.data
-    unittest.main(argv=[sys.argv[0], *rest])
+    cli_support.main(globals())

@@ -11,15 +11,16 @@ each part's sets intact. Every bad input exits non-zero with one line on
 stderr naming the item, and leaves the project file byte-identical.
 Cases needing ../shared/data or ccx are skipped with a message.
 """
-import argparse
 import json
 import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
+from cli_support import femesh, read_bytes
 
 FEMESH = None
 DATA = None
@@ -28,13 +29,6 @@ DATA = None
 FACE_CORNERS = [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
 
 
-def femesh(*args):
-    return subprocess.run([FEMESH, *args], capture_output=True, text=True)
-
-
-def read_bytes(path):
-    with open(path, "rb") as f:
-        return f.read()
 
 
 def parse_deck(path):
@@ -334,15 +328,7 @@ class ModelCase(unittest.TestCase):
             self.assertEqual(json.load(f)["femesh_project_version"], 2)
 
 
-def main():
-    global FEMESH, DATA
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--femesh", required=True)
-    parser.add_argument("--data", required=True)
-    args, rest = parser.parse_known_args()
-    FEMESH, DATA = args.femesh, args.data
-    unittest.main(argv=[sys.argv[0], *rest])
 
 
 if __name__ == "__main__":
-    main()
+    cli_support.main(globals())

@@ -7,26 +7,19 @@ before the edit; the shared phalanx in three blocks along its long axis must
 mesh without invalid elements; IA-FEMesh's 28 blocks give 13 024 hexes.
 Cases needing ../shared/data are skipped with a message when it is absent.
 """
-import argparse
 import json
 import math
 import os
-import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
+from cli_support import femesh, read_bytes
 
 FEMESH = None
 DATA = None
 
 
-def femesh(*args):
-    return subprocess.run([FEMESH, *args], capture_output=True, text=True)
-
-
-def read_bytes(path):
-    with open(path, "rb") as f:
-        return f.read()
 
 
 # A unit cube project written by hand (the schema of docs/project_file.md).
@@ -255,9 +248,4 @@ def pos_of(show, block, corner):
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--femesh", required=True)
-    ap.add_argument("--data", required=True)
-    args, rest = ap.parse_known_args()
-    FEMESH, DATA = args.femesh, args.data
-    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)
+    cli_support.main(globals())

@@ -7,25 +7,20 @@ the browser builds must hold one histogram per metric, with bars, and the
 summary table. Element ids are checked against the mesh read by meshio, the
 validity verdict against an element folded inside with positive corners.
 """
-import argparse
 import json
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
+from cli_support import femesh
 from html.parser import HTMLParser
 
 FEMESH = None
 DATA = None
 
-
-def femesh(*args, check=False):
-    p = subprocess.run([FEMESH, *map(str, args)], capture_output=True, text=True, timeout=300)
-    if check and p.returncode != 0:
-        raise AssertionError(f"femesh {args} failed: {p.stderr}")
-    return p
 
 
 class Structure(HTMLParser):
@@ -291,9 +286,4 @@ class QualityReportTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--femesh", required=True)
-    ap.add_argument("--data", required=True)
-    args, rest = ap.parse_known_args()
-    FEMESH, DATA = args.femesh, args.data
-    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)
+    cli_support.main(globals())

@@ -6,14 +6,14 @@ With a surface it creates SURFACE_STEM.femesh.json next to it first and refuses
 to overwrite an existing one. Needs no shared data: the surface is a box
 written here as an ASCII STL.
 """
-import argparse
 import json
 import os
 import signal
 import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
 import urllib.error
 import urllib.request
 
@@ -127,9 +127,4 @@ class ServeCase(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--femesh", required=True)
-    ap.add_argument("--data", required=True)
-    args, rest = ap.parse_known_args()
-    FEMESH = args.femesh
-    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)
+    cli_support.main(globals())
