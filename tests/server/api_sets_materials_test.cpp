@@ -22,12 +22,8 @@ using nlohmann::json;
 using test::read_bytes;
 using test::ServerTempDir;
 
-ApiResponse get(EditorSession& s, const std::string& target) {
-  return handle_api(s, make_api_request("GET", target));
-}
-ApiResponse put(EditorSession& s, const std::string& target, const json& body) {
-  return handle_api(s, make_api_request("PUT", target, body.dump()));
-}
+using test::get;
+using test::put;
 
 // The two unit blocks of write_block_project (x 0..2, y and z 0..1), 2
 // divisions per chain: 4 x 2 x 2 hexes, 5 x 3 x 3 nodes.

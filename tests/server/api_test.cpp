@@ -21,16 +21,9 @@ using nlohmann::json;
 using test::read_bytes;
 using test::ServerTempDir;
 
-ApiResponse get(EditorSession& s, const std::string& target) {
-  return handle_api(s, make_api_request("GET", target));
-}
-ApiResponse post(EditorSession& s, const std::string& target, const json& body = json::object()) {
-  return handle_api(s, make_api_request("POST", target, body.dump()));
-}
-json body_of(const ApiResponse& r) {
-  EXPECT_EQ(r.content_type, "application/json");
-  return json::parse(r.body);
-}
+using test::body_of;
+using test::get;
+using test::post;
 std::string header(const ApiResponse& r, const std::string& name) {
   for (const auto& [n, v] : r.headers) {
     if (n == name) return v;

@@ -20,6 +20,7 @@
 #include "femesh/io/project_json.hpp"
 #include "femesh/io/write_surface_stl.hpp"
 #include "femesh/mesh/build_project.hpp"
+#include "femesh/server/api.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
 
 namespace femesh::test {
@@ -155,6 +156,24 @@ inline ParsedMesh parse_mesh_buffer(const std::string& b) {
   take(m.quads, 4 * q);
   take(m.quad_hex, q);
   return m;
+}
+
+// ---- requests through handle_api ------------------------------------------
+
+inline ApiResponse get(EditorSession& s, const std::string& target) {
+  return handle_api(s, make_api_request("GET", target));
+}
+inline ApiResponse post(EditorSession& s, const std::string& target,
+                        const nlohmann::json& body = nlohmann::json::object()) {
+  return handle_api(s, make_api_request("POST", target, body.dump()));
+}
+inline ApiResponse put(EditorSession& s, const std::string& target, const nlohmann::json& body) {
+  return handle_api(s, make_api_request("PUT", target, body.dump()));
+}
+// The JSON of a reply (which must be JSON).
+inline nlohmann::json body_of(const ApiResponse& r) {
+  EXPECT_EQ(r.content_type, "application/json");
+  return nlohmann::json::parse(r.body);
 }
 
 }  // namespace femesh::test

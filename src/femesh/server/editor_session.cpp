@@ -478,13 +478,13 @@ std::pair<SessionChange, std::shared_ptr<const SessionCt>> EditorSession::set_ma
   return {change_of("materials", i, false), ct};
 }
 
+std::pair<ProjectFile, fs::path> EditorSession::snapshot() const {
+  std::lock_guard lock(mutex_);
+  return {project_, project_path_};
+}
+
 std::string EditorSession::export_bytes(ExportFormat format) {
-  ProjectFile p;
-  fs::path path;
-  inspect([&](const ProjectFile& project, const fs::path& project_path, std::uint64_t) {
-    p = project;
-    path = project_path;
-  });
+  const auto [p, path] = snapshot();
   std::shared_ptr<const SessionBuild> b;
   return project_export_bytes(format, p, path, [&]() -> const MeshingResult& {
     b = build({}).build;
@@ -495,12 +495,7 @@ std::string EditorSession::export_bytes(ExportFormat format) {
 fs::path EditorSession::export_to(const std::string& relative) {
   const fs::path out = resolve_under_root(root_, relative, "path");
   const ExportFormat format = export_format_of_path(out);
-  ProjectFile p;
-  fs::path path;
-  inspect([&](const ProjectFile& project, const fs::path& project_path, std::uint64_t) {
-    p = project;
-    path = project_path;
-  });
+  const auto [p, path] = snapshot();
   std::shared_ptr<const SessionBuild> b;
   write_project_export(out, format, p, path, [&]() -> const MeshingResult& {
     b = build({}).build;

@@ -177,6 +177,8 @@ class EditorSession {
   struct Caches;
 
   Index part_index(const ProjectFile& p, const std::string& name) const;
+  // The project and its path, copied under the lock.
+  std::pair<ProjectFile, std::filesystem::path> snapshot() const;
   SessionChange change_of(const std::string& action, Index part, bool merged) const;
   // Runs `change` on the project under the lock, saves, and rolls back on failure.
   template <class F>
