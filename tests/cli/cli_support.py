@@ -5,8 +5,10 @@ Each test script ends with `cli_support.main(globals())`, which reads
 --femesh and --data, sets the script's FEMESH and DATA, and runs its tests.
 """
 import argparse
+import os
 import subprocess
 import sys
+import tempfile
 import unittest
 
 FEMESH = None  # the femesh executable
@@ -25,6 +27,26 @@ def femesh(*args, check=False, timeout=600):
 def read_bytes(path):
     with open(path, "rb") as f:
         return f.read()
+
+
+class TempDirCase(unittest.TestCase):
+    """A test case with a fresh temporary folder per test (self.dir)."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def run_ok(self, *args):
+        """Runs femesh and fails the test, with its stderr, unless it succeeds."""
+        p = femesh(*args)
+        self.assertEqual(p.returncode, 0, f"{args}: {p.stderr}")
+        return p
 
 
 def main(test_globals, verbosity=2):

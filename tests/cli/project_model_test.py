@@ -16,8 +16,6 @@ import os
 import re
 import shutil
 import subprocess
-import tempfile
-import unittest
 
 import cli_support
 from cli_support import femesh, read_bytes
@@ -114,22 +112,7 @@ def total_reactions(dat_path):
     return totals
 
 
-class ModelCase(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def run_ok(self, *args):
-        p = femesh(*args)
-        self.assertEqual(p.returncode, 0, f"{args}: {p.stderr}")
-        return p
-
+class ModelCase(cli_support.TempDirCase):
     def surface(self, name):
         path = os.path.join(DATA, "surfaces", name)
         if not os.path.exists(path):

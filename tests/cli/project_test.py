@@ -10,8 +10,6 @@ Cases needing ../shared/data are skipped with a message when it is absent.
 import json
 import math
 import os
-import tempfile
-import unittest
 
 import cli_support
 from cli_support import femesh, read_bytes
@@ -36,22 +34,7 @@ def cube_project(surface=None):
                        "seeds": seeds}}
 
 
-class ProjectCase(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def run_ok(self, *args):
-        p = femesh(*args)
-        self.assertEqual(p.returncode, 0, f"{args}: {p.stderr}")
-        return p
-
+class ProjectCase(cli_support.TempDirCase):
     def show(self, project):
         return json.loads(self.run_ok("project", "show", project, "--json").stdout)
 
