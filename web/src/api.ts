@@ -1,0 +1,169 @@
+// The API client of `femesh serve` (docs/server.md): JSON requests and the
+// binary buffers (FMSH, FSRF, FQLT) viewed in place as typed arrays.
+
+export type Vec3 = [number, number, number];
+
+export interface VertexDesc { id: number; position: Vec3; locked: boolean }
+export interface BlockDesc { id: number; vertices: number[]; divisions: Vec3 }
+export interface FaceDesc { block: number; side: number; vertices: number[]; exterior: boolean; neighbours: number[] }
+export interface ChainDesc { edge: [number, number]; divisions: number; grading: number; num_edges: number; orientable: boolean }
+export interface Diagnostic { severity: "error" | "warning"; item: string; message: string }
+export interface Blocks {
+  vertices: VertexDesc[]; blocks: BlockDesc[]; faces: FaceDesc[]; chains: ChainDesc[];
+  diagnostics: Diagnostic[]; valid: boolean; hexes: number;
+}
+export interface Change {
+  action: string; part: string; revision: number; merged?: boolean; cursor: number; num_states: number;
+  can_undo: boolean; can_redo: boolean; valid: boolean; diagnostics: Diagnostic[]; blocks: Blocks;
+}
+export interface HistoryReply {
+  part: string; revision: number; cursor: number; num_states: number; can_undo: boolean; can_redo: boolean;
+  steps: { edits: Record<string, unknown>[]; gesture?: string }[];
+}
+export interface MetricSummary { acceptable: [number, number] | null; min: number; max: number; mean: number; num_outside_acceptable: number; num_undefined: number }
+export interface QualitySummary { metrics: Record<string, MetricSummary>; num_hexes: number; num_invalid: number; [k: string]: unknown }
+export interface BuildReply {
+  part: string; draft: boolean; cached: boolean; revision: number; seconds: number; phases: Record<string, number>;
+  mesh: { nodes: number; hexes: number; surface_nodes: number; boundary_quads: number; exterior_block_faces: number; buffer_bytes: number };
+  quality: QualitySummary; warnings: unknown[];
+}
+export interface BuildStatus { running: boolean; part?: string; draft?: boolean; phase?: string; elapsed?: number; revision?: number }
+export interface SetsReply {
+  part: string; revision: number;
+  node_sets: { name: string; count: number; nodes: number[] }[];
+  element_sets: { name: string; count: number; hexes: number[] }[];
+  surfaces: { name: string; count: number; faces: [number, number][] }[];
+  errors: { set: string; message: string }[];
+}
+export type ModelDef = Record<string, unknown[]> & {
+  node_sets: NodeSetDef[]; boundaries: BoundaryDef[]; steps: StepDef[]; materials: unknown[];
+};
+export interface NodeSetDef {
+  name: string; part?: string;
+  block_face?: { block: number; side: number };
+  box?: { min: Vec3; max: Vec3; surface_only?: boolean };
+  sphere?: { centre: Vec3; radius: number; surface_only?: boolean };
+  nearest?: { point: Vec3 };
+  ids?: number[]; union?: string[]; difference?: string[];
+}
+export interface BoundaryDef { part?: string; node_set: string; dofs: [number, number]; value?: number }
+export interface ForceDef { part?: string; node_set: string; total: Vec3; distribution?: "equal" | "area" }
+export interface StepDef { name: string; boundaries?: BoundaryDef[]; forces?: ForceDef[]; pressures?: unknown[]; [k: string]: unknown }
+
+/** An error reply of the server: status and its `error` message. */
+export class ApiError extends Error {
+  constructor(public status: number, message: string) { super(message); }
+}
+
+async function check(r: Response): Promise<Response> {
+  if (r.ok) return r;
+  let msg = `${r.status} ${r.statusText}`;
+  try { const j = await r.json(); if (j && j.error) msg = j.error; } catch { /* not JSON */ }
+  throw new ApiError(r.status, msg);
+}
+
+export async function getJson<T>(path: string): Promise<T> {
+  return (await check(await fetch(path))).json() as Promise<T>;
+}
+
+export async function sendJson<T>(method: "POST" | "PUT", path: string, body: unknown): Promise<T> {
+  const r = await fetch(path, { method, headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+  return (await check(r)).json() as Promise<T>;
+}
+
+/** GET that resolves to null on a 404 (an endpoint this server does not have yet). */
+export async function getOptional<T>(path: string): Promise<T | null> {
+  try { return await getJson<T>(path); } catch (e) {
+    if (e instanceof ApiError && e.status === 404) return null;
+    throw e;
+  }
+}
+
+export function query(params: Record<string, string | number | boolean | undefined>): string {
+  const q = Object.entries(params).filter(([, v]) => v !== undefined && v !== "" && v !== false)
+    .map(([k, v]) => `${k}=${encodeURIComponent(v === true ? "1" : String(v))}`);
+  return q.length ? "?" + q.join("&") : "";
+}
+
+// ---- binary buffers -------------------------------------------------------
+
+export interface MeshBuffer {
+  numNodes: number; numHexes: number; numQuads: number; draft: boolean; revision: number;
+  nodes: Float32Array; hexes: Uint32Array; hexBlock: Int32Array; quads: Uint32Array; quadHex: Uint32Array;
+  bytes: number;
+}
+
+function header(buf: ArrayBuffer, magic: string): Uint32Array {
+  if (buf.byteLength < 32) throw new Error(`${magic}: buffer too short`);
+  const h = new Uint32Array(buf, 0, 8);
+  const m = String.fromCharCode(...new Uint8Array(buf, 0, 4));
+  if (m !== magic) throw new Error(`expected a ${magic} buffer, got "${m}"`);
+  if (h[1] !== 1) throw new Error(`${magic}: unknown layout version ${h[1]}`);
+  return h;
+}
+
+export function parseMesh(buf: ArrayBuffer, revision = -1): MeshBuffer {
+  const h = header(buf, "FMSH");
+  const [nN, nH, nQ] = [h[2], h[3], h[4]];
+  let at = h[5];
+  const expect = at + 4 * (3 * nN + 9 * nH + 5 * nQ);
+  if (buf.byteLength !== expect) throw new Error(`FMSH: ${buf.byteLength} bytes, expected ${expect}`);
+  const nodes = new Float32Array(buf, at, 3 * nN); at += 12 * nN;
+  const hexes = new Uint32Array(buf, at, 8 * nH); at += 32 * nH;
+  const hexBlock = new Int32Array(buf, at, nH); at += 4 * nH;
+  const quads = new Uint32Array(buf, at, 4 * nQ); at += 16 * nQ;
+  const quadHex = new Uint32Array(buf, at, nQ);
+  return { numNodes: nN, numHexes: nH, numQuads: nQ, draft: (h[6] & 1) === 1, revision, nodes, hexes, hexBlock, quads, quadHex, bytes: buf.byteLength };
+}
+
+export interface SurfaceBuffer { points: Float32Array; triangles: Uint32Array }
+
+export function parseSurface(buf: ArrayBuffer): SurfaceBuffer {
+  const h = header(buf, "FSRF");
+  const at = h[5];
+  return { points: new Float32Array(buf, at, 3 * h[2]), triangles: new Uint32Array(buf, at + 12 * h[2], 3 * h[3]) };
+}
+
+export interface QualityBuffer { values: Float32Array; metricIndex: number }
+
+export function parseQuality(buf: ArrayBuffer): QualityBuffer {
+  const h = header(buf, "FQLT");
+  return { values: new Float32Array(buf, h[5], h[2]), metricIndex: h[3] };
+}
+
+// ---- endpoints ------------------------------------------------------------
+
+export const api = {
+  project: () => getJson<{ revision: number; file: string; root: string; project: any; description: any }>("/api/project"),
+  edit: (edit: Record<string, unknown>, gesture?: string) =>
+    sendJson<Change>("POST", "/api/edit", gesture ? { ...edit, gesture } : edit),
+  undo: () => sendJson<Change>("POST", "/api/undo", {}),
+  redo: () => sendJson<Change>("POST", "/api/redo", {}),
+  history: () => getJson<HistoryReply>("/api/history"),
+  build: (draft: boolean) => sendJson<BuildReply>("POST", "/api/build", { draft }),
+  buildStatus: () => getOptional<BuildStatus>("/api/build/status"),
+  async mesh(draft: boolean): Promise<MeshBuffer> {
+    const r = await check(await fetch("/api/mesh" + query({ draft })));
+    const rev = Number(r.headers.get("X-Femesh-Revision") ?? -1);
+    return parseMesh(await r.arrayBuffer(), rev);
+  },
+  async surface(): Promise<SurfaceBuffer | null> {
+    const r = await fetch("/api/surface");
+    if (r.status === 404) return null;
+    return parseSurface(await (await check(r)).arrayBuffer());
+  },
+  async quality(metric: string, draft: boolean): Promise<QualityBuffer> {
+    const r = await check(await fetch("/api/quality" + query({ metric, draft })));
+    return parseQuality(await r.arrayBuffer());
+  },
+  qualitySummary: (draft: boolean) =>
+    getJson<{ part: string; draft: boolean; revision: number; quality: QualitySummary; metrics: string[] }>("/api/quality/summary" + query({ draft })),
+  model: () => getJson<{ revision: number; model: ModelDef; parts: string[] }>("/api/model"),
+  putModel: (model: unknown) => sendJson<Change>("PUT", "/api/model", model),
+  sets: (draft: boolean) => getOptional<SetsReply>("/api/sets" + query({ draft })),
+  materials: () => getOptional<{ part: string; materials: Record<string, unknown> | null }>("/api/materials"),
+  putMaterials: (materials: Record<string, unknown> | null) =>
+    sendJson<Change & { summary?: unknown }>("PUT", "/api/materials", { materials }),
+  save: (path: string) => sendJson<{ saved: string }>("POST", "/api/save", { path }),
+  exportTo: (path: string) => sendJson<{ exported: string }>("POST", "/api/export", { path }),
+};

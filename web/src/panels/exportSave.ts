@@ -1,0 +1,26 @@
+// Export downloads (.inp .feb .msh .vtu through GET /api/export) and saving a
+// copy of the project (POST /api/save) or an export under the root (POST /api/export).
+import { api } from "../api";
+import type { App } from "../app";
+
+export class ExportPanel {
+  constructor(app: App, root: HTMLElement) {
+    const fmts = [["inp", "CalculiX / Abaqus"], ["feb", "FEBio"], ["msh", "Gmsh"], ["vtu", "VTK (ParaView)"]];
+    root.innerHTML = `<div class="row">${fmts.map(([f, t]) => `<a class="button" href="/api/export?format=${f}" download title="${t}">.${f}</a>`).join(" ")}</div>
+      <div class="row"><input class="x-path" placeholder="copies/bone.femesh.json" size="18"> <button class="x-save">Save copy</button></div>
+      <div class="row"><input class="x-out" placeholder="out/bone.inp" size="18"> <button class="x-export">Export to file</button></div>
+      <div class="hint">the project itself is saved after every edit; paths are relative to the server's root</div>`;
+    const q = <T extends HTMLElement>(s: string) => root.querySelector(s) as T;
+    q<HTMLButtonElement>(".x-save").onclick = async () => {
+      const path = q<HTMLInputElement>(".x-path").value.trim();
+      if (!path) { app.status("save: give a path NAME.femesh.json under the root", "error"); return; }
+      try { const r = await api.save(path); app.status(`saved ${r.saved}`); } catch (e) { app.status(`save: ${(e as Error).message}`, "error"); }
+    };
+    q<HTMLButtonElement>(".x-export").onclick = async () => {
+      const path = q<HTMLInputElement>(".x-out").value.trim();
+      if (!path) { app.status("export: give a path (.inp .feb .msh .vtu) under the root", "error"); return; }
+      app.status(`exporting ${path}…`, "busy");
+      try { const r = await api.exportTo(path); app.status(`exported ${r.exported}`); } catch (e) { app.status(`export: ${(e as Error).message}`, "error"); }
+    };
+  }
+}

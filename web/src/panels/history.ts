@@ -1,0 +1,59 @@
+// Undo / redo buttons and the history list (GET /api/history after each change).
+// Clicking a step undoes or redoes up to it.
+import { api, type HistoryReply } from "../api";
+import type { App } from "../app";
+
+function describe(e: Record<string, unknown>): string {
+  const t = String(e.type);
+  const f = (k: string) => (e[k] === undefined ? "" : ` ${k} ${JSON.stringify(e[k])}`);
+  switch (t) {
+    case "move_vertex": return `move vertex ${e.vertex}`;
+    case "move_edge": return `move edge ${JSON.stringify(e.edge)}`;
+    case "move_face": return `move face ${e.block}:${e.side}`;
+    case "split_block": return `split block ${e.block}${f("edge")}${f("axis")}`;
+    case "extrude_face": return `extrude ${e.block}:${e.side} by ${e.distance}`;
+    default: return t.replace(/_/g, " ") + f("block") + f("vertex") + f("edge") + f("count") + f("element_size") + f("ratio");
+  }
+}
+
+export class HistoryPanel {
+  history: HistoryReply | null = null;
+  private ticket = 0;
+
+  constructor(private app: App, private root: HTMLElement, private undoBtn: HTMLButtonElement, private redoBtn: HTMLButtonElement) {
+    undoBtn.onclick = () => void app.undo();
+    redoBtn.onclick = () => void app.redo();
+    app.signals.on("history", () => void this.refresh());
+  }
+
+  async refresh(): Promise<void> {
+    const t = ++this.ticket;
+    let h: HistoryReply;
+    try { h = await api.history(); } catch (e) { this.app.status(`history: ${(e as Error).message}`, "error"); return; }
+    if (t !== this.ticket) return;
+    this.history = h;
+    this.undoBtn.disabled = !h.can_undo;
+    this.redoBtn.disabled = !h.can_redo;
+    const ol = document.createElement("ol");
+    ol.start = 0;
+    const items = [{ label: "initial structure" }, ...h.steps.map((s) => ({ label: s.edits.length > 1 ? `${describe(s.edits[0])} (${s.edits.length} edits, one drag)` : describe(s.edits[0] ?? {}) }))];
+    items.forEach((it, i) => {
+      const li = document.createElement("li");
+      li.textContent = it.label;
+      li.className = i === h.cursor ? "current" : i > h.cursor ? "redo" : "";
+      li.title = i === h.cursor ? "current state" : "click: go to this state";
+      li.onclick = () => void this.goTo(i);
+      ol.appendChild(li);
+    });
+    this.root.replaceChildren(ol);
+  }
+
+  private async goTo(i: number): Promise<void> {
+    let h = this.history;
+    while (h && h.cursor !== i) {
+      if (i < h.cursor) await this.app.undo(); else await this.app.redo();
+      h = await api.history();
+      this.history = h;
+    }
+  }
+}

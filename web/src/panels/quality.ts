@@ -1,0 +1,204 @@
+// Quality viewer: colour the elements by a metric (values per hex from
+// GET /api/quality), legend, histogram, "show only worse than", a cutting
+// plane dragged through the mesh, a shrink factor, the worst elements (click
+// one to fly to it).
+import { api } from "../api";
+import type { App } from "../app";
+import { colorsFor, defined, drawHistogram, drawLegend, valueRange } from "../colormap";
+import type { Input } from "../input";
+import { PlaneWidget } from "../planeWidget";
+
+/** Metrics for which a larger value is better (else smaller is better). */
+const HIGHER_IS_BETTER = new Set([
+  "scaled_jacobian", "jacobian", "shape", "relative_size_squared", "shape_and_size", "shear", "shear_and_size",
+  "stretch", "diagonal", "dimension", "distortion", "min_corner_det", "min_jacobian_bound", "volume",
+  "modulus", "density", "hu",
+]);
+
+export class QualityPanel {
+  metrics: string[] = [];
+  metric = "scaled_jacobian";
+  colouring = false;
+  values: Float32Array | null = null;
+  range: [number, number] = [0, 1];
+  private widget: PlaneWidget;
+  private q = <T extends HTMLElement>(s: string) => this.root.querySelector(s) as T;
+  private loadTicket = 0;
+  worst: number[] = [];
+
+  constructor(private app: App, private root: HTMLElement, input: Input) {
+    root.innerHTML = `
+      <div class="row"><label><input type="checkbox" class="q-on"> colour by</label> <select class="q-metric"></select></div>
+      <div class="legend"><canvas class="q-legend" width="200" height="12"></canvas>
+        <div class="legend-labels"><span class="q-lo">–</span><span class="q-dir"></span><span class="q-hi">–</span></div></div>
+      <canvas class="q-hist" width="200" height="60"></canvas>
+      <div class="row"><label><input type="checkbox" class="q-th-on"> show only worse than</label> <input class="q-th" type="number" step="0.05" value="0.5" style="width:5em"></div>
+      <div class="row"><label><input type="checkbox" class="q-cut-on"> cutting plane</label>
+        <select class="q-cut-axis"><option value="0">x</option><option value="1">y</option><option value="2">z</option></select>
+        <label><input type="checkbox" class="q-cut-flip"> flip</label></div>
+      <input class="q-cut" type="range" min="0" max="1000" value="500" style="width:100%">
+      <div class="row"><label>shrink <input class="q-shrink" type="range" min="0" max="0.8" step="0.05" value="0"></label></div>
+      <div class="q-stats hint"></div>
+      <h4>Worst elements</h4><ol class="q-worst"></ol>`;
+    this.widget = new PlaneWidget(app.viewer, 0xff7b39);
+    this.widget.onChange = (o) => { this.setCutFromOffset(o); this.applyFilter(); };
+    const on = this.q<HTMLInputElement>(".q-on");
+    on.onchange = () => { this.colouring = on.checked; void this.load(); };
+    this.q<HTMLSelectElement>(".q-metric").onchange = (ev) => {
+      this.metric = (ev.target as HTMLSelectElement).value;
+      this.colouring = true; on.checked = true;
+      void this.load();
+    };
+    this.q<HTMLInputElement>(".q-th-on").onchange = () => { if (!this.values) void this.load(); else this.applyFilter(); };
+    this.q<HTMLInputElement>(".q-th").oninput = () => this.applyFilter();
+    this.q<HTMLInputElement>(".q-cut-on").onchange = () => { this.widget.visible = this.cutOn; this.syncWidget(); this.applyFilter(); };
+    this.q<HTMLSelectElement>(".q-cut-axis").onchange = () => { this.syncWidget(); this.applyFilter(); };
+    this.q<HTMLInputElement>(".q-cut-flip").onchange = () => this.applyFilter();
+    this.q<HTMLInputElement>(".q-cut").oninput = () => { this.syncWidget(); this.applyFilter(); };
+    this.q<HTMLInputElement>(".q-shrink").oninput = (ev) => { app.meshView.setShrink(Number((ev.target as HTMLInputElement).value)); this.stats(); app.viewer.requestRender(); };
+    input.grabbers.push(this.widget);
+    drawLegend(this.q<HTMLCanvasElement>(".q-legend"));
+    app.signals.on("mesh", () => { void this.onMesh(); });
+  }
+
+  get cutOn(): boolean { return this.q<HTMLInputElement>(".q-cut-on").checked; }
+  get higherIsBetter(): boolean { return HIGHER_IS_BETTER.has(this.metric); }
+
+  /** Selects a metric and colours by it (materials panel: "modulus"). */
+  async colourBy(metric: string): Promise<void> {
+    await this.refreshMetrics();
+    if (!this.metrics.includes(metric)) { this.app.status(`no metric ${metric} on this mesh`, "error"); return; }
+    this.metric = metric;
+    this.q<HTMLSelectElement>(".q-metric").value = metric;
+    this.colouring = true;
+    this.q<HTMLInputElement>(".q-on").checked = true;
+    await this.load();
+  }
+
+  async refreshMetrics(): Promise<void> {
+    if (!this.app.mesh) return;
+    const s = await api.qualitySummary(this.app.mesh.draft);
+    if (s.metrics.join() === this.metrics.join()) return;
+    this.metrics = s.metrics;
+    const sel = this.q<HTMLSelectElement>(".q-metric");
+    sel.innerHTML = s.metrics.map((m) => `<option>${m}</option>`).join("");
+    if (!s.metrics.includes(this.metric)) this.metric = s.metrics.includes("scaled_jacobian") ? "scaled_jacobian" : s.metrics[0];
+    sel.value = this.metric;
+  }
+
+  private async onMesh(): Promise<void> {
+    try { await this.refreshMetrics(); } catch (e) { this.app.status(`quality: ${(e as Error).message}`, "error"); }
+    const b = this.app.meshView.bounds();
+    this.bounds = b;
+    this.syncWidget();
+    if (this.colouring || this.thresholdOn) await this.load(); else { this.values = null; this.applyFilter(); }
+  }
+  private bounds: import("three").Box3 | null = null;
+
+  get thresholdOn(): boolean { return this.q<HTMLInputElement>(".q-th-on").checked; }
+
+  /** Fetches the metric's values for the drawn mesh, then colours, legend, histogram, filter. */
+  async load(): Promise<void> {
+    const m = this.app.mesh;
+    if (!m) return;
+    const ticket = ++this.loadTicket;
+    if (!this.colouring && !this.thresholdOn) {
+      this.app.meshView.setColors(null);
+      this.applyFilter();
+      this.app.viewer.requestRender();
+      return;
+    }
+    try {
+      const q = await api.quality(this.metric, m.draft);
+      if (ticket !== this.loadTicket || this.app.mesh !== m) return;
+      if (q.values.length !== m.numHexes) throw new Error(`${q.values.length} values for ${m.numHexes} hexes`);
+      this.values = q.values;
+    } catch (e) { this.app.status(`quality ${this.metric}: ${(e as Error).message}`, "error"); return; }
+    this.range = valueRange(this.values);
+    const [lo, hi] = this.range;
+    this.q(".q-lo").textContent = fmt(lo);
+    this.q(".q-hi").textContent = fmt(hi);
+    this.q(".q-dir").textContent = this.higherIsBetter ? "← worse" : "worse →";
+    this.app.meshView.setColors(this.colouring ? colorsFor(this.values, lo, hi) : null);
+    this.worstList();
+    this.applyFilter();
+    this.app.signals.emit("quality");
+  }
+
+  private worse(v: number, th: number): boolean {
+    if (!defined(v)) return true; // undefined values are shown as bad
+    return this.higherIsBetter ? v < th : v > th;
+  }
+
+  private syncWidget(): void {
+    if (!this.bounds || this.bounds.isEmpty()) return;
+    const axis = Number(this.q<HTMLSelectElement>(".q-cut-axis").value);
+    const lo = this.bounds.min.getComponent(axis), hi = this.bounds.max.getComponent(axis);
+    const t = Number(this.q<HTMLInputElement>(".q-cut").value) / 1000;
+    this.widget.set(axis, lo + t * (hi - lo), this.bounds);
+  }
+
+  private setCutFromOffset(o: number): void {
+    if (!this.bounds) return;
+    const axis = this.widget.axis;
+    const lo = this.bounds.min.getComponent(axis), hi = this.bounds.max.getComponent(axis);
+    this.q<HTMLInputElement>(".q-cut").value = String(Math.round(((o - lo) / (hi - lo || 1)) * 1000));
+  }
+
+  applyFilter(): void {
+    const v = this.values;
+    const th = Number(this.q<HTMLInputElement>(".q-th").value);
+    const keep = this.thresholdOn && v ? (h: number) => this.worse(v[h], th) : null;
+    const cut = this.cutOn ? { axis: this.widget.axis, offset: this.widget.offset, flip: this.q<HTMLInputElement>(".q-cut-flip").checked } : null;
+    this.app.meshView.setFilter({ cut, keep });
+    if (v) drawHistogram(this.q<HTMLCanvasElement>(".q-hist"), v, this.range[0], this.range[1], 24, this.thresholdOn ? th : null);
+    this.stats();
+    this.app.viewer.requestRender();
+  }
+
+  private stats(): void {
+    const mv = this.app.meshView;
+    this.q(".q-stats").textContent = mv.mesh ? `${mv.shownHexes} of ${mv.mesh.numHexes} elements shown, ${mv.faceHex.length} faces drawn` : "";
+  }
+
+  private worstList(): void {
+    const v = this.values;
+    const ol = this.q<HTMLOListElement>(".q-worst");
+    ol.innerHTML = "";
+    if (!v) return;
+    const idx: number[] = [];
+    // Keep the 10 worst (undefined first), partial selection.
+    const score = (h: number) => (!defined(v[h]) ? -Infinity : this.higherIsBetter ? v[h] : -v[h]);
+    for (let h = 0; h < v.length; h++) {
+      const s = score(h);
+      if (idx.length < 10 || s < score(idx[idx.length - 1])) {
+        idx.push(h);
+        idx.sort((a, b) => score(a) - score(b));
+        if (idx.length > 10) idx.pop();
+      }
+    }
+    this.worst = idx;
+    for (const h of idx) {
+      const li = document.createElement("li");
+      li.innerHTML = `<a href="#" data-hex="${h}">hex ${h + 1}</a>: ${fmt(v[h])}`;
+      li.querySelector("a")!.addEventListener("click", (ev) => { ev.preventDefault(); void this.flyTo(h); });
+      ol.appendChild(li);
+    }
+  }
+
+  async flyTo(h: number): Promise<void> {
+    const mv = this.app.meshView;
+    if (!mv.mesh) return;
+    const c = mv.hexCentroid(h);
+    mv.highlight([h]);
+    const size = this.app.model?.size ?? 10;
+    await this.app.viewer.flyTo(c, size * 0.35);
+    this.app.status(`hex ${h + 1}: ${this.metric} = ${this.values ? fmt(this.values[h]) : "?"}`);
+  }
+}
+
+export function fmt(v: number): string {
+  if (!defined(v)) return "undefined";
+  const a = Math.abs(v);
+  return a !== 0 && (a < 1e-3 || a >= 1e5) ? v.toExponential(3) : v.toPrecision(4);
+}

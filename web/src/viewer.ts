@@ -1,0 +1,190 @@
+// The 3D view: renderer, camera, orbit/pan/zoom, fit, render on demand, and
+// the projection helpers the tools (and the test hook) use.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+
+export type FrameListener = (time: number) => void;
+
+export class Viewer {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera: THREE.PerspectiveCamera;
+  readonly controls: OrbitControls;
+  readonly canvas: HTMLCanvasElement;
+  /** Called after each rendered frame (with the frame's rAF time). */
+  private afterFrame: FrameListener[] = [];
+  private pending = false;
+  private continuous = 0;
+  frames = 0;
+  lastFrameMs = 0;
+  private light = new THREE.DirectionalLight(0xffffff, 1.6);
+  readonly bounds = new THREE.Box3(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
+
+  constructor(private container: HTMLElement, beforeControls: (canvas: HTMLCanvasElement) => void) {
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(1);
+    this.renderer.setClearColor(0x20242b);
+    this.canvas = this.renderer.domElement;
+    this.canvas.tabIndex = 0;
+    container.appendChild(this.canvas);
+    this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1e5);
+    this.camera.up.set(0, 0, 1);
+    this.camera.position.set(60, -90, 60);
+    this.scene.add(this.camera);
+    this.camera.add(this.light);
+    this.light.position.set(0.4, 0.6, 1);
+    this.scene.add(new THREE.HemisphereLight(0xdde6ff, 0x403830, 1.1));
+    // The tools' pointer listeners go first so they can claim a press before the orbit does.
+    beforeControls(this.canvas);
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.enableDamping = false;
+    this.controls.screenSpacePanning = true;
+    this.controls.addEventListener("change", () => this.requestRender());
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  resize(): void {
+    const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h, true);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  get width(): number { return this.canvas.clientWidth; }
+  get height(): number { return this.canvas.clientHeight; }
+
+  requestRender(): void {
+    if (this.pending) return;
+    this.pending = true;
+    requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** Render every frame while n > 0 (orbit benchmark, flights). */
+  setContinuous(on: boolean): void {
+    this.continuous += on ? 1 : -1;
+    if (this.continuous > 0) this.requestRender();
+  }
+
+  onAfterFrame(f: FrameListener): () => void {
+    this.afterFrame.push(f);
+    return () => { this.afterFrame = this.afterFrame.filter((g) => g !== f); };
+  }
+
+  /** Resolves at the frame after the next one is rendered (the new content is then on screen). */
+  nextFrame(): Promise<number> {
+    return new Promise((resolve) => {
+      const off = this.onAfterFrame(() => { off(); requestAnimationFrame((t) => resolve(t)); });
+      this.requestRender();
+    });
+  }
+
+  private frame(t: number): void {
+    this.pending = false;
+    const t0 = performance.now();
+    this.renderer.render(this.scene, this.camera);
+    this.lastFrameMs = performance.now() - t0;
+    this.frames++;
+    for (const f of [...this.afterFrame]) f(t);
+    if (this.continuous > 0) this.requestRender();
+  }
+
+  /** Fits the camera to a box, keeping the view direction. */
+  fit(box: THREE.Box3 = this.bounds): void {
+    if (box.isEmpty()) return;
+    const c = box.getCenter(new THREE.Vector3());
+    const r = Math.max(1e-6, box.getSize(new THREE.Vector3()).length() / 2);
+    const dir = this.camera.position.clone().sub(this.controls.target).normalize();
+    if (!isFinite(dir.x) || dir.lengthSq() === 0) dir.set(0.5, -0.7, 0.5).normalize();
+    const fov = THREE.MathUtils.degToRad(this.camera.fov);
+    const d = r / Math.sin(Math.min(fov, fov * this.camera.aspect) / 2);
+    this.controls.target.copy(c);
+    this.camera.position.copy(c).addScaledVector(dir, d);
+    this.camera.near = d / 100;
+    this.camera.far = d * 100;
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+    this.requestRender();
+  }
+
+  /** Looks along an axis ("+x" looks from +x towards the centre). */
+  viewAlong(axis: string): void {
+    const c = this.controls.target;
+    const d = this.camera.position.distanceTo(c);
+    const v = new THREE.Vector3();
+    const i = "xyz".indexOf(axis[1]);
+    v.setComponent(i, axis[0] === "-" ? -1 : 1);
+    this.camera.up.set(0, 0, 1);
+    if (i === 2) this.camera.up.set(0, 1, 0);
+    this.camera.position.copy(c).addScaledVector(v, d);
+    this.camera.lookAt(c);
+    this.controls.update();
+    this.camera.up.set(0, 0, 1);
+    this.requestRender();
+  }
+
+  /** Flies the camera's target to a point, at distance d (animated over ~0.4 s). */
+  flyTo(p: THREE.Vector3, d: number): Promise<void> {
+    const startT = this.controls.target.clone(), startP = this.camera.position.clone();
+    const dir = startP.clone().sub(startT).normalize();
+    const endP = p.clone().addScaledVector(dir, d);
+    const t0 = performance.now();
+    this.setContinuous(true);
+    return new Promise((resolve) => {
+      const off = this.onAfterFrame(() => {
+        const s = Math.min(1, (performance.now() - t0) / 400);
+        const e = s * s * (3 - 2 * s);
+        this.controls.target.lerpVectors(startT, p, e);
+        this.camera.position.lerpVectors(startP, endP, e);
+        this.camera.updateMatrixWorld();
+        if (s >= 1) { off(); this.setContinuous(false); this.controls.update(); resolve(); }
+      });
+    });
+  }
+
+  /** CSS pixel position of a world point in the canvas (y down), and its NDC depth. */
+  project(p: THREE.Vector3 | [number, number, number]): { x: number; y: number; z: number } {
+    const v = Array.isArray(p) ? new THREE.Vector3(...p) : p.clone();
+    v.project(this.camera);
+    return { x: (v.x + 1) / 2 * this.width, y: (1 - v.y) / 2 * this.height, z: v.z };
+  }
+
+  /** NDC of a pointer event. */
+  ndc(ev: { clientX: number; clientY: number }): THREE.Vector2 {
+    const r = this.canvas.getBoundingClientRect();
+    return new THREE.Vector2((ev.clientX - r.left) / r.width * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
+  }
+
+  /** Canvas-relative CSS pixels of a pointer event. */
+  local(ev: { clientX: number; clientY: number }): { x: number; y: number } {
+    const r = this.canvas.getBoundingClientRect();
+    return { x: ev.clientX - r.left, y: ev.clientY - r.top };
+  }
+
+  ray(ev: { clientX: number; clientY: number }): THREE.Raycaster {
+    const rc = new THREE.Raycaster();
+    this.camera.updateMatrixWorld();
+    rc.setFromCamera(this.ndc(ev), this.camera);
+    return rc;
+  }
+
+  /** The point where the pointer's ray meets the plane through p facing the camera. */
+  viewPlanePoint(ev: { clientX: number; clientY: number }, through: THREE.Vector3): THREE.Vector3 | null {
+    const n = this.camera.getWorldDirection(new THREE.Vector3());
+    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(n, through);
+    return this.ray(ev).ray.intersectPlane(plane, new THREE.Vector3());
+  }
+
+  /** Camera state for the test hook: position, basis, fov, canvas size. */
+  cameraState() {
+    this.camera.updateMatrixWorld();
+    const e = this.camera.matrixWorld.elements;
+    return {
+      position: this.camera.position.toArray(), target: this.controls.target.toArray(),
+      right: [e[0], e[1], e[2]], up: [e[4], e[5], e[6]], forward: [-e[8], -e[9], -e[10]],
+      fov: this.camera.fov, aspect: this.camera.aspect, width: this.width, height: this.height,
+      viewProjection: this.camera.projectionMatrix.clone().multiply(this.camera.matrixWorldInverse).toArray(),
+    };
+  }
+}
