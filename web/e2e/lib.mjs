@@ -12,7 +12,7 @@ export const CHROMIUM = process.env.FEMESH_CHROMIUM ?? "/usr/bin/chromium";
 export const CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
   "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
 
-export class TestFailure extends Error {}
+export class TestFailure extends Error { constructor(m) { super(m); this.name = "TestFailure"; } }
 export function check(cond, msg) { if (!cond) throw new TestFailure(msg); }
 export function near(a, b, tol, msg) { check(Math.abs(a - b) <= tol, `${msg}: ${a} vs ${b} (tolerance ${tol})`); }
 

@@ -64,6 +64,8 @@ export class App {
     const f = document.getElementById("project-file");
     if (f) f.textContent = p.file;
     this.signals.emit("project");
+    // A quick draft first, then the full build (as after a drag).
+    this.builder.fullAfterDraft = true;
     this.builder.request(true);
   }
 

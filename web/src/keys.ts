@@ -1,5 +1,5 @@
 // Keyboard shortcuts: Ctrl+Z undo, Ctrl+Shift+Z / Ctrl+Y redo, a tool's letter,
-// F fit, B build, Escape back to Move. Ignored while typing in a field.
+// F fit, B build, O orthographic, Escape back to Move. Ignored while typing in a field.
 import type { App } from "./app";
 import type { Input } from "./input";
 
@@ -14,6 +14,7 @@ export function installKeys(app: App, input: Input, build: () => void): void {
     if (k === "escape") { input.setTool("move"); return; }
     if (k === "f") { app.viewer.fit(); return; }
     if (k === "b") { build(); return; }
+    if (k === "o") { app.signals.emit("toggle-ortho"); return; }
     const tool = input.tools.find((x) => x.key === k);
     if (tool) input.setTool(tool.id);
   });

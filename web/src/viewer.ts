@@ -8,7 +8,10 @@ export type FrameListener = (time: number) => void;
 export class Viewer {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
-  readonly camera: THREE.PerspectiveCamera;
+  readonly perspective: THREE.PerspectiveCamera;
+  readonly orthographic = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 1e5);
+  /** The camera in use: perspective, or orthographic (axis views for box selections). */
+  camera: THREE.PerspectiveCamera | THREE.OrthographicCamera;
   readonly controls: OrbitControls;
   readonly canvas: HTMLCanvasElement;
   /** Called after each rendered frame (with the frame's rAF time). */
@@ -27,10 +30,12 @@ export class Viewer {
     this.canvas = this.renderer.domElement;
     this.canvas.tabIndex = 0;
     container.appendChild(this.canvas);
-    this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1e5);
+    this.perspective = new THREE.PerspectiveCamera(35, 1, 0.01, 1e5);
+    this.camera = this.perspective;
     this.camera.up.set(0, 0, 1);
+    this.orthographic.up.set(0, 0, 1);
     this.camera.position.set(60, -90, 60);
-    this.scene.add(this.camera);
+    this.scene.add(this.perspective, this.orthographic);
     this.camera.add(this.light);
     this.light.position.set(0.4, 0.6, 1);
     this.scene.add(new THREE.HemisphereLight(0xdde6ff, 0x403830, 1.1));
@@ -47,8 +52,40 @@ export class Viewer {
   resize(): void {
     const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
     this.renderer.setSize(w, h, true);
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.perspective.aspect = w / h;
+    this.perspective.updateProjectionMatrix();
+    this.updateOrthoFrustum();
+    this.requestRender();
+  }
+
+  /** The orthographic frustum matching the perspective one at the target's distance. */
+  private updateOrthoFrustum(): void {
+    const o = this.orthographic, p = this.perspective;
+    const d = this.camera.position.distanceTo(this.controls?.target ?? new THREE.Vector3());
+    const hh = Math.max(1e-6, d * Math.tan(THREE.MathUtils.degToRad(p.fov) / 2));
+    o.top = hh; o.bottom = -hh; o.left = -hh * p.aspect; o.right = hh * p.aspect;
+    o.near = p.near; o.far = p.far;
+    o.updateProjectionMatrix();
+  }
+
+  get isOrtho(): boolean { return this.camera === this.orthographic; }
+
+  /** Switches between perspective and orthographic, keeping the view. */
+  setOrtho(on: boolean): void {
+    if (on === this.isOrtho) return;
+    const from = this.camera, to = on ? this.orthographic : this.perspective;
+    if (on) { this.camera = to; this.orthographic.zoom = 1; to.position.copy(from.position); to.quaternion.copy(from.quaternion); to.up.copy(from.up); this.updateOrthoFrustum(); }
+    else {
+      // Keep the apparent size: move the perspective camera to the distance the zoom implies.
+      const t = this.controls.target, dir = from.position.clone().sub(t);
+      to.position.copy(t).addScaledVector(dir, 1 / this.orthographic.zoom);
+      to.quaternion.copy(from.quaternion); to.up.copy(from.up);
+      this.camera = to;
+    }
+    to.add(this.light);
+    to.updateProjectionMatrix();
+    this.controls.object = to;
+    this.controls.update();
     this.requestRender();
   }
 
@@ -97,13 +134,15 @@ export class Viewer {
     const r = Math.max(1e-6, box.getSize(new THREE.Vector3()).length() / 2);
     const dir = this.camera.position.clone().sub(this.controls.target).normalize();
     if (!isFinite(dir.x) || dir.lengthSq() === 0) dir.set(0.5, -0.7, 0.5).normalize();
-    const fov = THREE.MathUtils.degToRad(this.camera.fov);
-    const d = r / Math.sin(Math.min(fov, fov * this.camera.aspect) / 2);
+    const p = this.perspective;
+    const fov = THREE.MathUtils.degToRad(p.fov);
+    const d = r / Math.sin(Math.min(fov, fov * p.aspect) / 2);
     this.controls.target.copy(c);
     this.camera.position.copy(c).addScaledVector(dir, d);
-    this.camera.near = d / 100;
-    this.camera.far = d * 100;
-    this.camera.updateProjectionMatrix();
+    p.near = d / 100; p.far = d * 100;
+    p.updateProjectionMatrix();
+    this.orthographic.zoom = 1;
+    this.updateOrthoFrustum();
     this.controls.update();
     this.requestRender();
   }
@@ -171,6 +210,7 @@ export class Viewer {
 
   /** The point where the pointer's ray meets the plane through p facing the camera. */
   viewPlanePoint(ev: { clientX: number; clientY: number }, through: THREE.Vector3): THREE.Vector3 | null {
+    this.camera.updateMatrixWorld();
     const n = this.camera.getWorldDirection(new THREE.Vector3());
     const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(n, through);
     return this.ray(ev).ray.intersectPlane(plane, new THREE.Vector3());
@@ -183,7 +223,8 @@ export class Viewer {
     return {
       position: this.camera.position.toArray(), target: this.controls.target.toArray(),
       right: [e[0], e[1], e[2]], up: [e[4], e[5], e[6]], forward: [-e[8], -e[9], -e[10]],
-      fov: this.camera.fov, aspect: this.camera.aspect, width: this.width, height: this.height,
+      ortho: this.isOrtho, fov: this.perspective.fov, aspect: this.perspective.aspect, width: this.width, height: this.height,
+      orthoHeight: (this.orthographic.top - this.orthographic.bottom) / this.orthographic.zoom,
       viewProjection: this.camera.projectionMatrix.clone().multiply(this.camera.matrixWorldInverse).toArray(),
     };
   }

@@ -5,6 +5,7 @@ export class ViewPanel {
   constructor(app: App, root: HTMLElement) {
     root.innerHTML = `<div class="row"><button class="v-fit" title="F">Fit</button>
       ${["+x", "-x", "+y", "-y", "+z", "-z"].map((a) => `<button class="v-axis" data-axis="${a}">${a}</button>`).join("")}</div>
+      <div class="row"><label title="O: orthographic projection (axis views map a screen box to a box in space)"><input type="checkbox" class="v-ortho"> orthographic</label></div>
       <div class="row"><label>surface <input class="v-surface" type="range" min="0" max="1" step="0.05" value="0.35"></label></div>
       <div class="row"><label>block faces <input class="v-faces" type="range" min="0" max="0.8" step="0.02" value="0.12"></label></div>
       <div class="row"><label><input type="checkbox" class="v-blocks" checked> blocks</label>
@@ -12,6 +13,9 @@ export class ViewPanel {
     const q = <T extends HTMLElement>(s: string) => root.querySelector(s) as T;
     q<HTMLButtonElement>(".v-fit").onclick = () => app.viewer.fit();
     root.querySelectorAll<HTMLButtonElement>(".v-axis").forEach((b) => { b.onclick = () => app.viewer.viewAlong(b.dataset.axis!); });
+    const ortho = q<HTMLInputElement>(".v-ortho");
+    ortho.onchange = () => app.viewer.setOrtho(ortho.checked);
+    app.signals.on("toggle-ortho", () => { ortho.checked = !ortho.checked; app.viewer.setOrtho(ortho.checked); });
     q<HTMLInputElement>(".v-surface").oninput = (ev) => { app.surfaceView.setOpacity(Number((ev.target as HTMLInputElement).value)); app.viewer.requestRender(); };
     q<HTMLInputElement>(".v-faces").oninput = (ev) => { app.blocksView.setFaceOpacity(Number((ev.target as HTMLInputElement).value)); app.viewer.requestRender(); };
     q<HTMLInputElement>(".v-blocks").onchange = (ev) => { app.blocksView.visible = (ev.target as HTMLInputElement).checked; app.viewer.requestRender(); };

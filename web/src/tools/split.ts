@@ -6,7 +6,8 @@ import { num, panel, pick, setHot, type Tool } from "./tool";
 
 export function splitTool(app: App): Tool {
   const p = panel(`<label>at <select class="split-where"><option value="t">fraction t</option><option value="click">the clicked point</option></select></label>
-    <label>t <input class="split-t" type="number" value="0.5" min="0.05" max="0.95" step="0.05"></label>`);
+    <label>t <input class="split-t" type="number" value="0.5" min="0.05" max="0.95" step="0.05"></label>
+    <label title="split on a division of the edge, so both parts keep whole divisions"><input type="checkbox" class="split-snap" checked> snap to seed points</label>`);
   return {
     id: "split", label: "Split", key: "s", panel: p,
     hint: "Split: click an edge (highlighted) to split the blocks across it",
@@ -22,6 +23,8 @@ export function splitTool(app: App): Tool {
         const dx = b.x - a.x, dy = b.y - a.y;
         t = Math.min(0.95, Math.max(0.05, ((q.x - a.x) * dx + (q.y - a.y) * dy) / (dx * dx + dy * dy || 1)));
       }
+      const n = m.seedOf(e).divisions;
+      if ((p.querySelector(".split-snap") as HTMLInputElement).checked && n >= 2) t = Math.min(n - 1, Math.max(1, Math.round(t * n))) / n;
       void app.edit({ type: "split_block", block: edge.blocks[0], edge: [edge.a, edge.b], t });
     },
   };

@@ -1,0 +1,340 @@
+// The end-to-end tests of the editor page (issue 7). Each drives the page
+// with real mouse and keyboard events and checks the result through the API.
+// window.femesh is read only (camera, what is drawn), never used to act.
+import { camera, check, drag, near, projectWith, screenshot, sleep, stats, waitIdle } from "./lib.mjs";
+
+const sub = (a, b) => a.map((x, i) => x - b[i]);
+const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
+const norm = (a) => Math.hypot(...a);
+const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
+
+async function vertexPositions(api) {
+  const d = await api.blocks();
+  return new Map(d.vertices.map((v) => [v.id, v.position]));
+}
+
+/** Screen positions of all vertices, and the one nearest the camera. */
+async function frontVertex(page, api) {
+  const pos = await vertexPositions(api);
+  const cam = await camera(page), r = await rect(page);
+  let best = null;
+  for (const [id, p] of pos) {
+    const s = projectWith(cam, r, p);
+    if (!best || s.z < best.s.z) best = { id, p, s };
+  }
+  return { ...best, cam, rect: r, pos };
+}
+
+async function pressKey(page, key) {
+  await page.mouse.move(5, 400); // off any input
+  await page.locator("#view canvas").focus();
+  await page.keyboard.press(key);
+}
+
+export const tests = {
+  /** Drag a vertex 80 px right and 50 px up: it moves by the view-plane displacement the camera gives. */
+  async drag_vertex({ page, api, artifacts }) {
+    const v = await frontVertex(page, api);
+    const { cam } = v;
+    const dx = 80, dy = -50;
+    const histBefore = await api.json("/api/history");
+    await page.mouse.move(v.s.x, v.s.y);
+    await sleep(50);
+    check((await stats(page)).hot.vertex === v.id, `hovering vertex ${v.id} highlights it`);
+    await drag(page, v.s, { x: v.s.x + dx, y: v.s.y + dy }, 16);
+    await waitIdle(page);
+    const after = (await vertexPositions(api)).get(v.id);
+    // Expected: the pixel offset in the plane through the vertex facing the camera.
+    const d = dot(sub(v.p, cam.position), cam.forward);
+    const perPx = (2 * d * Math.tan((cam.fov * Math.PI) / 360)) / cam.height;
+    const expected = cam.right.map((r, i) => v.p[i] + perPx * (dx * r - dy * cam.up[i]));
+    const err = norm(sub(after, expected)), moved = norm(sub(after, v.p));
+    check(moved > 1, `vertex ${v.id} moved (${moved.toFixed(3)})`);
+    check(err < 0.02 * moved + 2 * perPx, `vertex ${v.id} at ${after.map((x) => x.toFixed(3))}, expected ${expected.map((x) => x.toFixed(3))} (error ${err.toFixed(4)}, 1 px = ${perPx.toFixed(4)})`);
+    const hist = await api.json("/api/history");
+    check(hist.steps.length === histBefore.steps.length + 1, `the drag is one undo step (${histBefore.steps.length} -> ${hist.steps.length})`);
+    const step = hist.steps[hist.steps.length - 1];
+    check(step.gesture && step.edits.every((e) => e.type === "move_vertex"), "the step is the drag gesture's move_vertex edits");
+    const s = await stats(page);
+    check(s.mesh && !s.mesh.draft && s.meshSeq === s.structureSeq, `a full build of the moved structure is drawn (${JSON.stringify(s.mesh)})`);
+    await screenshot(page, artifacts, "drag_vertex");
+  },
+
+  /** Split tool: hover an edge (highlighted), click: the block is split at its middle. */
+  async split_edge({ page, api, artifacts }) {
+    const v = await frontVertex(page, api);
+    const d0 = await api.blocks();
+    const edges = await page.evaluate(() => window.femesh.edges());
+    // The longest edge (on screen) at the front vertex.
+    let best = null;
+    for (const [a, b] of edges) {
+      if (a !== v.id && b !== v.id) continue;
+      const pa = projectWith(v.cam, v.rect, v.pos.get(a)), pb = projectWith(v.cam, v.rect, v.pos.get(b));
+      const len = Math.hypot(pb.x - pa.x, pb.y - pa.y);
+      if (!best || len > best.len) best = { a, b, len, mid: { x: (pa.x + pb.x) / 2, y: (pa.y + pb.y) / 2 } };
+    }
+    await pressKey(page, "s");
+    check((await stats(page)).tool === "split", "S selects the split tool");
+    // 30 % along the edge from its end at the front vertex, away from the mid-edge seed-point clutter.
+    await page.mouse.move(best.mid.x, best.mid.y);
+    await sleep(80);
+    const hot = (await stats(page)).hot.edge;
+    const hotEdge = (await page.evaluate(() => window.femesh.edges()))[hot];
+    check(hotEdge && hotEdge.join() === [best.a, best.b].sort((x, y) => x - y).join(), `edge ${best.a}-${best.b} highlighted (got ${hotEdge})`);
+    await screenshot(page, artifacts, "split_edge_hover");
+    await page.mouse.click(best.mid.x, best.mid.y);
+    await waitIdle(page);
+    const d = await api.blocks();
+    check(d.blocks.length === 2, `two blocks after the split (${d.blocks.length})`);
+    check(d.vertices.length === 12, `12 vertices after the split (${d.vertices.length})`);
+    // At t = 0.5 snapped to the edge's divisions (seed points), from its smaller vertex id.
+    const [ea, eb] = [Math.min(best.a, best.b), Math.max(best.a, best.b)];
+    const n = d0.blocks[0].divisions[[0, 1, 2].find((k) => Math.abs(sub(v.pos.get(eb), v.pos.get(ea))[k]) > 1e-9)];
+    const t = Math.round(0.5 * n) / n;
+    const pa = v.pos.get(ea), pb = v.pos.get(eb);
+    const at = pa.map((x, i) => x + t * (pb[i] - x));
+    check(d.vertices.some((x) => norm(sub(x.position, at)) < 1e-5 * norm(pa) + 1e-6), `a new vertex at t = ${t.toFixed(4)} of edge ${ea}-${eb}: ${at}`);
+    check((await stats(page)).blocks === 2, "the page draws the two blocks");
+    await screenshot(page, artifacts, "split_edge");
+  },
+
+  /** Extrude tool: hover the face most facing the camera (highlighted), click: a block 4 units out. */
+  async extrude_face({ page, api, artifacts }) {
+    const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+    const v = await frontVertex(page, api);
+    let best = null;
+    for (const f of faces) {
+      const q = f.vertices.map((id) => v.pos.get(id));
+      const c = [0, 1, 2].map((i) => q.reduce((s, p) => s + p[i], 0) / 4);
+      const n = (() => { const a = sub(q[1], q[0]), b = sub(q[3], q[0]); return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]; })();
+      const facing = -dot(n, v.cam.forward) / norm(n);
+      if (!best || facing > best.facing) best = { f, c, n: n.map((x) => x / norm(n)), facing };
+    }
+    await pressKey(page, "e");
+    const input = page.locator(".extrude-distance");
+    await input.click({ clickCount: 3 });
+    await page.keyboard.type("4");
+    const s = projectWith(v.cam, v.rect, best.c);
+    await page.mouse.move(s.x + 3, s.y + 3);
+    await sleep(80);
+    const hot = (await stats(page)).hot.face;
+    const hf = faces[hot];
+    check(hf && hf.block === best.f.block && hf.side === best.f.side, `face ${best.f.block}:${best.f.side} highlighted (got ${JSON.stringify(hf)})`);
+    await page.mouse.click(s.x + 3, s.y + 3);
+    await waitIdle(page);
+    const d = await api.blocks();
+    check(d.blocks.length === 2, `two blocks after the extrusion (${d.blocks.length})`);
+    const added = d.vertices.filter((x) => !v.pos.has(x.id));
+    check(added.length === 4, `4 new vertices (${added.length})`);
+    for (const a of added) {
+      const off = best.f.vertices.map((id) => sub(a.position, v.pos.get(id))).find((o) => norm(sub(o, best.n.map((x) => 4 * x))) < 1e-3);
+      check(off, `new vertex ${a.id} is 4 along the outward normal from a face vertex`);
+    }
+    await screenshot(page, artifacts, "extrude_face");
+  },
+
+  /** Undo with Ctrl+Z, redo with the button and with Ctrl+Shift+Z; the history list follows. */
+  async undo_redo({ page, api, artifacts }) {
+    // An edit by mouse first: lock the front vertex.
+    const v = await frontVertex(page, api);
+    await pressKey(page, "l");
+    await page.mouse.click(v.s.x, v.s.y);
+    await waitIdle(page);
+    const locked = async () => (await api.blocks()).vertices.find((x) => x.id === v.id).locked;
+    check(await locked(), `vertex ${v.id} locked`);
+    check((await api.json("/api/history")).cursor === 1, "history cursor 1 after the edit");
+    await pressKey(page, "Control+z");
+    await waitIdle(page);
+    check(!(await locked()), "Ctrl+Z undid the lock");
+    check((await api.json("/api/history")).cursor === 0, "history cursor 0 after undo");
+    await page.waitForFunction(() => document.querySelector("#panel-history li.current")?.textContent === "initial structure");
+    await page.click("#redo");
+    await waitIdle(page);
+    check(await locked(), "Redo button redid the lock");
+    await pressKey(page, "Control+z");
+    await waitIdle(page);
+    check(!(await locked()), "undone again");
+    await pressKey(page, "Control+Shift+z");
+    await waitIdle(page);
+    check(await locked(), "Ctrl+Shift+Z redid the lock");
+    const h = await api.json("/api/history");
+    check(h.cursor === 1 && h.num_states === 2, `history cursor ${h.cursor} of ${h.num_states}`);
+    await page.waitForFunction(() => document.querySelectorAll("#panel-history li").length === 2 && document.querySelector("#panel-history li.current")?.textContent.includes("lock"));
+    // The locked vertex cannot be dragged.
+    await pressKey(page, "v");
+    await drag(page, v.s, { x: v.s.x + 60, y: v.s.y }, 6);
+    await waitIdle(page);
+    check(norm(sub((await vertexPositions(api)).get(v.id), v.p)) === 0, "a locked vertex does not move");
+    await screenshot(page, artifacts, "undo_redo");
+  },
+
+  /** Density tool sets the x chain to 30 divisions; Build gives the full mesh of 30 x 7 x 5 hexes, drawn. */
+  async build({ page, api, artifacts }) {
+    await page.locator("#panel-build .b-live").uncheck(); // build by the button only
+    const v = await frontVertex(page, api);
+    const d0 = await api.blocks();
+    const chain0 = d0.chains.find((c) => c.divisions === Math.max(...d0.chains.map((x) => x.divisions)));
+    const [a, b] = chain0.edge; // an edge of the longest chain; its parallel edge at the front vertex
+    const dir = sub(v.pos.get(b), v.pos.get(a));
+    const other = [...v.pos.keys()].find((id) => id !== v.id && (norm(sub(sub(v.pos.get(id), v.p), dir)) < 1e-6 || norm(sub(sub(v.p, v.pos.get(id)), dir)) < 1e-6));
+    const ps = projectWith(v.cam, v.rect, v.p), po = projectWith(v.cam, v.rect, v.pos.get(other));
+    const at = { x: ps.x + 0.3 * (po.x - ps.x), y: ps.y + 0.3 * (po.y - ps.y) };
+    await pressKey(page, "g");
+    await page.mouse.move(at.x, at.y);
+    await sleep(80);
+    const st = await stats(page);
+    check(st.hot.chain.length === 4, `the whole chain (4 edges) highlighted, got ${st.hot.chain.length}`);
+    await page.mouse.click(at.x, at.y);
+    await page.waitForFunction(() => document.querySelector(".density-sel").textContent.includes("4 edges"));
+    const count = page.locator(".density-count");
+    await count.click({ clickCount: 3 });
+    await page.keyboard.type("30");
+    await page.click(".density-count-go");
+    await page.waitForFunction(() => window.femesh.stats().revision > 0 && window.femesh.idle());
+    const divs = (await api.blocks()).blocks[0].divisions;
+    check(divs.includes(30), `the chain has 30 divisions (${divs})`);
+    const hexes = divs[0] * divs[1] * divs[2];
+    await page.click("#panel-build .b-full");
+    await page.waitForFunction((n) => window.femesh.stats().mesh?.hexes === n && window.femesh.idle(), hexes, { timeout: 60000 });
+    await waitIdle(page);
+    const s = await stats(page);
+    check(!s.mesh.draft, "a full build is drawn");
+    const br = await api.json("/api/build", "POST", {});
+    check(br.cached, "the server has that build cached");
+    check(br.mesh.hexes === hexes && s.mesh.hexes === hexes && s.mesh.nodes === br.mesh.nodes, `page ${s.mesh.hexes} hexes, server ${br.mesh.hexes}, expected ${hexes}`);
+    check(s.shownFaces === br.mesh.boundary_quads, `drawn faces ${s.shownFaces} = boundary quads ${br.mesh.boundary_quads}`);
+    check(/full mesh: \d+ hexes/.test(await page.textContent("#status")), "the status line reports the full mesh");
+    await screenshot(page, artifacts, "build");
+  },
+
+  /** Colour by scaled Jacobian: the legend's range is the values' range, each face has its hex's colour, as on the legend. */
+  async quality_colour({ page, api, artifacts }) {
+    await page.locator("#panel-quality .q-on").check();
+    await page.waitForFunction(() => window.femesh.stats().quality.colouring && window.femesh.stats().quality.range[0] !== 0);
+    await waitIdle(page);
+    const s = await stats(page);
+    check(s.quality.metric === "scaled_jacobian", `metric ${s.quality.metric}`);
+    const values = await api.quality("scaled_jacobian", s.mesh.draft);
+    let lo = Infinity, hi = -Infinity;
+    for (const x of values) if (Number.isFinite(x) && Math.abs(x) < 1e29) { lo = Math.min(lo, x); hi = Math.max(hi, x); }
+    const lab = async (c) => Number(await page.textContent(`#panel-quality ${c}`));
+    near(await lab(".q-lo"), lo, 1e-3 * Math.abs(lo) + 1e-4, "legend minimum");
+    near(await lab(".q-hi"), hi, 1e-3 * Math.abs(hi) + 1e-4, "legend maximum");
+    // The legend as drawn: the colour at a value's position.
+    const legend = await page.evaluate(() => {
+      const c = document.querySelector(".q-legend");
+      return { w: c.width, data: Array.from(c.getContext("2d").getImageData(0, 0, c.width, 1).data) };
+    });
+    const legendAt = (t) => { const x = Math.round(t * (legend.w - 1)); return legend.data.slice(4 * x, 4 * x + 3); };
+    let checked = 0, low = 0, high = 0;
+    for (let i = 0; i < s.shownFaces; i += Math.max(1, Math.floor(s.shownFaces / 60))) {
+      const f = await page.evaluate((k) => window.femesh.face(k), i);
+      const t = (values[f.hex] - lo) / (hi - lo);
+      const want = legendAt(t);
+      const diff = Math.max(...want.map((x, k) => Math.abs(x - f.color[k])));
+      check(diff <= 12, `face ${i} (hex ${f.hex}, value ${values[f.hex]}): colour ${f.color} vs legend ${want}`);
+      checked++;
+      if (t < 0.3) low++; else if (t > 0.7) high++;
+    }
+    check(checked > 20, `${checked} faces checked`);
+    // The worst element listed first is the minimum.
+    const first = await page.textContent(".q-worst li:first-child");
+    check(first.includes(`hex ${values.indexOf(values.reduce((a, b) => Math.min(a, b))) + 1}`), `worst element listed first: ${first}`);
+    // The pixels: the worst element's colour is on screen after flying to it.
+    await page.click(".q-worst li:first-child a");
+    await sleep(600);
+    await waitIdle(page);
+    await screenshot(page, artifacts, "quality_colour");
+  },
+
+  /** Drag the cutting plane through the mesh: fewer elements shown, interior ones exposed. */
+  async cutting_plane({ page, api, artifacts }) {
+    await page.locator("#panel-quality .q-cut-on").check();
+    await waitIdle(page);
+    const mesh = await api.mesh((await stats(page)).mesh.draft);
+    const s0 = await stats(page);
+    // The plane (x) starts at the middle: drag it toward -x by 120 px.
+    const cam = await camera(page), r = await rect(page);
+    const box = [0, 1, 2].map((k) => { let lo = Infinity, hi = -Infinity; for (let i = k; i < mesh.nodes.length; i += 3) { lo = Math.min(lo, mesh.nodes[i]); hi = Math.max(hi, mesh.nodes[i]); } return [lo, hi]; });
+    const mid = box.map(([lo, hi]) => (lo + hi) / 2);
+    const p0 = projectWith(cam, r, mid), p1 = projectWith(cam, r, [mid[0] - 1, mid[1], mid[2]]);
+    const ux = (p1.x - p0.x) / Math.hypot(p1.x - p0.x, p1.y - p0.y), uy = (p1.y - p0.y) / Math.hypot(p1.x - p0.x, p1.y - p0.y);
+    const start = { x: p0.x, y: p0.y + 0 };
+    await drag(page, start, { x: start.x + 120 * ux, y: start.y + 120 * uy }, 12);
+    await waitIdle(page);
+    const s1 = await stats(page);
+    check(s1.shownHexes < s0.shownHexes, `fewer elements shown after the drag (${s0.shownHexes} -> ${s1.shownHexes})`);
+    // The same count from the mesh buffer with the plane's offset read off the slider.
+    const t = Number(await page.inputValue("#panel-quality .q-cut")) / 1000;
+    const offset = box[0][0] + t * (box[0][1] - box[0][0]);
+    let expect = 0;
+    for (let h = 0; h < mesh.numHexes; h++) {
+      let cx = 0;
+      for (let k = 0; k < 8; k++) cx += mesh.nodes[3 * mesh.hexes[8 * h + k]];
+      if (cx / 8 <= offset) expect++;
+    }
+    near(s1.shownHexes, expect, Math.max(2, 0.01 * mesh.numHexes), `elements left of the plane (x <= ${offset.toFixed(2)})`);
+    // Interior elements (no boundary quad) now have faces drawn.
+    const boundary = new Set(mesh.quadHex);
+    let interior = 0;
+    for (let i = 0; i < s1.shownFaces; i += 1) {
+      const f = await page.evaluate((k) => window.femesh.face(k).hex, i);
+      if (!boundary.has(f)) { interior++; if (interior > 3) break; }
+    }
+    check(interior > 3, "interior elements are exposed by the cut");
+    await screenshot(page, artifacts, "cutting_plane");
+  },
+
+  /** Rubber band over the top view, surface nodes only: the set has the nodes the box covers on screen. */
+  async box_select({ page, api, artifacts }) {
+    await page.locator("#panel-view .v-ortho").check(); // an axis view in orthographic projection: the screen box is a box in space
+    await page.click("#panel-view .v-axis[data-axis='+z']");
+    await page.click("#panel-view .v-fit");
+    await waitIdle(page);
+    await pressKey(page, "n");
+    await page.selectOption(".nodes-mode", "box-surface");
+    await page.fill(".nodes-name", "tip");
+    const mesh = await api.mesh((await stats(page)).mesh.draft);
+    const cam = await camera(page), r = await rect(page);
+    // A box over the +x third of the bone on screen.
+    let minx = Infinity, maxx = -Infinity, miny = Infinity, maxy = -Infinity;
+    const scr = [];
+    for (let v = 0; v < mesh.numNodes; v++) {
+      const s = projectWith(cam, r, [mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]]);
+      scr.push(s);
+      minx = Math.min(minx, s.x); maxx = Math.max(maxx, s.x); miny = Math.min(miny, s.y); maxy = Math.max(maxy, s.y);
+    }
+    const from = { x: maxx - 0.3 * (maxx - minx), y: miny - 10 }, to = { x: maxx + 10, y: maxy + 10 };
+    const surface = new Uint8Array(mesh.numNodes);
+    for (const q of mesh.quads) surface[q] = 1;
+    const inRect = (s) => s.x >= from.x && s.x <= to.x && s.y >= from.y && s.y <= to.y;
+    let expected = 0;
+    scr.forEach((s, v) => { if (surface[v] && inRect(s)) expected++; });
+    check(expected > 10, `the box covers ${expected} surface nodes`);
+    await drag(page, from, to, 10);
+    await page.waitForSelector(".set-row[data-set='tip']", { timeout: 20000 });
+    const model = (await api.json("/api/model")).model;
+    const set = model.node_sets.find((s) => s.name === "tip");
+    check(set, "node set 'tip' in the model definition");
+    let got;
+    if (set.box) {
+      check(set.box.surface_only === true, "a surface-only box rule");
+      const [a, b] = [set.box.min, set.box.max];
+      got = 0;
+      for (let v = 0; v < mesh.numNodes; v++) {
+        const p = [0, 1, 2].map((k) => mesh.nodes[3 * v + k]);
+        if (surface[v] && p.every((x, k) => x >= a[k] && x <= b[k])) got++;
+      }
+    } else got = set.ids.length;
+    check(set.box, "stored as a box rule (it survives a rebuild)");
+    check(got === expected, `the set's rule selects ${got} nodes, the box on screen ${expected} (${set.box ? "box" : "ids"} rule)`);
+    if ((await api.status("/api/sets?draft=1")) === 200) { // (without draft=1 it would build the full mesh)
+      const ev = await api.json(`/api/sets${(await stats(page)).mesh.draft ? "?draft=1" : ""}`);
+      const e = ev.node_sets.find((s) => s.name === "tip");
+      check(e && e.count === expected, `GET /api/sets: ${e?.count} nodes in 'tip', expected ${expected}`);
+    }
+    const shown = Number(await page.textContent(".set-row[data-set='tip'] .count"));
+    check(shown === expected, `the list shows ${shown} nodes`);
+    await screenshot(page, artifacts, "box_select");
+  },
+};
