@@ -43,3 +43,5 @@ endif()
 if(FEMESH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The editor page, built into ${CMAKE_BINARY_DIR}/web (its CMake files in web-build/).
+add_subdirectory(web ${CMAKE_BINARY_DIR}/web-build)
