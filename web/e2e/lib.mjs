@@ -10,7 +10,7 @@ import { chromium } from "playwright-core";
 
 export const CHROMIUM = process.env.FEMESH_CHROMIUM ?? "/usr/bin/chromium";
 export const CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-  "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+  "--disable-sync", "--no-first-run", "--disable-quic"];
 
 export class TestFailure extends Error { constructor(m) { super(m); this.name = "TestFailure"; } }
 export function check(cond, msg) { if (!cond) throw new TestFailure(msg); }
@@ -87,12 +87,12 @@ export async function launchBrowser({ width = 1200, height = 800 } = {}) {
 }
 
 /** Opens the page and waits for the project and its first mesh. */
-export async function openEditor(context, url) {
+export async function openEditor(context, url, search = "") {
   const page = context.pages()[0] ?? await context.newPage();
   const errors = [];
   page.on("pageerror", (e) => errors.push(String(e)));
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
-  await page.goto(url + "/");
+  await page.goto(url + "/" + search);
   await page.waitForSelector("body[data-ready='1']", { timeout: 30000 });
   await waitIdle(page);
   return { page, errors };

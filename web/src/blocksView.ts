@@ -28,6 +28,14 @@ export class BlocksView {
   selectedBlocks = new Set<number>();
   faceOpacity = 0.12;
   radius = 0.5;
+  // Materials live as long as the view: disposing them would free their GL
+  // programs, and every change would compile the shaders again.
+  private mat = {
+    vertex: new THREE.MeshLambertMaterial({ depthTest: false, transparent: true }),
+    line: new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true }),
+    face: new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.12, side: THREE.DoubleSide, depthWrite: false }),
+    seed: new THREE.PointsMaterial({ color: 0xffffff, size: 4, sizeAttenuation: false, depthTest: false, transparent: true }),
+  };
 
   constructor(scene: THREE.Scene) { scene.add(this.group); this.group.renderOrder = 10; }
 
@@ -39,7 +47,7 @@ export class BlocksView {
       this.group.remove(o);
       const m = o as THREE.Mesh;
       m.geometry?.dispose();
-      (m.material as THREE.Material)?.dispose?.();
+      if (m instanceof THREE.InstancedMesh) m.dispose();
     }
     this.radius = Math.max(1e-3, model.size * 0.012);
     const free = [...model.pos.keys()].filter((id) => !model.locked.has(id));
@@ -47,7 +55,7 @@ export class BlocksView {
     this.sphereIds = free;
     this.cubeIds = locked;
     const mk = (geo: THREE.BufferGeometry, ids: number[]) => {
-      const m = new THREE.InstancedMesh(geo, new THREE.MeshLambertMaterial({ depthTest: false, transparent: true }), Math.max(1, ids.length));
+      const m = new THREE.InstancedMesh(geo, this.mat.vertex, Math.max(1, ids.length));
       m.count = ids.length;
       const mat = new THREE.Matrix4();
       ids.forEach((id, i) => { mat.makeTranslation(...model.pos.get(id)!); m.setMatrixAt(i, mat); m.setColorAt(i, COLORS.vertex); });
@@ -64,7 +72,7 @@ export class BlocksView {
     const lg = new THREE.BufferGeometry();
     lg.setAttribute("position", new THREE.BufferAttribute(lp, 3));
     lg.setAttribute("color", new THREE.BufferAttribute(new Float32Array(lp.length), 3));
-    this.lines = new THREE.LineSegments(lg, new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true }));
+    this.lines = new THREE.LineSegments(lg, this.mat.line);
     this.lines.renderOrder = 20;
     this.lines.frustumCulled = false;
     this.group.add(this.lines);
@@ -80,9 +88,7 @@ export class BlocksView {
     const fg = new THREE.BufferGeometry();
     fg.setAttribute("position", new THREE.BufferAttribute(fp, 3));
     fg.setAttribute("color", new THREE.BufferAttribute(new Float32Array(fp.length), 3));
-    this.faces = new THREE.Mesh(fg, new THREE.MeshBasicMaterial({
-      vertexColors: true, transparent: true, opacity: this.faceOpacity, side: THREE.DoubleSide, depthWrite: false,
-    }));
+    this.faces = new THREE.Mesh(fg, this.mat.face);
     this.faces.renderOrder = 5;
     this.group.add(this.faces);
 
@@ -90,7 +96,7 @@ export class BlocksView {
     model.edges.forEach((_, e) => model.seedPoints(e, sp));
     const sg = new THREE.BufferGeometry();
     sg.setAttribute("position", new THREE.Float32BufferAttribute(sp, 3));
-    this.seeds = new THREE.Points(sg, new THREE.PointsMaterial({ color: 0xffffff, size: 4, sizeAttenuation: false, depthTest: false, transparent: true }));
+    this.seeds = new THREE.Points(sg, this.mat.seed);
     this.seeds.renderOrder = 25;
     this.seeds.frustumCulled = false;
     this.group.add(this.seeds);

@@ -2,6 +2,7 @@
 // (window.femesh): scene statistics, camera state, projections. The tests
 // drive the page with real mouse and keyboard events only.
 import * as THREE from "three";
+import { api, parseMesh, query, type BuildReply } from "./api";
 import type { App } from "./app";
 import type { QualityPanel } from "./panels/quality";
 
@@ -53,5 +54,31 @@ export function installTestHook(app: App, quality: QualityPanel): void {
       });
     }),
     THREE,
+    /**
+     * Benchmark only (bench/web): one edit as the page makes it, timed phase by
+     * phase: POST /api/edit, POST /api/build, GET /api/mesh (transfer), parse,
+     * the geometry, the render call (JS + upload) and gl.finish (rasterisation),
+     * until the frame after the new mesh is drawn.
+     */
+    benchEdit: async (edit: Record<string, unknown>, draft: boolean) => {
+      app.liveBuild = false;
+      v.measureFinish = true;
+      const t: Record<string, number> = {};
+      const t0 = performance.now();
+      let s = t0;
+      const lap = (k: string) => { const n = performance.now(); t[k] = n - s; s = n; };
+      const c = await api.edit(edit); lap("edit");
+      app.applyChange(c); lap("blocks");
+      const b: BuildReply = await api.build(draft); lap("build");
+      const r = await fetch("/api/mesh" + query({ draft })); const buf = await r.arrayBuffer(); lap("transfer");
+      const mesh = parseMesh(buf, Number(r.headers.get("X-Femesh-Revision"))); lap("parse");
+      app.showMesh(mesh, app.structureSeq, b); lap("geometry");
+      const frame = v.frames;
+      await v.nextFrame();
+      t.total = performance.now() - t0;
+      t.render = v.lastFrameMs; t.finish = v.lastFinishMs; t.frameWait = performance.now() - s - 0;
+      v.measureFinish = false;
+      return { t, hexes: mesh.numHexes, quads: mesh.numQuads, bytes: mesh.bytes, serverSeconds: b.seconds, cached: b.cached, drawnIn: v.frames - frame };
+    },
   };
 }

@@ -20,11 +20,17 @@ export class Viewer {
   private continuous = 0;
   frames = 0;
   lastFrameMs = 0;
+  /** Benchmark: gl.finish() after each render, timed (rasterisation that the render call only queued). */
+  measureFinish = false;
+  lastFinishMs = 0;
   private light = new THREE.DirectionalLight(0xffffff, 1.6);
   readonly bounds = new THREE.Box3(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
 
   constructor(private container: HTMLElement, beforeControls: (canvas: HTMLCanvasElement) => void) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // ?aa=0|1 forces multisampling off/on; by default it is off on a software
+    // rasteriser (SwiftShader: 4x MSAA costs several times the frame there).
+    const aa = new URLSearchParams(location.search).get("aa");
+    this.renderer = new THREE.WebGLRenderer({ antialias: aa === null ? !Viewer.softwareGL() : aa === "1" });
     this.renderer.setPixelRatio(1);
     this.renderer.setClearColor(0x20242b);
     this.canvas = this.renderer.domElement;
@@ -47,6 +53,18 @@ export class Viewer {
     this.controls.addEventListener("change", () => this.requestRender());
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
+  }
+
+  /** True when WebGL runs on a software rasteriser (SwiftShader, llvmpipe). */
+  static softwareGL(): boolean {
+    try {
+      const gl = document.createElement("canvas").getContext("webgl2");
+      if (!gl) return false;
+      const ext = gl.getExtension("WEBGL_debug_renderer_info");
+      const r = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+      gl.getExtension("WEBGL_lose_context")?.loseContext();
+      return /swiftshader|llvmpipe|software/i.test(r);
+    } catch { return false; }
   }
 
   resize(): void {
@@ -122,6 +140,11 @@ export class Viewer {
     const t0 = performance.now();
     this.renderer.render(this.scene, this.camera);
     this.lastFrameMs = performance.now() - t0;
+    if (this.measureFinish) {
+      const t1 = performance.now();
+      this.renderer.getContext().finish();
+      this.lastFinishMs = performance.now() - t1;
+    }
     this.frames++;
     for (const f of [...this.afterFrame]) f(t);
     if (this.continuous > 0) this.requestRender();

@@ -52,6 +52,10 @@ export class SetsPanel {
   private points = new THREE.Group();
   nodesOf = new Map<string, number[]>();
   private refreshing = 0;
+  private materials: THREE.PointsMaterial[] = [];
+  private material(i: number): THREE.PointsMaterial {
+    return (this.materials[i % PALETTE.length] ??= new THREE.PointsMaterial({ color: this.colorOf(i), size: 6, sizeAttenuation: false, depthTest: false, transparent: true }));
+  }
 
   constructor(private app: App, private root: HTMLElement) {
     app.viewer.scene.add(this.points);
@@ -219,7 +223,7 @@ export class SetsPanel {
       nodes.forEach((v, k) => { p[3 * k] = m.nodes[3 * v]; p[3 * k + 1] = m.nodes[3 * v + 1]; p[3 * k + 2] = m.nodes[3 * v + 2]; });
       const g = new THREE.BufferGeometry();
       g.setAttribute("position", new THREE.BufferAttribute(p, 3));
-      const pts = new THREE.Points(g, new THREE.PointsMaterial({ color: this.colorOf(i), size: 6, sizeAttenuation: false, depthTest: false, transparent: true }));
+      const pts = new THREE.Points(g, this.material(i));
       pts.frustumCulled = false;
       pts.renderOrder = 35;
       this.points.add(pts);

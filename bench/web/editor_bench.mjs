@@ -1,0 +1,84 @@
+#!/usr/bin/env node
+// Benchmark of the editor page (issue 7), never a test: in headless Chromium
+// (software WebGL: SwiftShader) against a real `femesh serve` on the built-in
+// sample phalanx.
+//  1. edit -> rebuilt mesh on screen: a vertex moved by a new amount each run
+//     (never a cached structure), POST /api/edit, POST /api/build, GET /api/mesh,
+//     parse, geometry, until the frame after the new mesh is drawn; at about
+//     10^4, 10^5 and 10^6 hexes (set_divisions all --element_size), draft and full.
+//  2. frames per second while orbiting 10^5 hexes.
+// Medians of --runs runs. Prints a table and writes JSON (--json FILE).
+//   node bench/web/editor_bench.mjs --femesh build/femesh --web build/web [--sizes 1e4,1e5,1e6] [--runs 5]
+import { parseArgs } from "node:util";
+import { writeFileSync } from "node:fs";
+import { resolve } from "node:path";
+import { launchBrowser, openEditor, startServer } from "../../web/e2e/lib.mjs";
+
+const { values } = parseArgs({ options: {
+  femesh: { type: "string", default: "build/femesh" }, web: { type: "string", default: "build/web" },
+  sizes: { type: "string", default: "1e4,1e5,1e6" }, runs: { type: "string", default: "5" },
+  "full-runs-1e6": { type: "string", default: "2" }, json: { type: "string" }, "orbit-ms": { type: "string", default: "4000" },
+} });
+const runs = Number(values.runs);
+const median = (a) => { const s = [...a].sort((x, y) => x - y); const n = s.length; return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2; };
+
+// The sample at element size 2 has 735 hexes; hexes ~ 735 (2/h)^3.
+const sizeFor = (n) => 2 * Math.cbrt(735 / n);
+
+const server = await startServer(resolve(values.femesh), resolve(values.web));
+const browser = await launchBrowser({ width: 1280, height: 800 });
+const results = { machine: { cores: (await import("node:os")).cpus().length, load: (await import("node:os")).loadavg() }, edit: [], orbit: null };
+try {
+  const { page } = await openEditor(browser.context, server.url);
+  await page.evaluate(() => { document.querySelector("#panel-build .b-live").click(); }); // no builds but ours
+  const bench = (edit, draft) => page.evaluate(([e, d]) => window.femesh.benchEdit(e, d), [edit, draft]);
+  let step = 0;
+  for (const n of values.sizes.split(",").map(Number)) {
+    const set = await bench({ type: "set_divisions", all: true, element_size: sizeFor(n) }, true);
+    for (const draft of [true, false]) {
+      const k = !draft && n >= 1e6 ? Number(values["full-runs-1e6"]) : runs;
+      const samples = [];
+      for (let i = 0; i < k; i++) {
+        step++;
+        // Vertex 6 (a corner) moved by a new small amount each time: a structure not in the cache.
+        const r = await bench({ type: "move_vertex", vertex: 6, by: [0.001 * (step % 2 ? 1 : -1) * (1 + step / 100), 0, 0] }, draft);
+        if (r.cached) throw new Error("a cached build: the benchmark must build each time");
+        samples.push(r);
+        process.stderr.write(`${set.hexes} hexes ${draft ? "draft" : "full"} run ${i + 1}/${k}: ${r.t.total.toFixed(0)} ms\n`);
+      }
+      const med = (f) => median(samples.map(f));
+      const row = {
+        hexes: samples[0].hexes, quads: samples[0].quads, mb: samples[0].bytes / 1e6, draft, runs: k,
+        total: med((r) => r.t.total), edit: med((r) => r.t.edit), build: med((r) => r.t.build), server_build: med((r) => 1000 * r.serverSeconds),
+        transfer: med((r) => r.t.transfer), parse: med((r) => r.t.parse), geometry: med((r) => r.t.geometry),
+        render: med((r) => r.t.render), finish: med((r) => r.t.finish),
+      };
+      results.edit.push(row);
+    }
+    if (Math.abs(Math.log10(n) - 5) < 0.01) {
+      await page.evaluate(() => window.femesh.nextFrame());
+      const ms = Number(values["orbit-ms"]);
+      const plain = [], split = [];
+      for (let i = 0; i < 3; i++) plain.push(await page.evaluate((t) => window.femesh.orbit(t), ms));
+      await page.evaluate(() => { window.femesh.__finish = true; });
+      const o = await page.evaluate(async (t) => {
+        const f = window.femesh;
+        const s = f.stats();
+        return { hexes: s.mesh.hexes, faces: s.shownFaces };
+      }, ms);
+      results.orbit = { hexes: o.hexes, faces: o.faces, fps: median(plain.map((x) => x.fps)), renderCallMs: median(plain.map((x) => x.renderCallMs)), runs: plain };
+    }
+  }
+} finally {
+  await browser.close();
+  await server.stop();
+}
+
+const f = (x, d = 0) => x.toFixed(d);
+console.log("edit -> mesh on screen (medians, ms)");
+console.log("hexes    | build | runs | total | edit | build (server) | transfer | parse | geometry | render call | gl.finish | MB");
+for (const r of results.edit) {
+  console.log(`${String(r.hexes).padEnd(8)} | ${r.draft ? "draft" : "full "} | ${r.runs}    | ${f(r.total)} | ${f(r.edit)} | ${f(r.build)} (${f(r.server_build)}) | ${f(r.transfer)} | ${f(r.parse, 1)} | ${f(r.geometry)} | ${f(r.render)} | ${f(r.finish)} | ${f(r.mb, 1)}`);
+}
+if (results.orbit) console.log(`orbit: ${results.orbit.hexes} hexes (${results.orbit.faces} faces drawn): ${f(results.orbit.fps, 1)} fps, render call ${f(results.orbit.renderCallMs, 1)} ms/frame`);
+if (values.json) writeFileSync(values.json, JSON.stringify(results, null, 1));
