@@ -34,7 +34,9 @@ try {
   const bench = (edit, draft) => page.evaluate(([e, d]) => window.femesh.benchEdit(e, d), [edit, draft]);
   let step = 0;
   for (const n of values.sizes.split(",").map(Number)) {
-    const set = await bench({ type: "set_divisions", all: true, element_size: sizeFor(n) }, true);
+    let set = await bench({ type: "set_divisions", all: true, element_size: sizeFor(n) }, true);
+    // One correction of the element size towards n hexes (the count is not exactly cubic in 1/h).
+    set = await bench({ type: "set_divisions", all: true, element_size: sizeFor(n) * Math.cbrt(set.hexes / n) }, true);
     for (const draft of [true, false]) {
       const k = !draft && n >= 1e6 ? Number(values["full-runs-1e6"]) : runs;
       const samples = [];
@@ -51,22 +53,32 @@ try {
         hexes: samples[0].hexes, quads: samples[0].quads, mb: samples[0].bytes / 1e6, draft, runs: k,
         total: med((r) => r.t.total), edit: med((r) => r.t.edit), build: med((r) => r.t.build), server_build: med((r) => 1000 * r.serverSeconds),
         transfer: med((r) => r.t.transfer), parse: med((r) => r.t.parse), geometry: med((r) => r.t.geometry),
-        render: med((r) => r.t.render), finish: med((r) => r.t.finish),
+        render: med((r) => r.t.render), finish: med((r) => r.t.finish), frame_wait: med((r) => r.t.frameWait),
       };
       results.edit.push(row);
     }
     if (Math.abs(Math.log10(n) - 5) < 0.01) {
-      await page.evaluate(() => window.femesh.nextFrame());
+      // Orbit: frames rendered per second while the camera turns every frame.
       const ms = Number(values["orbit-ms"]);
-      const plain = [], split = [];
-      for (let i = 0; i < 3; i++) plain.push(await page.evaluate((t) => window.femesh.orbit(t), ms));
-      await page.evaluate(() => { window.femesh.__finish = true; });
-      const o = await page.evaluate(async (t) => {
-        const f = window.femesh;
-        const s = f.stats();
-        return { hexes: s.mesh.hexes, faces: s.shownFaces };
-      }, ms);
-      results.orbit = { hexes: o.hexes, faces: o.faces, fps: median(plain.map((x) => x.fps)), renderCallMs: median(plain.map((x) => x.renderCallMs)), runs: plain };
+      const orbit = async () => {
+        await page.evaluate(() => window.femesh.nextFrame());
+        const c = await page.evaluate(() => window.femesh.canvasRect());
+        const r = [];
+        for (let i = 0; i < 3; i++) r.push(await page.evaluate((t) => window.femesh.orbit(t), ms));
+        return { fps: median(r.map((x) => x.fps)), renderCallMs: median(r.map((x) => x.renderCallMs)), canvas: `${c.width}x${c.height}` };
+      };
+      const st = await page.evaluate(() => window.femesh.stats());
+      const full = await orbit();
+      // Without the mesh (blocks and surface only): what the mesh itself costs.
+      await page.locator("#panel-build .b-mesh").uncheck();
+      const noMesh = await orbit();
+      await page.locator("#panel-build .b-mesh").check();
+      // A smaller canvas (about a sixth of the pixels): how much of the frame is rasterisation (fill).
+      await page.setViewportSize({ width: 640, height: 400 });
+      await page.evaluate(() => window.femesh.nextFrame());
+      const small = await orbit();
+      await page.setViewportSize({ width: 1280, height: 800 });
+      results.orbit = { hexes: st.mesh.hexes, faces: st.shownFaces, canvas: full.canvas, full, noMesh, small };
     }
   }
 } finally {
@@ -76,9 +88,13 @@ try {
 
 const f = (x, d = 0) => x.toFixed(d);
 console.log("edit -> mesh on screen (medians, ms)");
-console.log("hexes    | build | runs | total | edit | build (server) | transfer | parse | geometry | render call | gl.finish | MB");
+console.log("hexes    | build | runs | total | edit | build (server) | transfer | parse | geometry | render call | gl.finish | to next frame | MB");
 for (const r of results.edit) {
-  console.log(`${String(r.hexes).padEnd(8)} | ${r.draft ? "draft" : "full "} | ${r.runs}    | ${f(r.total)} | ${f(r.edit)} | ${f(r.build)} (${f(r.server_build)}) | ${f(r.transfer)} | ${f(r.parse, 1)} | ${f(r.geometry)} | ${f(r.render)} | ${f(r.finish)} | ${f(r.mb, 1)}`);
+  console.log(`${String(r.hexes).padEnd(8)} | ${r.draft ? "draft" : "full "} | ${r.runs}    | ${f(r.total)} | ${f(r.edit)} | ${f(r.build)} (${f(r.server_build)}) | ${f(r.transfer)} | ${f(r.parse, 1)} | ${f(r.geometry)} | ${f(r.render)} | ${f(r.finish)} | ${f(r.frame_wait)} | ${f(r.mb, 1)}`);
 }
-if (results.orbit) console.log(`orbit: ${results.orbit.hexes} hexes (${results.orbit.faces} faces drawn): ${f(results.orbit.fps, 1)} fps, render call ${f(results.orbit.renderCallMs, 1)} ms/frame`);
+const o = results.orbit;
+if (o) {
+  console.log(`orbit, ${o.hexes} hexes (${o.faces} faces drawn), canvas ${o.canvas}: ${f(o.full.fps, 1)} fps (render call ${f(o.full.renderCallMs, 1)} ms/frame)`);
+  console.log(`  without the mesh: ${f(o.noMesh.fps, 1)} fps (render call ${f(o.noMesh.renderCallMs, 1)} ms); canvas ${o.small.canvas}: ${f(o.small.fps, 1)} fps (render call ${f(o.small.renderCallMs, 1)} ms)`);
+}
 if (values.json) writeFileSync(values.json, JSON.stringify(results, null, 1));

@@ -60,6 +60,32 @@ export const tests = {
     await screenshot(page, artifacts, "drag_vertex");
   },
 
+  /** Shift+drag the face most facing the camera: its 4 vertices move together by the view-plane displacement. */
+  async drag_face({ page, api, artifacts }) {
+    const v = await frontVertex(page, api);
+    const { cam } = v;
+    const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+    const centre = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + v.pos.get(id)[i], 0) / 4);
+    const best = faces.map((f) => ({ f, c: centre(f), s: projectWith(cam, v.rect, centre(f)) })).sort((a, b) => a.s.z - b.s.z)[0];
+    const dx = -40, dy = 30;
+    await page.keyboard.down("Shift");
+    await drag(page, best.s, { x: best.s.x + dx, y: best.s.y + dy }, 10);
+    await page.keyboard.up("Shift");
+    await waitIdle(page);
+    const after = await vertexPositions(api);
+    const d = dot(sub(best.c, cam.position), cam.forward);
+    const perPx = (2 * d * Math.tan((cam.fov * Math.PI) / 360)) / cam.height;
+    const by = cam.right.map((r, i) => perPx * (dx * r - dy * cam.up[i]));
+    for (const id of best.f.vertices) {
+      const moved = sub(after.get(id), v.pos.get(id));
+      check(norm(sub(moved, by)) < 0.03 * norm(by) + 2 * perPx, `face vertex ${id} moved by ${moved.map((x) => x.toFixed(3))}, expected ${by.map((x) => x.toFixed(3))}`);
+    }
+    for (const [id, p] of v.pos) if (!best.f.vertices.includes(id)) check(norm(sub(after.get(id), p)) === 0, `vertex ${id} off the face did not move`);
+    const hist = await api.json("/api/history");
+    check(hist.steps.length === 1 && hist.steps[0].edits.every((e) => e.type === "move_face"), "one undo step of move_face edits");
+    await screenshot(page, artifacts, "drag_face");
+  },
+
   /** Split tool: hover an edge (highlighted), click: the block is split at its middle. */
   async split_edge({ page, api, artifacts }) {
     const v = await frontVertex(page, api);
@@ -283,6 +309,41 @@ export const tests = {
     }
     check(interior > 3, "interior elements are exposed by the cut");
     await screenshot(page, artifacts, "cutting_plane");
+  },
+
+  /** Mirror: select the block by clicking it, drag the plane (x) outwards, Mirror: the mirror images appear. */
+  async mirror({ page, api, artifacts }) {
+    const v = await frontVertex(page, api);
+    await pressKey(page, "m");
+    const x0 = Number(await page.inputValue(".mirror-offset"));
+    let maxx = -Infinity;
+    for (const p of v.pos.values()) maxx = Math.max(maxx, p[0]);
+    near(x0, maxx, 1e-3, "the plane starts at the blocks' largest x");
+    // Select the block: click the face most facing the camera.
+    const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+    const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + v.pos.get(id)[i], 0) / 4);
+    const front = faces.filter((f) => c(f)[0] < maxx - 1) // not the face under the plane (a press there grabs the plane)
+      .map((f) => ({ f, s: projectWith(v.cam, v.rect, c(f)) })).sort((a, b) => a.s.z - b.s.z)[0];
+    await page.mouse.click(front.s.x, front.s.y);
+    check((await stats(page)).selectedBlocks.join() === "0", "block 0 selected");
+    // Drag the plane along +x by 60 px (grab it inside its square, beside the blocks).
+    const mid = [maxx, c(front.f)[1], c(front.f)[2]];
+    const pa = projectWith(v.cam, v.rect, mid), pb = projectWith(v.cam, v.rect, [maxx + 1, mid[1], mid[2]]);
+    const l = Math.hypot(pb.x - pa.x, pb.y - pa.y);
+    await drag(page, pa, { x: pa.x + (60 * (pb.x - pa.x)) / l, y: pa.y + (60 * (pb.y - pa.y)) / l }, 10);
+    const offset = Number(await page.inputValue(".mirror-offset"));
+    check(offset > maxx + 0.5, `the plane was dragged outwards: offset ${offset} (blocks end at ${maxx})`);
+    await page.click(".mirror-go");
+    await waitIdle(page);
+    const d = await api.blocks();
+    check(d.blocks.length === 2, `two blocks after the mirror (${d.blocks.length})`);
+    check(d.vertices.length === 16, `16 vertices (the plane is off the blocks: nothing merged): ${d.vertices.length}`);
+    const added = d.vertices.filter((x) => !v.pos.has(x.id));
+    for (const a of added) {
+      const img = [2 * offset - a.position[0], a.position[1], a.position[2]];
+      check([...v.pos.values()].some((p) => norm(sub(p, img)) < 1e-3), `new vertex ${a.id} is the mirror image of an old one about x = ${offset.toFixed(3)}`);
+    }
+    await screenshot(page, artifacts, "mirror");
   },
 
   /** Rubber band over the top view, surface nodes only: the set has the nodes the box covers on screen. */

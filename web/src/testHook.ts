@@ -76,7 +76,7 @@ export function installTestHook(app: App, quality: QualityPanel): void {
       const frame = v.frames;
       await v.nextFrame();
       t.total = performance.now() - t0;
-      t.render = v.lastFrameMs; t.finish = v.lastFinishMs; t.frameWait = performance.now() - s - 0;
+      t.render = v.lastFrameMs; t.finish = v.lastFinishMs; t.frameWait = performance.now() - s;
       v.measureFinish = false;
       return { t, hexes: mesh.numHexes, quads: mesh.numQuads, bytes: mesh.bytes, serverSeconds: b.seconds, cached: b.cached, drawnIn: v.frames - frame };
     },

@@ -9,18 +9,21 @@ import { pick, setHot, type Tool } from "./tool";
 export function moveTool(app: App): Tool {
   let drag: { kind: "vertex" | "edge" | "face"; id: number; start: THREE.Vector3; grab: THREE.Vector3; last: THREE.Vector3; sender: DragSender } | null = null;
 
-  const target = (ev: PointerEvent) => {
+  // Faces cover most of the view (the blocks enclose the bone), so a face is
+  // taken with Shift only; a plain press on a face orbits.
+  const target = (ev: PointerEvent): { vertex?: number; edge?: number; face?: number } => {
     const v = pick.vertex(app, ev);
     if (v >= 0) return { vertex: v };
     const e = pick.edge(app, ev);
     if (e >= 0) return { edge: e };
+    if (!ev.shiftKey) return {};
     const f = pick.face(app, ev);
     return f >= 0 ? { face: f } : {};
   };
 
   return {
     id: "move", label: "Move", key: "v",
-    hint: "Move: drag a vertex (view plane), an edge or a face; locked vertices (red cubes) do not move",
+    hint: "Move: drag a vertex (in the view plane) or an edge; Shift+drag a face; locked vertices (red cubes) do not move",
     hover(ev) {
       const t = target(ev);
       setHot(app, t);
