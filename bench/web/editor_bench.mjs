@@ -9,6 +9,7 @@
 //  2. frames per second while orbiting 10^5 hexes.
 // Medians of --runs runs. Prints a table and writes JSON (--json FILE).
 //   node bench/web/editor_bench.mjs --femesh build/femesh --web build/web [--sizes 1e4,1e5,1e6] [--runs 5]
+//        [--builds draft,full] [--full-runs-1e6 2] [--orbit-ms 4000] [--json out.json]
 import { parseArgs } from "node:util";
 import { writeFileSync } from "node:fs";
 import { resolve } from "node:path";
@@ -17,7 +18,7 @@ import { launchBrowser, openEditor, startServer } from "../../web/e2e/lib.mjs";
 const { values } = parseArgs({ options: {
   femesh: { type: "string", default: "build/femesh" }, web: { type: "string", default: "build/web" },
   sizes: { type: "string", default: "1e4,1e5,1e6" }, runs: { type: "string", default: "5" },
-  "full-runs-1e6": { type: "string", default: "2" }, json: { type: "string" }, "orbit-ms": { type: "string", default: "4000" },
+  "full-runs-1e6": { type: "string", default: "2" }, builds: { type: "string", default: "draft,full" }, json: { type: "string" }, "orbit-ms": { type: "string", default: "4000" },
 } });
 const runs = Number(values.runs);
 const median = (a) => { const s = [...a].sort((x, y) => x - y); const n = s.length; return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2; };
@@ -37,7 +38,7 @@ try {
     let set = await bench({ type: "set_divisions", all: true, element_size: sizeFor(n) }, true);
     // One correction of the element size towards n hexes (the count is not exactly cubic in 1/h).
     set = await bench({ type: "set_divisions", all: true, element_size: sizeFor(n) * Math.cbrt(set.hexes / n) }, true);
-    for (const draft of [true, false]) {
+    for (const draft of values.builds.split(",").map((b) => b === "draft")) {
       const k = !draft && n >= 1e6 ? Number(values["full-runs-1e6"]) : runs;
       const samples = [];
       for (let i = 0; i < k; i++) {

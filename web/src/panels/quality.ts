@@ -39,7 +39,7 @@ export class QualityPanel {
       <input class="q-cut" type="range" min="0" max="1000" value="500" style="width:100%">
       <div class="row"><label>shrink <input class="q-shrink" type="range" min="0" max="0.8" step="0.05" value="0"></label></div>
       <div class="q-stats hint"></div>
-      <h4>Worst elements</h4><ol class="q-worst"></ol>`;
+      <h4 class="q-worst-title">Worst elements</h4><ol class="q-worst"></ol>`;
     this.widget = new PlaneWidget(app.viewer, 0xff7b39);
     this.widget.onChange = (o) => { this.setCutFromOffset(o); this.applyFilter(); };
     const on = this.q<HTMLInputElement>(".q-on");
@@ -178,6 +178,8 @@ export class QualityPanel {
       }
     }
     this.worst = idx;
+    // Material values have no "worse": list the lowest.
+    this.q(".q-worst-title").textContent = ["modulus", "density", "hu"].includes(this.metric) ? `Lowest ${this.metric}` : "Worst elements";
     for (const h of idx) {
       const li = document.createElement("li");
       li.innerHTML = `<a href="#" data-hex="${h}">hex ${h + 1}</a>: ${fmt(v[h])}`;
