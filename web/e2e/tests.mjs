@@ -346,6 +346,58 @@ export const tests = {
     await screenshot(page, artifacts, "mirror");
   },
 
+  /** Block-face node sets, a boundary condition, a load and a material from the panels, then the .inp download has them. */
+  async boundary_load_export({ page, api, artifacts }) {
+    const v = await frontVertex(page, api);
+    const d0 = await api.blocks();
+    await pressKey(page, "n");
+    await page.selectOption(".nodes-mode", "face");
+    const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+    const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + v.pos.get(id)[i], 0) / 4);
+    // The two faces most facing the camera, each clicked into a set.
+    const front = faces.map((f) => ({ f, s: projectWith(v.cam, v.rect, c(f)) })).sort((a, b) => a.s.z - b.s.z).slice(0, 2);
+    const names = ["fixed", "tip"];
+    for (let i = 0; i < 2; i++) {
+      await page.fill(".nodes-name", names[i]);
+      await page.mouse.move(front[i].s.x, front[i].s.y);
+      await sleep(50);
+      await page.mouse.click(front[i].s.x, front[i].s.y);
+      await page.waitForSelector(`.set-row[data-set='${names[i]}']`);
+    }
+    const model = (await api.json("/api/model")).model;
+    const div = d0.blocks[0].divisions;
+    for (let i = 0; i < 2; i++) {
+      const set = model.node_sets.find((s) => s.name === names[i]);
+      check(set && set.block_face && set.block_face.block === front[i].f.block && set.block_face.side === front[i].f.side, `set ${names[i]} is block face ${front[i].f.block}:${front[i].f.side}`);
+      // A face of the single block has (n+1)(m+1) nodes, n, m its divisions along the face.
+      const axis = Math.floor(front[i].f.side / 2);
+      const want = [0, 1, 2].filter((k) => k !== axis).reduce((p, k) => p * (div[k] + 1), 1);
+      const shown = Number(await page.textContent(`.set-row[data-set='${names[i]}'] .count`));
+      check(shown === want, `set ${names[i]}: ${shown} nodes listed, the face has ${want}`);
+    }
+    await page.selectOption(".bc-set", "fixed");
+    await page.click(".bc-add");
+    await page.waitForSelector(".bc-row");
+    await page.selectOption(".load-set", "tip");
+    await page.fill(".load-fz", "-250");
+    await page.click(".load-add");
+    await page.waitForSelector(".load-row");
+    await page.click(".mat-set");
+    await page.waitForSelector(".mat-row");
+    const m = (await api.json("/api/model")).model;
+    check(m.boundaries.length === 1 && m.boundaries[0].node_set === "fixed" && m.boundaries[0].dofs.join() === "1,3", `boundary ${JSON.stringify(m.boundaries)}`);
+    const f = m.steps.at(-1)?.forces?.[0];
+    check(f && f.node_set === "tip" && f.total.join() === "0,0,-250", `load ${JSON.stringify(m.steps)}`);
+    check(m.materials.length === 1 && m.materials[0].E === 17000, `material ${JSON.stringify(m.materials)}`);
+    // The .inp download: the complete deck with the sets, the boundary and the load.
+    const [download] = await Promise.all([page.waitForEvent("download", { timeout: 60000 }), page.click("#panel-export a[href$='format=inp']")]);
+    const { readFileSync } = await import("node:fs");
+    const inp = readFileSync(await download.path(), "utf8");
+    check(/\*BOUNDARY/i.test(inp) && /\*CLOAD/i.test(inp) && /NSET=\w*fixed/i.test(inp) && /\*ELASTIC/i.test(inp), "the .inp has the boundary, the load, the set and the material");
+    check(download.suggestedFilename().endsWith(".inp"), `downloaded ${download.suggestedFilename()}`);
+    await screenshot(page, artifacts, "boundary_load_export");
+  },
+
   /** Rubber band over the top view, surface nodes only: the set has the nodes the box covers on screen. */
   async box_select({ page, api, artifacts }) {
     await page.locator("#panel-view .v-ortho").check(); // an axis view in orthographic projection: the screen box is a box in space

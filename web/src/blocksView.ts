@@ -43,6 +43,9 @@ export class BlocksView {
 
   update(model: BlockModel): void {
     this.model = model;
+    // Indices of the old structure mean nothing in the new one (the next hover sets them again).
+    this.hot = { vertex: -1, edge: -1, face: -1, chain: [] };
+    this.selectedBlocks = new Set([...this.selectedBlocks].filter((b) => model.data.blocks.some((x) => x.id === b)));
     for (const o of [...this.group.children]) {
       this.group.remove(o);
       const m = o as THREE.Mesh;

@@ -70,9 +70,13 @@ export class SetsPanel {
       <div class="load-list"></div>
       <div class="row"><select class="load-set"></select> F <input class="load-fx" type="number" value="0" style="width:3.5em"><input class="load-fy" type="number" value="0" style="width:3.5em"><input class="load-fz" type="number" value="-100" style="width:3.5em">
         <select class="load-dist"><option value="equal">equal</option><option value="area">by area</option></select> <button class="load-add">Add</button></div>
+      <h4>Material (isotropic; the first one applies to every element without a section)</h4>
+      <div class="mat-list"></div>
+      <div class="row">name <input class="mat-name" value="bone" size="6"> E <input class="mat-e" type="number" value="17000" style="width:5em"> ν <input class="mat-nu" type="number" value="0.3" step="0.01" style="width:3.5em"> <button class="mat-set">Set</button></div>
       <div class="sets-errors error"></div>`;
     root.querySelector(".bc-add")!.addEventListener("click", () => void this.addBoundary());
     root.querySelector(".load-add")!.addEventListener("click", () => void this.addLoad());
+    root.querySelector(".mat-set")!.addEventListener("click", () => void this.setMaterial());
     app.signals.on("mesh", () => void this.refresh(false));
     app.signals.on("project", () => void this.refresh(true));
   }
@@ -166,6 +170,15 @@ export class SetsPanel {
     await this.put(model, `load on ${set}`);
   }
 
+  private async setMaterial(): Promise<void> {
+    if (!this.model) return;
+    const q = (s: string) => this.root.querySelector(s) as HTMLInputElement;
+    const model = structuredClone(this.model);
+    const m = { name: q(".mat-name").value.trim() || "bone", E: Number(q(".mat-e").value), nu: Number(q(".mat-nu").value) };
+    model.materials = [m, ...model.materials.filter((x) => (x as { name: string }).name !== m.name)];
+    await this.put(model, `material ${m.name}`);
+  }
+
   render(): void {
     const model = this.model;
     const list = this.root.querySelector(".sets-list") as HTMLElement;
@@ -205,6 +218,10 @@ export class SetsPanel {
     const loads = (model?.steps ?? []).flatMap((st) => (st.forces ?? []).map((f) => ({ f, step: st.name })));
     (this.root.querySelector(".load-list") as HTMLElement).innerHTML = loads.map(({ f, step }) =>
       `<div class="load-row">${f.node_set}: F = (${f.total.join(", ")}) ${f.distribution ?? "equal"} (${step})</div>`).join("") || `<div class="hint">none</div>`;
+    (this.root.querySelector(".mat-list") as HTMLElement).innerHTML = (model?.materials ?? []).map((m) => {
+      const x = m as { name: string; E: number; nu: number };
+      return `<div class="mat-row">${x.name}: E = ${x.E}, ν = ${x.nu}</div>`;
+    }).join("") || `<div class="hint">none (a solver deck needs one)</div>`;
     (this.root.querySelector(".sets-errors") as HTMLElement).textContent =
       (this.evaluated?.errors ?? []).map((e) => `${e.set}: ${e.message}`).join("\n") +
       (this.serverSets ? "" : sets.some((s) => !this.nodesOf.has(s.name)) ? "(this server has no /api/sets: some rules are shown without nodes)" : "");
