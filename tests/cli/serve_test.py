@@ -97,9 +97,12 @@ class ServeCase(unittest.TestCase):
             status, _ = request(url + "api/save", "POST", {"path": "../x.femesh.json"})
             self.assertEqual(status, 400)
             self.assertFalse(os.path.exists(os.path.join(os.path.dirname(self.dir), "x.femesh.json")))
+            # The built page when the build made one (web/ beside femesh), else the built-in one.
             status, body = request(url)
             self.assertEqual(status, 200)
-            self.assertIn(b"femesh serve", body)
+            built = os.path.exists(os.path.join(os.path.dirname(FEMESH), "web", "index.html"))
+            self.assertIn(b"<title>femesh editor</title>" if built else b"<title>femesh serve</title>",
+                          body)
         finally:
             self.stop(p)
         # The project exists now: serving the surface again is refused.
