@@ -31,6 +31,7 @@ struct MeshArgs {
   bool untangle = true;
   bool optimize = true;
   bool restore_validity = MeshingOptions{}.restore_validity;
+  bool boundary_layer = MeshingOptions{}.boundary_layer;
   std::string element_type = "C3D8";
   std::vector<std::string> skins;
   bool skin_triangles = false;
@@ -81,6 +82,7 @@ void run_mesh(const MeshArgs& a) {
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
   options.meshing.optimize = a.optimize;
   options.meshing.restore_validity = a.restore_validity;
+  options.meshing.boundary_layer = a.boundary_layer;
   if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
   options.meshing.guarded.sweeps = a.guarded;
   if (a.ogrid) {
@@ -178,6 +180,10 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag("--optimize,!--no-optimize", args->optimize,
                 "Untangle, then improve the worst hexes, by a barrier energy minimised over whole "
                 "regions (default on; feature edges stay unless a hex needs them to move)");
+  cmd->add_flag("--boundary-layer,--pillow,!--no-boundary-layer,!--no-pillow", args->boundary_layer,
+                "Insert one layer of hexes along the whole surface after fitting (pillowing), so "
+                "that no hex has two faces on it")
+      ->capture_default_str();
   cmd->add_flag("--restore-validity,!--no-restore-validity", args->restore_validity,
                 "If hexes are still invalid, let their boundary nodes leave the surface as "
                 "little as makes them valid (default off; a warning says how far)");

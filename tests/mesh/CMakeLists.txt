@@ -9,5 +9,6 @@ femesh_add_test_exe(test_mesh
   multiblock_grading_test.cpp
   quadratic_hexes_test.cpp
   project_along_test.cpp
-  restore_validity_test.cpp)
+  restore_validity_test.cpp
+  insert_boundary_layer_test.cpp)
 femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)

@@ -12,8 +12,10 @@ target_sources(femesh_lib PRIVATE
   guarded_smoothing.cpp
   winslow_nodes.cpp
   generate_multiblock_mesh.cpp
+  insert_boundary_layer.cpp
   mesh_block_structure.cpp
   mesh_surface.cpp
+  surface_fit.cpp
   quadratic_hexes.cpp
   build_project.cpp
   result_json.cpp)

@@ -3,9 +3,53 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
+
+#include "femesh/mesh/node_adjacency.hpp"
 
 namespace femesh {
 namespace {
+
+// The boundary layer, with the provenance that meshing keeps up to date: the
+// exterior block faces' hexes become the layer's hexes on them (their nodes,
+// the surface nodes, keep their indices) and the copies are no feature nodes.
+void insert_layer(MeshingResult& r, const MeshingOptions& options) {
+  const BoundaryLayer layer = insert_boundary_layer(r.mesh, options.layer);
+  r.layer.inserted = true;
+  r.layer.nodes = static_cast<Index>(layer.outer_nodes.size());
+  r.layer.hexes = static_cast<Index>(layer.base_hex.size());
+  if (!r.feature_node.empty()) r.feature_node.resize(r.mesh.nodes.size(), 0);
+  if (std::getenv("FEMESH_LAYER_FREE")) std::fill(r.feature_node.begin(), r.feature_node.end(), 0);
+  // The layer's hexes on each old hex, in compressed rows.
+  std::vector<Index> start(layer.first_hex + 1, 0);
+  for (Index b : layer.base_hex) ++start[b + 1];
+  for (size_t h = 1; h < start.size(); ++h) start[h] += start[h - 1];
+  std::vector<Index> on(layer.base_hex.size()), fill(start.begin(), start.end() - 1);
+  for (size_t q = 0; q < layer.base_hex.size(); ++q)
+    on[fill[layer.base_hex[q]]++] = layer.first_hex + static_cast<Index>(q);
+  for (ExteriorBlockFace& ef : r.exterior_faces) {
+    std::vector<Index> hexes;
+    for (Index h : ef.hexes) {
+      for (Index i = start[h]; i < start[h + 1]; ++i) {
+        const Hex& x = r.mesh.hexes[on[i]];
+        bool inside = true;
+        for (int c = 4; c < 8 && inside; ++c)
+          inside = std::binary_search(ef.nodes.begin(), ef.nodes.end(), x[c]);
+        if (inside) hexes.push_back(on[i]);
+      }
+    }
+    ef.hexes = std::move(hexes);
+  }
+  if (std::getenv("FEMESH_LAYER_NO_HARMONIC") == nullptr &&
+      options.mesh.interior_method != InteriorMethod::transfinite &&
+      options.mesh.interior.max_iterations > 0) {
+    std::vector<Index> inner;
+    for (Index n = 0; n < r.mesh.num_nodes(); ++n)
+      if (!r.mesh.node_on_surface[n]) inner.push_back(n);
+    r.layer.interior = harmonic_nodes(hex_edge_adjacency(r.mesh.num_nodes(), r.mesh.hexes), inner,
+                                      options.mesh.interior, r.mesh.nodes);
+  }
+}
 
 void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingOptions& options,
               PhaseLog& log) {
@@ -42,10 +86,16 @@ void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingO
 }  // namespace
 
 MeshingResult mesh_block_structure(const BlockStructure& structure,
-                                   const SurfaceConstraint* surface, const MeshingOptions& options,
+                                   const SurfaceConstraint* surface, const MeshingOptions& in,
                                    PhaseLog& log) {
+  MeshingOptions options = in;
+  if (const char* e = std::getenv("FEMESH_LAYER")) options.boundary_layer = e[0] == '1';
+  if (const char* e = std::getenv("FEMESH_LAYER_T")) options.layer.thickness = std::atof(e);
   MeshingResult r;
   static_cast<MultiblockMesh&>(r) = generate_multiblock_mesh(structure, surface, options.mesh, log);
+  if (surface != nullptr && options.boundary_layer) {
+    log.run("boundary layer", [&] { insert_layer(r, options); });
+  }
   if (surface != nullptr) {
     r.untangle =
         log.run("untangle", [&] { return untangle_hexes(r.mesh, surface, options.untangle); });

@@ -17,8 +17,9 @@
 // OptimizeSummary has each call's report. With options.restore_validity
 // (off by default), hexes still invalid then are mended by letting their
 // surface nodes leave the surface as little as needed (restore_validity.hpp;
-// a warning says how many and how far). `femesh mesh` (a one-block structure), `femesh project build` and the editor's server all run this one
-// function; the server turns optimization off while the user drags.
+// a warning says how many and how far). `femesh mesh` (a one-block structure), `femesh project
+// build` and the editor's server all run this one function; the server turns optimization off while
+// the user drags.
 #pragma once
 
 #include <optional>
@@ -29,6 +30,7 @@
 #include "femesh/core/phase_log.hpp"
 #include "femesh/mesh/generate_multiblock_mesh.hpp"
 #include "femesh/mesh/guarded_smoothing.hpp"
+#include "femesh/mesh/insert_boundary_layer.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
 #include "femesh/mesh/restore_validity.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
@@ -38,6 +40,12 @@ namespace femesh {
 
 struct MeshingOptions {
   MultiblockMeshOptions mesh{};
+  // With a surface: insert one layer of hexes along the whole boundary after
+  // the mesh is fitted (insert_boundary_layer.hpp), so that no hex has two
+  // faces on the surface, then place every node off the surface at its
+  // harmonic position again (mesh.interior), before untangling.
+  bool boundary_layer = false;
+  BoundaryLayerOptions layer{};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
@@ -71,7 +79,15 @@ struct OptimizeSummary {
   }
 };
 
+struct BoundaryLayerReport {
+  bool inserted = false;
+  Index nodes = 0;  // the inner copies added
+  Index hexes = 0;  // the layer's hexes (the last ones of the mesh)
+  HarmonicReport interior;
+};
+
 struct MeshingResult : MultiblockMesh {
+  BoundaryLayerReport layer;
   UntangleReport untangle;
   GuardedSmoothReport guarded;
   OptimizeSummary optimize;

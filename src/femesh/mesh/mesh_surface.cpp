@@ -34,6 +34,7 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
   static_cast<MeshingResult&>(r) =
       mesh_block_structure(structure, &constraint, options.meshing, log);
   r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
+  r.fit = surface_fit(r.mesh, r.quality, index, r.diagnosis);
   return r;
 }
 

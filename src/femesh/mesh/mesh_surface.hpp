@@ -15,6 +15,7 @@
 #include "femesh/blocks/edits.hpp"
 #include "femesh/blocks/fit_block.hpp"
 #include "femesh/mesh/mesh_block_structure.hpp"
+#include "femesh/mesh/surface_fit.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 
 namespace femesh {
@@ -31,7 +32,8 @@ struct MeshSurfaceOptions {
 struct MeshSurfaceResult : MeshingResult {
   SurfaceDiagnosis diagnosis;
   FittedBlock block;
-  Divisions divisions{};
+  Divisions divisions{};  // of the block (the O-grid's and the boundary layer's hexes come on top)
+  SurfaceFit fit;         // distance of the surface nodes to the surface, volume against it
 };
 
 // The block structure of one fitted block with its three chains seeded.

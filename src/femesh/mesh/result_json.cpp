@@ -94,6 +94,14 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
                 {"extent", vec_json(r.block.extent)},
                 {"divisions", {r.divisions[0], r.divisions[1], r.divisions[2]}}};
   j["mesh"] = mesh_counts_json(r.mesh);
+  j["boundary_layer"] = {{"inserted", r.layer.inserted},
+                         {"nodes", r.layer.nodes},
+                         {"hexes", r.layer.hexes},
+                         {"interior_iterations", r.layer.interior.iterations}};
+  j["fit"] = {{"max_surface_distance", r.fit.max_distance},
+              {"relative_surface_distance", r.fit.relative_distance},
+              {"volume", r.fit.volume},
+              {"volume_ratio", r.fit.volume_ratio}};
   j["smoothing"] = smoothing_json(r);
   j["untangle"] = to_json(r.untangle);
   j["guarded_smoothing"] = to_json(r.guarded);

@@ -1,0 +1,24 @@
+// See surface_fit.hpp.
+#include "femesh/mesh/surface_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace femesh {
+
+SurfaceFit surface_fit(const HexMesh& mesh, const HexQuality& quality,
+                       const ClosestPointIndex& index, const SurfaceDiagnosis& diagnosis) {
+  SurfaceFit fit;
+  double worst = 0;
+  for (Index n = 0; n < static_cast<Index>(mesh.node_on_surface.size()); ++n)
+    if (mesh.node_on_surface[n] == 1)
+      worst = std::max(worst, index.closest(mesh.nodes[n]).distance_squared);
+  fit.max_distance = std::sqrt(worst);
+  const double diagonal = diagnosis.bounds.diagonal();
+  fit.relative_distance = diagonal > 0 ? fit.max_distance / diagonal : 0;
+  for (double v : quality[HexMetric::volume]) fit.volume += v;
+  fit.volume_ratio = diagnosis.enclosed_volume > 0 ? fit.volume / diagnosis.enclosed_volume : 0;
+  return fit;
+}
+
+}  // namespace femesh
