@@ -72,4 +72,11 @@ std::string optimize_line(const OptimizeSummary& o) {
       o.last().min_scaled_jacobian_after, o.seconds(), released);
 }
 
+std::string boundary_layer_line(const BoundaryLayerReport& r) {
+  if (!r.inserted) return "";
+  std::string out = fmt::format("boundary layer: {} hexes, {} nodes added\n", r.hexes, r.nodes);
+  if (r.optimize.ran) out += "  then " + optimize_line(r.optimize);
+  return out;
+}
+
 }  // namespace femesh::cli

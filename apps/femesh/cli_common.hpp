@@ -38,5 +38,7 @@ std::string quality_table(const QualitySummary& s);
 // "optimized: invalid 3 -> 0, min scaled Jacobian -0.02 -> 0.31 (0.8 s)\n", or
 // "" if optimization did not run.
 std::string optimize_line(const OptimizeSummary& o);
+// "boundary layer: N hexes, M nodes added" and the optimization after it; "" if none.
+std::string boundary_layer_line(const BoundaryLayerReport& r);
 
 }  // namespace femesh::cli

@@ -125,6 +125,7 @@ void run_mesh(const MeshArgs& a) {
                r.mesh.num_hexes(), r.divisions[0], r.divisions[1], r.divisions[2],
                log.total_seconds());
     fmt::print("{}", optimize_line(r.optimize));
+    fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }
@@ -181,9 +182,8 @@ void register_mesh(CLI::App& app) {
                 "Untangle, then improve the worst hexes, by a barrier energy minimised over whole "
                 "regions (default on; feature edges stay unless a hex needs them to move)");
   cmd->add_flag("--boundary-layer,--pillow,!--no-boundary-layer,!--no-pillow", args->boundary_layer,
-                "Insert one layer of hexes along the whole surface after fitting (pillowing), so "
-                "that no hex has two faces on it")
-      ->capture_default_str();
+                "Once optimized, insert one layer of hexes along the whole surface (pillowing), so "
+                "that no hex has two faces on it, and untangle and optimize again (default on)");
   cmd->add_flag("--restore-validity,!--no-restore-validity", args->restore_validity,
                 "If hexes are still invalid, let their boundary nodes leave the surface as "
                 "little as makes them valid (default off; a warning says how far)");

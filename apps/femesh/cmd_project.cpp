@@ -461,6 +461,7 @@ void run_build(const BuildArgs& a) {
     j["untangle"] = to_json(r.untangle);
     j["guarded_smoothing"] = to_json(r.guarded);
     j["optimize"] = to_json(r.optimize);
+    j["boundary_layer"] = to_json(r.layer);
     j["quality"] = to_json(r.summary);
     j["warnings"] = r.warnings;
     j["outputs"] = a.outputs;
@@ -470,6 +471,7 @@ void run_build(const BuildArgs& a) {
     fmt::print("{}: {} blocks, {} nodes, {} hexes, {:.2f} s\n", a.project, p.blocks().num_blocks(),
                m.num_nodes(), m.num_hexes(), log.total_seconds());
     fmt::print("{}", optimize_line(r.optimize));
+    fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }

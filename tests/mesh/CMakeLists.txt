@@ -12,3 +12,4 @@ femesh_add_test_exe(test_mesh
   restore_validity_test.cpp
   insert_boundary_layer_test.cpp)
 femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)
+femesh_add_test_exe(test_default_pipeline default_pipeline_bones_test.cpp)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "femesh/mesh/block_grid.hpp"
@@ -102,11 +103,32 @@ TEST(InsertBoundaryLayer, CountsTopologyAndOrientation) {
     for (int c = 0; c < 8; ++c) x[c] = m.nodes[m.hexes[h][c]];
     EXPECT_GT(min_jacobian_bound(x), 0) << "hex " << h;
   }
-  // Copies inside the grid, by the default thickness of the unit edge at most.
+  // Copies inside the grid: 0.6 of the way to their hexes' mean centroid,
+  // so a face node's copy 0.3 inward along the face's normal.
   for (size_t k = 0; k < layer.outer_nodes.size(); ++k) {
     const Vec3& x = m.nodes[layer.first_copy + k];
+    const Vec3& o = m.nodes[layer.outer_nodes[k]];
     EXPECT_TRUE((x.array() > 0).all() && (x.array() < Vec3(I, J, K).array()).all()) << k;
-    EXPECT_LE((x - m.nodes[layer.outer_nodes[k]]).norm(), 0.3 + 1e-12);
+    EXPECT_LE((x - o).norm(), 0.3 * std::sqrt(3.0) + 1e-12);
+    if (o == Vec3(1, 0, 1)) EXPECT_LT((x - Vec3(1, 0.3, 1)).norm(), 1e-12);
+  }
+}
+
+// Along the vertex normals: a face node's copy thickness x its mean boundary
+// edge inward, still valid.
+TEST(InsertBoundaryLayer, NormalPlacementIsValidToo) {
+  HexMesh m = grid(4, 3, 3);
+  const BoundaryLayer layer = insert_boundary_layer(
+      m, {.placement = LayerPlacement::normal, .thickness = 0.25, .normal_smoothing = 0});
+  for (size_t k = 0; k < layer.outer_nodes.size(); ++k) {
+    if (m.nodes[layer.outer_nodes[k]] == Vec3(2, 0, 1)) {
+      EXPECT_LT((m.nodes[layer.first_copy + k] - Vec3(2, 0.25, 1)).norm(), 1e-12);
+    }
+  }
+  for (const Hex& h : m.hexes) {
+    HexCorners x;
+    for (int c = 0; c < 8; ++c) x[c] = m.nodes[h[c]];
+    EXPECT_GT(min_jacobian_bound(x), 0);
   }
 }
 

@@ -48,13 +48,18 @@ MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std:
     } else if (key == "untangle") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/untangle", "expected true or false");
       if (!v.get<bool>()) o.untangle.max_sweeps = 0;
+    } else if (key == "boundary_layer") {
+      if (!v.is_boolean()) {
+        throw InputError(where + "#/meshing/boundary_layer", "expected true or false");
+      }
+      o.boundary_layer = v.get<bool>();
     } else if (key == "optimize") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/optimize", "expected true or false");
       o.optimize = v.get<bool>();
     } else {
       throw InputError(where + "#/meshing/" + key,
                        "unknown meshing option; valid: smooth, interior, interior_smooth, "
-                       "untangle, guarded_smooth, optimize");
+                       "untangle, guarded_smooth, optimize, boundary_layer");
     }
   }
   return o;

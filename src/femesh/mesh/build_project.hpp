@@ -16,6 +16,9 @@
 //   "optimize"        bool, untangle and improve by optimize_hexes (default true;
 //                     surface only)
 //   "interior"        "harmonic" (default), "elliptic" or "transfinite"
+//   "boundary_layer"  bool, pillow the fitted mesh: one layer of hexes along the
+//                     surface, then untangle and optimize again (default true;
+//                     surface only; mesh_block_structure.hpp)
 // Unknown keys are refused, naming them and the valid ones.
 //
 // Errors (InputError): a missing or unreadable surface (naming the file), bad

@@ -83,8 +83,28 @@ BoundaryLayer insert_boundary_layer(HexMesh& mesh, const BoundaryLayerOptions& o
     if (bound != kNone) offset[k] = std::min(offset[k], options.max_inward * bound);
   }
 
+  std::vector<Vec3> centroid(B, Vec3::Zero());
+  std::vector<int> count(B, 0);
+  if (options.placement == LayerPlacement::centroids) {
+    for (const Hex& h : mesh.hexes) {
+      Vec3 c = Vec3::Zero();
+      for (Index n : h) c += mesh.nodes[n] / 8.0;
+      for (Index n : h) {
+        if (copy[n] < 0) continue;
+        centroid[slot(n)] += c;
+        ++count[slot(n)];
+      }
+    }
+  }
   mesh.nodes.resize(num_nodes + B);
-  for (size_t k = 0; k < B; ++k) {
+  if (options.placement == LayerPlacement::centroids) {
+    for (size_t k = 0; k < B; ++k) {
+      const Vec3& x = mesh.nodes[layer.outer_nodes[k]];
+      const Vec3 c = centroid[k] / std::max(count[k], 1);
+      mesh.nodes[num_nodes + k] = x + std::min(2 * options.thickness, 1.0) * (c - x);
+    }
+  }
+  for (size_t k = 0; k < B && options.placement == LayerPlacement::normal; ++k) {
     const Index n = layer.outer_nodes[k];
     const double len = normal[k].norm();
     const Vec3 dir = len > 0 ? Vec3(normal[k] / len) : Vec3::Zero();

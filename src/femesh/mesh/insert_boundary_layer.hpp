@@ -19,12 +19,17 @@
 // Provenance is extended: hex_block and hex_ijk of a new hex are those of the
 // hex it sits on; node_on_surface of a copy is 0.
 //
-// Geometry: each copy starts at its node moved inward along the boundary's
-// vertex normal (area-weighted quad normals, smoothed over the boundary's
-// edges normal_smoothing times), by thickness times the mean length of the
-// node's boundary edges, and by at most max_inward times its shortest edge
-// into the old interior (a node with no such edge, a block's own corner,
-// takes the smallest of its boundary neighbours' bounds).
+// Geometry (LayerPlacement): each copy starts on the segment from its node to
+// the mean centroid of the node's hexes, 2 x thickness of the way (the
+// default: inside the node's hexes wherever they are star-shaped from it; on a
+// grid of cubes a face node's copy is thickness x the edge inward); or moved
+// inward along the boundary's vertex normal (area-weighted quad normals,
+// smoothed over the boundary's edges normal_smoothing times), by thickness
+// times the mean length of the node's boundary edges, and by at most
+// max_inward times its shortest edge into the old interior (a node with no
+// such edge, a block's own corner, takes the smallest of its boundary
+// neighbours' bounds). On the shared bones the centroids did better after
+// optimization (docs/benchmarks.md).
 // Deterministic; cost O(#H log #H) for the boundary faces plus O(#N).
 #pragma once
 
@@ -34,10 +39,17 @@
 
 namespace femesh {
 
+// Where a copy starts.
+enum class LayerPlacement {
+  normal,     // along the smoothed vertex normal (below)
+  centroids,  // towards the mean centroid of the node's hexes, 2 x thickness of the way
+};
+
 struct BoundaryLayerOptions {
-  double thickness = 0.3;   // of the mean boundary edge at the node
-  double max_inward = 0.5;  // of the node's shortest edge into the interior
-  int normal_smoothing = 2;
+  LayerPlacement placement = LayerPlacement::centroids;
+  double thickness = 0.3;    // see above
+  double max_inward = 0.5;   // normal: of the node's shortest edge into the interior
+  int normal_smoothing = 2;  // normal
 };
 
 struct BoundaryLayer {

@@ -3,9 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
-
-#include "femesh/mesh/node_adjacency.hpp"
 
 namespace femesh {
 namespace {
@@ -19,7 +16,6 @@ void insert_layer(MeshingResult& r, const MeshingOptions& options) {
   r.layer.nodes = static_cast<Index>(layer.outer_nodes.size());
   r.layer.hexes = static_cast<Index>(layer.base_hex.size());
   if (!r.feature_node.empty()) r.feature_node.resize(r.mesh.nodes.size(), 0);
-  if (std::getenv("FEMESH_LAYER_FREE")) std::fill(r.feature_node.begin(), r.feature_node.end(), 0);
   // The layer's hexes on each old hex, in compressed rows.
   std::vector<Index> start(layer.first_hex + 1, 0);
   for (Index b : layer.base_hex) ++start[b + 1];
@@ -40,26 +36,17 @@ void insert_layer(MeshingResult& r, const MeshingOptions& options) {
     }
     ef.hexes = std::move(hexes);
   }
-  if (std::getenv("FEMESH_LAYER_NO_HARMONIC") == nullptr &&
-      options.mesh.interior_method != InteriorMethod::transfinite &&
-      options.mesh.interior.max_iterations > 0) {
-    std::vector<Index> inner;
-    for (Index n = 0; n < r.mesh.num_nodes(); ++n)
-      if (!r.mesh.node_on_surface[n]) inner.push_back(n);
-    r.layer.interior = harmonic_nodes(hex_edge_adjacency(r.mesh.num_nodes(), r.mesh.hexes), inner,
-                                      options.mesh.interior, r.mesh.nodes);
-  }
 }
 
+// held: the feature nodes (feature_node's flags) that stay unless hexes are
+// left invalid with them held.
 void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingOptions& options,
-              PhaseLog& log) {
-  OptimizeSummary& o = r.optimize;
+              const std::vector<std::uint8_t>& held, OptimizeSummary& o, PhaseLog& log) {
   o.ran = true;
   // Feature edges and structure vertices stay (they carry the block
   // structure's shape on the bone); the other surface nodes slide.
-  o.features_fixed = log.run("optimize", [&] {
-    return optimize_hexes(r.mesh, surface, r.feature_node, options.optimizer);
-  });
+  o.features_fixed =
+      log.run("optimize", [&] { return optimize_hexes(r.mesh, surface, held, options.optimizer); });
   if (o.features_fixed.invalid_after == 0 || !options.release_features) return;
   // What is still invalid is untangled with fewer nodes held, and without the
   // improvement phase, so the released nodes move only near invalid hexes:
@@ -67,12 +54,12 @@ void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingO
   // its vertices sit where the box's corners projected) the vertices too.
   OptimizeOptions untangle_only = options.optimizer;
   untangle_only.improve_passes = 0;
-  const bool has_feature_edges = std::find(r.feature_node.begin(), r.feature_node.end(),
-                                           kFeatureEdgeNode) != r.feature_node.end();
+  const bool has_feature_edges =
+      std::find(held.begin(), held.end(), kFeatureEdgeNode) != held.end();
   if (has_feature_edges) {
-    std::vector<std::uint8_t> vertices(r.feature_node.size(), 0);
+    std::vector<std::uint8_t> vertices(held.size(), 0);
     for (size_t n = 0; n < vertices.size(); ++n) {
-      vertices[n] = r.feature_node[n] == kStructureVertexNode ? 1 : 0;
+      vertices[n] = held[n] == kStructureVertexNode ? 1 : 0;
     }
     o.features_released = log.run("optimize, feature edges sliding", [&] {
       return optimize_hexes(r.mesh, surface, vertices, untangle_only);
@@ -86,16 +73,10 @@ void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingO
 }  // namespace
 
 MeshingResult mesh_block_structure(const BlockStructure& structure,
-                                   const SurfaceConstraint* surface, const MeshingOptions& in,
+                                   const SurfaceConstraint* surface, const MeshingOptions& options,
                                    PhaseLog& log) {
-  MeshingOptions options = in;
-  if (const char* e = std::getenv("FEMESH_LAYER")) options.boundary_layer = e[0] == '1';
-  if (const char* e = std::getenv("FEMESH_LAYER_T")) options.layer.thickness = std::atof(e);
   MeshingResult r;
   static_cast<MultiblockMesh&>(r) = generate_multiblock_mesh(structure, surface, options.mesh, log);
-  if (surface != nullptr && options.boundary_layer) {
-    log.run("boundary layer", [&] { insert_layer(r, options); });
-  }
   if (surface != nullptr) {
     r.untangle =
         log.run("untangle", [&] { return untangle_hexes(r.mesh, surface, options.untangle); });
@@ -112,7 +93,22 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
     });
   }
   if (surface != nullptr && options.optimize) {
-    optimize(r, surface, options, log);
+    optimize(r, surface, options, r.feature_node, r.optimize, log);
+  }
+  if (surface != nullptr && options.boundary_layer) {
+    // The mesh is as good as its topology allows: pillow it, then repair and
+    // improve again with every surface node sliding (the layer's hexes have
+    // one face on the surface, so the block's edges need not stay where they
+    // were for its shape).
+    log.run("boundary layer", [&] { insert_layer(r, options); });
+    r.layer.untangle = log.run("untangle, boundary layer",
+                               [&] { return untangle_hexes(r.mesh, surface, options.untangle); });
+    if (options.optimize) {
+      const std::vector<std::uint8_t> none(r.mesh.nodes.size(), 0);
+      MeshingOptions after = options;
+      after.optimizer = options.layer_optimizer;
+      optimize(r, surface, after, none, r.layer.optimize, log);
+    }
   }
   if (surface != nullptr && options.restore_validity) {
     r.restore = log.run("restore validity", [&] {

@@ -3,7 +3,10 @@
 // generate_multiblock_mesh (fitted to the surface if there is one) ->
 // node-wise untangling of folded hexes (untangle_hexes: fast, local) ->
 // quality-guarded smoothing if asked -> optimization (optimize_hexes: a
-// barrier energy over whole regions; on by default) -> Verdict quality.
+// barrier energy over whole regions; on by default) -> the boundary layer
+// (pillowing, insert_boundary_layer: on by default) and, on the layered mesh,
+// untangling and optimization again with every surface node sliding ->
+// Verdict quality.
 // The repair stages need a surface: without one the blocks are meshed as they
 // stand. Validity is det J > 0 in the whole element (the 27 Bernstein
 // coefficients); what is left invalid becomes a warning, not an error.
@@ -40,12 +43,16 @@ namespace femesh {
 
 struct MeshingOptions {
   MultiblockMeshOptions mesh{};
-  // With a surface: insert one layer of hexes along the whole boundary after
-  // the mesh is fitted (insert_boundary_layer.hpp), so that no hex has two
-  // faces on the surface, then place every node off the surface at its
-  // harmonic position again (mesh.interior), before untangling.
-  bool boundary_layer = false;
+  // With a surface: once untangled and optimized, insert one layer of hexes
+  // along the whole boundary (insert_boundary_layer.hpp), so that no hex has
+  // two faces on the surface, then untangle and optimize again with every
+  // surface node sliding. On by default (docs/benchmarks.md).
+  bool boundary_layer = true;
   BoundaryLayerOptions layer{};
+  // The optimization after the layer: the improvement phase reaches further
+  // (hexes below scaled Jacobian 0.5, 4 rings around them), which raised the
+  // lunate O-grid's minimum from 0.26 to 0.36 at no measurable cost.
+  OptimizeOptions layer_optimizer{.improve_below = 0.5, .improve_rings = 4};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
@@ -81,9 +88,10 @@ struct OptimizeSummary {
 
 struct BoundaryLayerReport {
   bool inserted = false;
-  Index nodes = 0;  // the inner copies added
-  Index hexes = 0;  // the layer's hexes (the last ones of the mesh)
-  HarmonicReport interior;
+  Index nodes = 0;           // the inner copies added
+  Index hexes = 0;           // the layer's hexes (the last ones of the mesh)
+  UntangleReport untangle;   // after it
+  OptimizeSummary optimize;  // after it, if options.optimize
 };
 
 struct MeshingResult : MultiblockMesh {

@@ -71,6 +71,15 @@ nlohmann::json to_json(const OptimizeSummary& o) {
   return j;
 }
 
+nlohmann::json to_json(const BoundaryLayerReport& r) {
+  if (!r.inserted) return {{"inserted", false}};
+  return {{"inserted", true},
+          {"nodes", r.nodes},
+          {"hexes", r.hexes},
+          {"untangle", to_json(r.untangle)},
+          {"optimize", to_json(r.optimize)}};
+}
+
 nlohmann::json to_json(const RestoreValidityReport& r) {
   if (!r.ran) return {{"ran", false}};
   return {{"ran", true},
@@ -94,10 +103,7 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
                 {"extent", vec_json(r.block.extent)},
                 {"divisions", {r.divisions[0], r.divisions[1], r.divisions[2]}}};
   j["mesh"] = mesh_counts_json(r.mesh);
-  j["boundary_layer"] = {{"inserted", r.layer.inserted},
-                         {"nodes", r.layer.nodes},
-                         {"hexes", r.layer.hexes},
-                         {"interior_iterations", r.layer.interior.iterations}};
+  j["boundary_layer"] = to_json(r.layer);
   j["fit"] = {{"max_surface_distance", r.fit.max_distance},
               {"relative_surface_distance", r.fit.relative_distance},
               {"volume", r.fit.volume},

@@ -21,5 +21,6 @@ nlohmann::json to_json(const GuardedSmoothReport& g);
 nlohmann::json to_json(const OptimizeReport& o);
 nlohmann::json to_json(const OptimizeSummary& o);
 nlohmann::json to_json(const RestoreValidityReport& r);
+nlohmann::json to_json(const BoundaryLayerReport& r);
 
 }  // namespace femesh

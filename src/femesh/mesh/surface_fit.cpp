@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "femesh/quality/jacobian_bernstein.hpp"
+
 namespace femesh {
 
 SurfaceFit surface_fit(const HexMesh& mesh, const HexQuality& quality,
@@ -16,7 +18,12 @@ SurfaceFit surface_fit(const HexMesh& mesh, const HexQuality& quality,
   fit.max_distance = std::sqrt(worst);
   const double diagonal = diagnosis.bounds.diagonal();
   fit.relative_distance = diagonal > 0 ? fit.max_distance / diagonal : 0;
-  for (double v : quality[HexMetric::volume]) fit.volume += v;
+  (void)quality;
+  for (const Hex& h : mesh.hexes) {
+    HexCorners x;
+    for (int c = 0; c < 8; ++c) x[c] = mesh.nodes[h[c]];
+    fit.volume += exact_hex_volume(x);
+  }
   fit.volume_ratio = diagnosis.enclosed_volume > 0 ? fit.volume / diagnosis.enclosed_volume : 0;
   return fit;
 }

@@ -1,0 +1,123 @@
+// Issue 4's targets on every shared surface (../shared/data/surfaces; skipped
+// when absent), with the default pipeline and with --ogrid, as `femesh mesh`
+// runs them: every element valid (27 Bernstein coefficients of det J
+// positive), boundary nodes on the surface (<= 1e-6 of the bounding-box
+// diagonal, brute force over the triangles), the volume (exact, the integral
+// of det J) within 3 % of the enclosed one, and the boundary layer's
+// topology: every hex with a node on the surface has exactly one face there.
+//
+// Where a target is not met yet (docs/benchmarks.md says why) the case holds
+// the figure reached as an upper bound instead, so that a regression fails;
+// `met` says which is which.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <filesystem>
+
+#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/model/element_faces.hpp"
+#include "femesh/quality/check_hex_topology.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
+#include "femesh/surface/closest_point_on_triangle.hpp"
+#include "femesh/surface/read_surface.hpp"
+
+namespace femesh {
+namespace {
+
+const std::filesystem::path kData = FEMESH_SHARED_DATA;
+
+double max_boundary_distance(const HexMesh& mesh, const TriangleSurface& s) {
+  std::vector<double> d(mesh.nodes.size(), 0.0);
+  tbb::parallel_for(size_t{0}, mesh.nodes.size(), [&](size_t n) {
+    if (!mesh.node_on_surface[n]) return;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Tri& t : s.triangles) {
+      const Vec3 c =
+          closest_point_on_triangle(mesh.nodes[n], s.points[t[0]], s.points[t[1]], s.points[t[2]]);
+      best = std::min(best, (c - mesh.nodes[n]).squaredNorm());
+    }
+    d[n] = std::sqrt(best);
+  });
+  return *std::max_element(d.begin(), d.end());
+}
+
+struct Case {
+  std::string name, file;
+  double scale = 1;
+  bool ogrid = false;
+  Index max_invalid = 0;       // 0: the target; else the figure reached, not to get worse
+  bool check_volume = true;    // false where the enclosed volume is not the bone's
+  double min_scaled_jacobian;  // at least this (target 2: 0.3 on the phalanx and lunate O-grids)
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class DefaultPipeline : public ::testing::TestWithParam<Case> {};
+
+TEST_P(DefaultPipeline, MeetsTheTargets) {
+  const Case& c = GetParam();
+  const auto path = kData / "surfaces" / c.file;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const LoadedSurface loaded = read_surface(path, {.scale = c.scale});
+  MeshSurfaceOptions options;  // the defaults of `femesh mesh`
+  if (c.ogrid) options.ogrid = OGrid{};
+  PhaseLog log;
+  const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
+
+  Index invalid = 0;
+  double volume = 0;
+  for (Index h = 0; h < r.mesh.num_hexes(); ++h) {
+    HexCorners x;
+    for (int k = 0; k < 8; ++k) x[k] = r.mesh.nodes[r.mesh.hexes[h][k]];
+    invalid += min_jacobian_bound(x) <= 0;
+    volume += exact_hex_volume(x);
+  }
+  EXPECT_EQ(invalid, r.summary.num_invalid);
+  EXPECT_LE(invalid, c.max_invalid);
+  if (c.max_invalid == 0) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, 0.0);
+  EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
+
+  // Conforming, closed, and the layer's promise.
+  ASSERT_TRUE(r.layer.inserted);
+  const HexTopologyReport t = check_hex_topology(r.mesh);
+  EXPECT_EQ(t.num_faces_shared_by_more_than_two, 0);
+  EXPECT_TRUE(t.boundary_closed());
+  std::vector<int> faces_on(r.mesh.hexes.size(), 0);
+  for (const ElementFace& f : boundary_element_faces(r.mesh.hexes)) ++faces_on[f.element];
+  for (Index h = 0; h < r.mesh.num_hexes(); ++h) {
+    const bool touches = std::any_of(r.mesh.hexes[h].begin(), r.mesh.hexes[h].end(),
+                                     [&](Index n) { return r.mesh.node_on_surface[n] != 0; });
+    ASSERT_EQ(faces_on[h], touches ? 1 : 0) << "hex " << h;
+  }
+
+  const double diag = loaded.surface.bounds().diagonal();
+  EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
+  EXPECT_LE(r.fit.relative_distance, 1e-6);
+  if (c.check_volume) EXPECT_NEAR(volume / r.diagnosis.enclosed_volume, 1.0, 0.03);
+  std::cout << fmt::format("{}: {} hexes, {} invalid, min scaled Jacobian {:.3f}, volume {:.4f}\n",
+                           c.name, r.mesh.num_hexes(), invalid,
+                           r.summary[HexMetric::scaled_jacobian].min,
+                           volume / r.diagnosis.enclosed_volume);
+}
+
+// The figures of docs/benchmarks.md ("Every shared surface..."), at the
+// defaults (about 8000 hexes per block's worth of volume).
+INSTANTIATE_TEST_SUITE_P(
+    Bones, DefaultPipeline,
+    ::testing::Values(
+        Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.0},
+        Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 3, true, -0.4},
+        Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 6, true, -0.1},
+        Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 5, true,
+             -0.1},
+        Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.25},
+        Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
+        Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.0},
+        Case{"ct_femur", "ct_femur_right.stl", 1, false, 22, false, -1.0},
+        Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.0},
+        Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false, 0.0}),
+    [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace femesh
