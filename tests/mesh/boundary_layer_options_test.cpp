@@ -1,0 +1,71 @@
+// The boundary layer in the meshing job: the project file's key, the block
+// faces' provenance on the layered mesh (for node sets and surfaces by block
+// face), and the blocks' own divisions without it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "femesh/core/error.hpp"
+#include "femesh/mesh/build_project.hpp"
+#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/surface/sample_phalanx.hpp"
+
+namespace femesh {
+namespace {
+
+MeshSurfaceResult mesh_sample(bool layer) {
+  MeshSurfaceOptions options;
+  options.seeds.element_size = 1.5;
+  options.meshing.boundary_layer = layer;
+  PhaseLog log;
+  return mesh_surface(make_sample_phalanx(), options, log);
+}
+
+TEST(BoundaryLayerOptions, ProjectFileKey) {
+  EXPECT_TRUE(project_meshing_options(nlohmann::json::object()).boundary_layer);
+  EXPECT_FALSE(project_meshing_options({{"boundary_layer", false}}).boundary_layer);
+  EXPECT_TRUE(project_meshing_options({{"boundary_layer", true}}).boundary_layer);
+  EXPECT_THROW(project_meshing_options({{"boundary_layer", 1}}, "p.femesh.json"), InputError);
+  try {
+    project_meshing_options({{"boundary_layr", true}}, "p.femesh.json");
+    FAIL() << "an unknown key must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("boundary_layer"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BoundaryLayerOptions, ExteriorFacesNameTheLayersHexes) {
+  const MeshSurfaceResult r = mesh_sample(true);
+  ASSERT_TRUE(r.layer.inserted);
+  const Index blocks_hexes = r.divisions[0] * r.divisions[1] * r.divisions[2];
+  EXPECT_EQ(r.mesh.num_hexes(), blocks_hexes + r.layer.hexes);
+  // Every layer hex is on exactly one block face, its S2 face made of that
+  // face's nodes; the layer has one hex per boundary quad of the block.
+  ASSERT_EQ(r.exterior_faces.size(), 6u);
+  std::vector<int> uses(r.mesh.hexes.size(), 0);
+  Index quads = 0;
+  for (const ExteriorBlockFace& f : r.exterior_faces) {
+    const int a = f.side / 2;
+    quads += r.divisions[(a + 1) % 3] * r.divisions[(a + 2) % 3];
+    for (Index h : f.hexes) {
+      ASSERT_GE(h, blocks_hexes);
+      ++uses[h];
+      for (int c = 4; c < 8; ++c)
+        EXPECT_TRUE(std::binary_search(f.nodes.begin(), f.nodes.end(), r.mesh.hexes[h][c]));
+    }
+  }
+  EXPECT_EQ(quads, r.layer.hexes);
+  for (Index h = blocks_hexes; h < r.mesh.num_hexes(); ++h) EXPECT_EQ(uses[h], 1) << h;
+  ASSERT_EQ(r.mesh.hex_block.size(), r.mesh.hexes.size());
+  EXPECT_EQ(r.feature_node.size(), r.mesh.nodes.size());
+  EXPECT_EQ(r.summary.num_invalid, 0);
+}
+
+TEST(BoundaryLayerOptions, OffGivesTheBlocksOwnDivisions) {
+  const MeshSurfaceResult r = mesh_sample(false);
+  EXPECT_FALSE(r.layer.inserted);
+  EXPECT_EQ(r.mesh.num_hexes(), r.divisions[0] * r.divisions[1] * r.divisions[2]);
+}
+
+}  // namespace
+}  // namespace femesh
