@@ -3,7 +3,10 @@
 // generate_multiblock_mesh (fitted to the surface if there is one) ->
 // node-wise untangling of folded hexes (untangle_hexes: fast, local) ->
 // quality-guarded smoothing if asked -> optimization (optimize_hexes: a
-// barrier energy over whole regions; on by default) -> Verdict quality.
+// barrier energy over whole regions; on by default) -> the boundary layer
+// (pillowing, insert_boundary_layer: on by default) and, on the layered mesh,
+// untangling and optimization again with every surface node sliding ->
+// Verdict quality.
 // The repair stages need a surface: without one the blocks are meshed as they
 // stand. Validity is det J > 0 in the whole element (the 27 Bernstein
 // coefficients); what is left invalid becomes a warning, not an error.
@@ -17,8 +20,9 @@
 // OptimizeSummary has each call's report. With options.restore_validity
 // (off by default), hexes still invalid then are mended by letting their
 // surface nodes leave the surface as little as needed (restore_validity.hpp;
-// a warning says how many and how far). `femesh mesh` (a one-block structure), `femesh project build` and the editor's server all run this one
-// function; the server turns optimization off while the user drags.
+// a warning says how many and how far). `femesh mesh` (a one-block structure), `femesh project
+// build` and the editor's server all run this one function; the server turns optimization off while
+// the user drags.
 #pragma once
 
 #include <optional>
@@ -29,6 +33,7 @@
 #include "femesh/core/phase_log.hpp"
 #include "femesh/mesh/generate_multiblock_mesh.hpp"
 #include "femesh/mesh/guarded_smoothing.hpp"
+#include "femesh/mesh/insert_boundary_layer.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
 #include "femesh/mesh/restore_validity.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
@@ -38,6 +43,16 @@ namespace femesh {
 
 struct MeshingOptions {
   MultiblockMeshOptions mesh{};
+  // With a surface: once untangled and optimized, insert one layer of hexes
+  // along the whole boundary (insert_boundary_layer.hpp), so that no hex has
+  // two faces on the surface, then untangle and optimize again with every
+  // surface node sliding. On by default (docs/benchmarks.md).
+  bool boundary_layer = true;
+  BoundaryLayerOptions layer{};
+  // The optimization after the layer: the improvement phase reaches further
+  // (hexes below scaled Jacobian 0.5, 4 rings around them), which raised the
+  // lunate O-grid's minimum from 0.26 to 0.36 at no measurable cost.
+  OptimizeOptions layer_optimizer{.improve_below = 0.5, .improve_rings = 4};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
@@ -71,7 +86,16 @@ struct OptimizeSummary {
   }
 };
 
+struct BoundaryLayerReport {
+  bool inserted = false;
+  Index nodes = 0;           // the inner copies added
+  Index hexes = 0;           // the layer's hexes (the last ones of the mesh)
+  UntangleReport untangle;   // after it
+  OptimizeSummary optimize;  // after it, if options.optimize
+};
+
 struct MeshingResult : MultiblockMesh {
+  BoundaryLayerReport layer;
   UntangleReport untangle;
   GuardedSmoothReport guarded;
   OptimizeSummary optimize;
