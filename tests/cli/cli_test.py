@@ -148,14 +148,24 @@ class GoodInput(unittest.TestCase):
             p = femesh("mesh", stl, "--divisions", "6,6,20", "-o", vtu, "-o", inp, "--json")
             self.assertEqual(p.returncode, 0, p.stderr)
             m = json.loads(p.stdout)
-            self.assertEqual(m["mesh"]["hexes"], 720)
+            # 6 x 6 x 20 hexes of the block, and the boundary layer: one per boundary quad.
+            layer = 2 * (6 * 6 + 6 * 20 + 6 * 20)
+            self.assertEqual(m["boundary_layer"]["hexes"], layer)
+            self.assertEqual(m["mesh"]["hexes"], 720 + layer)
             self.assertEqual(m["block"]["divisions"], [6, 6, 20])
             self.assertIn("project", m["phases"])
+            self.assertIn("boundary layer", m["phases"])
+            self.assertLessEqual(m["fit"]["relative_surface_distance"], 1e-6)
             for f in (vtu, inp):
                 q = json.loads(femesh("quality", f, "--json").stdout)
-                self.assertEqual(q["mesh"]["hexes"], 720)
+                self.assertEqual(q["mesh"]["hexes"], 720 + layer)
                 self.assertAlmostEqual(q["quality"]["metrics"]["scaled_jacobian"]["min"],
                                        m["quality"]["metrics"]["scaled_jacobian"]["min"], places=6)
+            p = femesh("mesh", stl, "--divisions", "6,6,20", "-o", vtu, "--no-boundary-layer",
+                       "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(json.loads(p.stdout)["mesh"]["hexes"], 720)
+            self.assertFalse(json.loads(p.stdout)["boundary_layer"]["inserted"])
 
     def test_ogrid_and_elliptic_interior(self):
         with tempfile.TemporaryDirectory() as d:

@@ -251,7 +251,8 @@ class QualityReportTest(unittest.TestCase):
                "-q", check=True)
         html = os.path.join(self.dir, "m.html")
         j = json.loads(femesh("quality", vtu, "--json", "--report", html, check=True).stdout)
-        self.assertEqual(j["mesh"]["hexes"], 720)
+        # 6 x 6 x 20 and the boundary layer's hexes, one per boundary quad, on block 0 too.
+        self.assertEqual(j["mesh"]["hexes"], 720 + 2 * (6 * 6 + 6 * 20 + 6 * 20))
         self.assertTrue(all(w["block"] == 0 for w in j["worst_elements"]))  # one block
         # The same mesh from the .inp: the same elements, ids and figures, no blocks.
         k = json.loads(femesh("quality", inp, "--json", check=True).stdout)
