@@ -201,7 +201,8 @@ void register_mesh(CLI::App& app) {
       ->capture_default_str();
   add_common_flags(*cmd, args->flags);
   cmd->footer(
-      "Without --divisions or --element-size, the element size gives about 8000 hexes.\n"
+      "Without --divisions or --element-size, the element size gives about 8000 hexes\n"
+      "(before the boundary layer, which adds one hex per boundary quad).\n"
       "Example: femesh mesh bone.vtp --scale 1000 --element-size 1 -o bone.inp -o bone.vtu");
   cmd->callback([args] { run_mesh(*args); });
 }
