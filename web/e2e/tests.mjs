@@ -7,6 +7,11 @@ const sub = (a, b) => a.map((x, i) => x - b[i]);
 const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
 const norm = (a) => Math.hypot(...a);
 const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
+/** Waits (up to 5 s: hover is handled once per frame) until the hover highlight is set, and returns it. */
+async function hoverState(page, key) {
+  await page.waitForFunction((k) => { const h = window.femesh.stats().hot[k]; return Array.isArray(h) ? h.length > 0 : h >= 0; }, key, { timeout: 5000, polling: 30 }).catch(() => {});
+  return (await stats(page)).hot;
+}
 
 async function vertexPositions(api) {
   const d = await api.blocks();
@@ -39,8 +44,7 @@ export const tests = {
     const dx = 80, dy = -50;
     const histBefore = await api.json("/api/history");
     await page.mouse.move(v.s.x, v.s.y);
-    await sleep(50);
-    check((await stats(page)).hot.vertex === v.id, `hovering vertex ${v.id} highlights it`);
+    check((await hoverState(page, "vertex")).vertex === v.id, `hovering vertex ${v.id} highlights it`);
     await drag(page, v.s, { x: v.s.x + dx, y: v.s.y + dy }, 16);
     await waitIdle(page);
     const after = (await vertexPositions(api)).get(v.id);
@@ -103,8 +107,7 @@ export const tests = {
     check((await stats(page)).tool === "split", "S selects the split tool");
     // 30 % along the edge from its end at the front vertex, away from the mid-edge seed-point clutter.
     await page.mouse.move(best.mid.x, best.mid.y);
-    await sleep(80);
-    const hot = (await stats(page)).hot.edge;
+    const hot = (await hoverState(page, "edge")).edge;
     const hotEdge = (await page.evaluate(() => window.femesh.edges()))[hot];
     check(hotEdge && hotEdge.join() === [best.a, best.b].sort((x, y) => x - y).join(), `edge ${best.a}-${best.b} highlighted (got ${hotEdge})`);
     await screenshot(page, artifacts, "split_edge_hover");
@@ -142,8 +145,7 @@ export const tests = {
     await page.keyboard.type("4");
     const s = projectWith(v.cam, v.rect, best.c);
     await page.mouse.move(s.x + 3, s.y + 3);
-    await sleep(80);
-    const hot = (await stats(page)).hot.face;
+    const hot = (await hoverState(page, "face")).face;
     const hf = faces[hot];
     check(hf && hf.block === best.f.block && hf.side === best.f.side, `face ${best.f.block}:${best.f.side} highlighted (got ${JSON.stringify(hf)})`);
     await page.mouse.click(s.x + 3, s.y + 3);
@@ -207,8 +209,7 @@ export const tests = {
     const at = { x: ps.x + 0.3 * (po.x - ps.x), y: ps.y + 0.3 * (po.y - ps.y) };
     await pressKey(page, "g");
     await page.mouse.move(at.x, at.y);
-    await sleep(80);
-    const st = await stats(page);
+    const st = { hot: await hoverState(page, "chain") };
     check(st.hot.chain.length === 4, `the whole chain (4 edges) highlighted, got ${st.hot.chain.length}`);
     await page.mouse.click(at.x, at.y);
     await page.waitForFunction(() => document.querySelector(".density-sel").textContent.includes("4 edges"));
@@ -360,7 +361,7 @@ export const tests = {
     for (let i = 0; i < 2; i++) {
       await page.fill(".nodes-name", names[i]);
       await page.mouse.move(front[i].s.x, front[i].s.y);
-      await sleep(50);
+      await hoverState(page, "face");
       await page.mouse.click(front[i].s.x, front[i].s.y);
       await page.waitForSelector(`.set-row[data-set='${names[i]}']`);
     }

@@ -36,6 +36,8 @@ export class App {
   /** Set while a drag gesture runs: builds are drafts until it ends. */
   dragging = false;
   lastMeshShown = { revision: -1, draft: false, hexes: 0, at: 0, frame: 0 };
+  /** Shows one element's number and value (set by the quality panel). */
+  inspectHex: (h: number) => void = () => {};
 
   constructor(readonly viewer: Viewer) {
     this.surfaceView = new SurfaceView(viewer.scene);

@@ -132,6 +132,13 @@ export class MeshView {
     return b;
   }
 
+  /** The hex of the displayed face first hit by the ray, or -1. */
+  pickHex(rc: THREE.Raycaster): number {
+    if (!this.mesh || !this.object.visible) return -1;
+    const hit = rc.intersectObject(this.object, false)[0];
+    return hit && hit.faceIndex != null ? this.faceHex[Math.floor(hit.faceIndex / 2)] : -1;
+  }
+
   /** Outlines hexes (worst elements, picked ones) on top of everything. */
   highlight(hexes: number[]): void {
     const m = this.mesh;

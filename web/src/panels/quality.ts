@@ -59,6 +59,10 @@ export class QualityPanel {
     input.grabbers.push(this.widget);
     drawLegend(this.q<HTMLCanvasElement>(".q-legend"));
     app.signals.on("mesh", () => { void this.onMesh(); });
+    app.inspectHex = (h) => {
+      const b = app.mesh?.hexBlock[h];
+      app.status(`hex ${h + 1} (block ${b})${this.values ? `: ${this.metric} = ${fmt(this.values[h])}` : ""}`);
+    };
   }
 
   get cutOn(): boolean { return this.q<HTMLInputElement>(".q-cut-on").checked; }

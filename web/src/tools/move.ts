@@ -81,6 +81,13 @@ export function moveTool(app: App): Tool {
         }
       }
     },
+    click(ev) {
+      // A click on the mesh (no vertex or edge there): which element, and its value.
+      const h = app.meshView.pickHex(app.viewer.ray(ev));
+      app.meshView.highlight(h >= 0 ? [h] : []);
+      app.viewer.requestRender();
+      if (h >= 0) app.inspectHex(h);
+    },
     up() {
       const d = drag;
       drag = null;
