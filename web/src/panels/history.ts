@@ -19,14 +19,19 @@ function describe(e: Record<string, unknown>): string {
 export class HistoryPanel {
   history: HistoryReply | null = null;
   private ticket = 0;
+  private deferred = false;
 
   constructor(private app: App, private root: HTMLElement, private undoBtn: HTMLButtonElement, private redoBtn: HTMLButtonElement) {
     undoBtn.onclick = () => void app.undo();
     redoBtn.onclick = () => void app.redo();
     app.signals.on("history", () => void this.refresh());
+    app.signals.on("drag-end", () => { if (this.deferred) void this.refresh(); });
   }
 
   async refresh(): Promise<void> {
+    // During a drag every step is the same undo step: refresh once it ends.
+    if (this.app.dragging) { this.deferred = true; return; }
+    this.deferred = false;
     const t = ++this.ticket;
     let h: HistoryReply;
     try { h = await api.history(); } catch (e) { this.app.status(`history: ${(e as Error).message}`, "error"); return; }

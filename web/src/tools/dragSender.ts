@@ -39,6 +39,7 @@ export class DragSender {
   async finish(): Promise<void> {
     while (this.running) await this.running;
     this.app.dragging = false;
+    this.app.signals.emit("drag-end");
     if (this.sent > 0 && this.app.liveBuild && this.app.blocks?.valid) {
       if (this.app.builder.inFlight) this.app.builder.fullAfterDraft = true;
       this.app.builder.request(false);

@@ -21,6 +21,12 @@ export function moveTool(app: App): Tool {
     return f >= 0 ? { face: f } : {};
   };
 
+  // A reply drawn while the pointer is already further: show the pointer's position again.
+  let lastTo: THREE.Vector3 | null = null;
+  app.signals.on("blocks", () => {
+    if (drag && drag.kind === "vertex" && lastTo) app.blocksView.previewVertex(drag.id, lastTo);
+  });
+
   return {
     id: "move", label: "Move", key: "v",
     hint: "Move: drag a vertex (in the view plane) or an edge; Shift+drag a face; locked vertices (red cubes) do not move",
@@ -66,6 +72,7 @@ export function moveTool(app: App): Tool {
       const m = app.model;
       if (drag.kind === "vertex") {
         const to = drag.start.clone().add(p.clone().sub(drag.grab));
+        lastTo = to;
         app.blocksView.previewVertex(drag.id, to);
         app.viewer.requestRender();
         drag.sender.push({ type: "move_vertex", vertex: drag.id, to: to.toArray() });
@@ -91,6 +98,7 @@ export function moveTool(app: App): Tool {
     up() {
       const d = drag;
       drag = null;
+      lastTo = null;
       if (d) void d.sender.finish();
     },
   };
