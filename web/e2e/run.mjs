@@ -28,7 +28,8 @@ for (const name of names) {
     const ed = await openEditor(browser.context, server.url);
     page = ed.page;
     await tests[name]({ page, api: server.api, artifacts, server });
-    const bad = ed.errors.filter((e) => !/status of 404/.test(e)); // endpoints not on this server yet: expected
+    // 404: endpoints an older server lacks (the page degrades); 400: refusals a test provokes.
+    const bad = ed.errors.filter((e) => !/status of (404|400)/.test(e));
     if (bad.length) throw new Error(`page errors: ${bad.join("; ")}`);
     console.log(`PASS ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
   } catch (e) {

@@ -274,6 +274,39 @@ export const tests = {
     await screenshot(page, artifacts, "quality_colour");
   },
 
+  /** Threshold and shrink of the quality viewer, save and export under the root (and ../ refused). */
+  async threshold_shrink_save({ page, api, artifacts, server }) {
+    const { existsSync } = await import("node:fs");
+    const { join } = await import("node:path");
+    const st = await stats(page);
+    await page.locator("#panel-quality .q-th-on").check();
+    const th = page.locator("#panel-quality .q-th");
+    await th.click({ clickCount: 3 });
+    await page.keyboard.type("0.4");
+    await page.waitForFunction(() => window.femesh.stats().shownHexes < window.femesh.stats().mesh.hexes);
+    const values = await api.quality("scaled_jacobian", st.mesh.draft);
+    const worse = values.filter((v) => !(v >= 0.4)).length; // undefined values count as worse
+    const s1 = await stats(page);
+    check(s1.shownHexes === worse, `${s1.shownHexes} elements shown, ${worse} have a scaled Jacobian below 0.4`);
+    await page.locator("#panel-quality .q-th-on").uncheck();
+    await page.locator("#panel-quality .q-shrink").fill("0.3");
+    await page.waitForFunction(() => window.femesh.stats().shownFaces === 6 * window.femesh.stats().mesh.hexes);
+    await screenshot(page, artifacts, "threshold_shrink");
+    await page.fill(".x-path", "copy.femesh.json");
+    await page.click(".x-save");
+    await page.waitForFunction(() => /saved copy.femesh.json/.test(document.querySelector("#status").textContent));
+    check(existsSync(join(server.dir, "copy.femesh.json")), "the copy is written in the server's root");
+    await page.fill(".x-out", "bone.msh");
+    await page.click(".x-export");
+    await page.waitForFunction(() => /exported bone.msh/.test(document.querySelector("#status").textContent), null, { timeout: 60000 });
+    check(existsSync(join(server.dir, "bone.msh")), "the export is written in the server's root");
+    await page.fill(".x-path", "../escape.femesh.json");
+    await page.click(".x-save");
+    await page.waitForFunction(() => document.querySelector("#status").dataset.kind === "error");
+    check(/outside the root/.test(await page.textContent("#status")), "a path out of the root is refused and said so");
+    check(!existsSync(join(server.dir, "..", "escape.femesh.json")), "nothing written outside the root");
+  },
+
   /** Drag the cutting plane through the mesh: fewer elements shown, interior ones exposed. */
   async cutting_plane({ page, api, artifacts }) {
     await page.locator("#panel-quality .q-cut-on").check();

@@ -7,9 +7,9 @@ export class ExportPanel {
   constructor(app: App, root: HTMLElement) {
     const fmts = [["inp", "CalculiX / Abaqus"], ["feb", "FEBio"], ["msh", "Gmsh"], ["vtu", "VTK (ParaView)"]];
     root.innerHTML = `<div class="row">${fmts.map(([f, t]) => `<a class="button" href="/api/export?format=${f}" download title="${t}">.${f}</a>`).join(" ")}</div>
-      <div class="row"><input class="x-path" placeholder="copies/bone.femesh.json" size="18"> <button class="x-save">Save copy</button></div>
-      <div class="row"><input class="x-out" placeholder="out/bone.inp" size="18"> <button class="x-export">Export to file</button></div>
-      <div class="hint">the project itself is saved after every edit; paths are relative to the server's root</div>`;
+      <div class="row"><input class="x-path" placeholder="bone_copy.femesh.json" size="18"> <button class="x-save">Save copy</button></div>
+      <div class="row"><input class="x-out" placeholder="bone.inp" size="18"> <button class="x-export">Export to file</button></div>
+      <div class="hint">the project itself is saved after every edit; paths are relative to the server's root (folders must exist)</div>`;
     const q = <T extends HTMLElement>(s: string) => root.querySelector(s) as T;
     q<HTMLButtonElement>(".x-save").onclick = async () => {
       const path = q<HTMLInputElement>(".x-path").value.trim();
