@@ -34,7 +34,7 @@ export class BlocksView {
     vertex: new THREE.MeshLambertMaterial({ depthTest: false, transparent: true }),
     line: new THREE.LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true }),
     face: new THREE.MeshBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.12, side: THREE.DoubleSide, depthWrite: false }),
-    seed: new THREE.PointsMaterial({ color: 0xffffff, size: 4, sizeAttenuation: false, depthTest: false, transparent: true }),
+    seed: new THREE.PointsMaterial({ color: 0xffffff, size: 3, sizeAttenuation: false, depthTest: false, transparent: true }),
   };
 
   constructor(scene: THREE.Scene) { scene.add(this.group); this.group.renderOrder = 10; }

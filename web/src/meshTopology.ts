@@ -17,18 +17,25 @@ export function faceNeighbours(mesh: MeshBuffer): Int32Array {
   const mask = size - 1;
   const table = new Int32Array(size).fill(-1);
   const key = new Uint32Array(3 * F); // the 3 smallest corner ids of each face identify it
-  const s = [0, 0, 0, 0];
+  const corners = new Uint8Array(HEX_FACES.flat());
   for (let f = 0; f < F; f++) {
-    const h = (f / 6) | 0, side = f - 6 * h, c = HEX_FACES[side], base = 8 * h;
-    s[0] = hx[base + c[0]]; s[1] = hx[base + c[1]]; s[2] = hx[base + c[2]]; s[3] = hx[base + c[3]];
-    // sort 4 (insertion)
-    for (let i = 1; i < 4; i++) { const v = s[i]; let j = i - 1; while (j >= 0 && s[j] > v) { s[j + 1] = s[j]; j--; } s[j + 1] = v; }
-    key[3 * f] = s[0]; key[3 * f + 1] = s[1]; key[3 * f + 2] = s[2];
-    let slot = (Math.imul(s[0], 73856093) ^ Math.imul(s[1], 19349663) ^ Math.imul(s[2], 83492791)) & mask;
+    const h = (f / 6) | 0, base = 8 * h, o = 4 * (f - 6 * h);
+    let a = hx[base + corners[o]], b = hx[base + corners[o + 1]], c = hx[base + corners[o + 2]], d = hx[base + corners[o + 3]], t;
+    // sorting network for 4; the 3 smallest ids identify the face
+    if (a > b) { t = a; a = b; b = t; }
+    if (c > d) { t = c; c = d; d = t; }
+    if (a > c) { t = a; a = c; c = t; }
+    if (b > d) { t = b; b = d; d = t; }
+    if (b > c) { t = b; b = c; c = t; }
+    key[3 * f] = a; key[3 * f + 1] = b; key[3 * f + 2] = c;
+    // murmur3's finaliser over a combination of the 3 ids: the low bits well mixed
+    let x = Math.imul(a, 0x9e3779b1) ^ Math.imul(b + 0x7f4a7c15, 0x85ebca77) ^ Math.imul(c + 0x165667b1, 0xc2b2ae3d);
+    x ^= x >>> 16; x = Math.imul(x, 0x85ebca6b); x ^= x >>> 13; x = Math.imul(x, 0xc2b2ae35); x ^= x >>> 16;
+    let slot = x & mask;
     for (;;) {
       const g = table[slot];
       if (g === -1) { table[slot] = f; break; }
-      if (g >= 0 && key[3 * g] === s[0] && key[3 * g + 1] === s[1] && key[3 * g + 2] === s[2]) {
+      if (g >= 0 && key[3 * g] === a && key[3 * g + 1] === b && key[3 * g + 2] === c) {
         nb[f] = (g / 6) | 0; nb[g] = h; table[slot] = -2; // matched: the slot stays taken (a face has at most 2 hexes)
         break;
       }
