@@ -46,7 +46,7 @@ add_custom_target(femesh_web ALL DEPENDS ${FEMESH_WEB_DIR}/index.html)
 # `femesh serve` on the built-in sample and a fresh headless Chromium profile.
 # Screenshots go to web-artifacts/ in the build tree.
 if(FEMESH_BUILD_TESTS AND EXISTS /usr/bin/chromium)
-  set(web_tests drag_vertex drag_face split_edge extrude_face undo_redo build quality_colour threshold_shrink_save cutting_plane mirror box_select boundary_load_export)
+  set(web_tests drag_vertex drag_face split_edge extrude_face undo_redo build quality_colour threshold_shrink_save cutting_plane mirror click_nodes box_select boundary_load_export)
   foreach(t IN LISTS web_tests)
     add_test(NAME Web.${t}
       COMMAND ${FEMESH_NODE} ${FEMESH_WEB_SOURCE}/e2e/run.mjs

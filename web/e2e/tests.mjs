@@ -432,6 +432,43 @@ export const tests = {
     await screenshot(page, artifacts, "boundary_load_export");
   },
 
+  /** Nodes tool, click mode: hover highlights a node, clicks pick two, Create stores them (ids) as the server then evaluates them. */
+  async click_nodes({ page, api, artifacts }) {
+    await pressKey(page, "n");
+    await page.selectOption(".nodes-mode", "click");
+    const mesh = await api.mesh((await stats(page)).mesh.draft);
+    const cam = await camera(page), r = await rect(page);
+    const surface = new Uint8Array(mesh.numNodes);
+    for (const q of mesh.quads) surface[q] = 1;
+    // Two surface nodes facing the camera, well inside the view: the front-most near two points of the bone.
+    const scr = [];
+    for (let v = 0; v < mesh.numNodes; v++) if (surface[v]) scr.push({ v, ...projectWith(cam, r, [mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]]) });
+    const picked = [];
+    for (const fx of [0.4, 0.6]) {
+      const target = { x: r.left + fx * r.width, y: r.top + 0.5 * r.height };
+      const near = scr.filter((s) => Math.hypot(s.x - target.x, s.y - target.y) < 40).sort((a, b) => a.z - b.z)[0];
+      check(near, `a surface node near (${target.x}, ${target.y})`);
+      await page.mouse.move(near.x, near.y);
+      await page.waitForFunction(() => /^node \d+$/.test(document.querySelector("#hover-info").textContent));
+      const k = Number((await page.textContent("#hover-info")).split(" ")[1]);
+      const s = projectWith(cam, r, [0, 1, 2].map((i) => mesh.nodes[3 * (k - 1) + i]));
+      check(Math.hypot(s.x - near.x, s.y - near.y) <= 10 && surface[k - 1], `the highlighted node ${k} is the surface node under the pointer (${Math.hypot(s.x - near.x, s.y - near.y).toFixed(1)} px away)`);
+      await page.mouse.click(near.x, near.y);
+      picked.push(k);
+    }
+    await page.waitForFunction(() => /2 nodes picked/.test(document.querySelector(".nodes-pending").textContent));
+    await page.fill(".nodes-name", "two");
+    await page.click(".nodes-create");
+    await page.waitForSelector(".set-row[data-set='two']");
+    const set = (await api.json("/api/model")).model.node_sets.find((x) => x.name === "two");
+    check(set && set.ids && set.ids.join() === [...picked].sort((a, b) => a - b).join(), `set 'two' holds ids ${set?.ids}, picked ${picked}`);
+    check(await page.isVisible(".set-row[data-set='two'] .badge"), "the list marks an ids set as valid for this mesh only");
+    const ev = await api.json(`/api/sets${(await stats(page)).mesh.draft ? "?draft=1" : ""}`);
+    const e = ev.node_sets.find((x) => x.name === "two");
+    check(e && e.nodes.join() === [...picked].sort((a, b) => a - b).map((k) => k - 1).join(), `the server evaluates it to nodes ${e?.nodes}`);
+    await screenshot(page, artifacts, "click_nodes");
+  },
+
   /** Rubber band over the top view, surface nodes only: the set has the nodes the box covers on screen. */
   async box_select({ page, api, artifacts }) {
     await page.locator("#panel-view .v-ortho").check(); // an axis view in orthographic projection: the screen box is a box in space
