@@ -79,6 +79,9 @@ export async function launchBrowser({ width = 1200, height = 800 } = {}) {
   const userDataDir = mkdtempSync(join(tmpdir(), "femesh-chromium-"));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS, viewport: { width, height }, acceptDownloads: true,
+    // femesh serve (cpp-httplib 0.11) brotli-compresses the 850 KB bundle on every load when "br" is
+    // offered: about 2 s (docs/server.md). The tests ask for gzip only, which costs 60 ms.
+    extraHTTPHeaders: { "Accept-Encoding": "gzip, deflate" },
   });
   return {
     context,

@@ -21,8 +21,8 @@ const artifacts = resolve(values.artifacts);
 let failed = 0;
 for (const name of names) {
   const t0 = Date.now();
-  const server = await startServer(resolve(values.femesh), resolve(values.web));
-  const browser = await launchBrowser();
+  // The server (femesh demo, then serve) and Chromium start side by side.
+  const [server, browser] = await Promise.all([startServer(resolve(values.femesh), resolve(values.web)), launchBrowser()]);
   let page = null;
   try {
     const ed = await openEditor(browser.context, server.url);
