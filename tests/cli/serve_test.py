@@ -6,14 +6,14 @@ With a surface it creates SURFACE_STEM.femesh.json next to it first and refuses
 to overwrite an existing one. Needs no shared data: the surface is a box
 written here as an ASCII STL.
 """
-import argparse
 import json
 import os
 import signal
 import subprocess
-import sys
 import tempfile
 import unittest
+
+import cli_support
 import urllib.error
 import urllib.request
 
@@ -97,9 +97,12 @@ class ServeCase(unittest.TestCase):
             status, _ = request(url + "api/save", "POST", {"path": "../x.femesh.json"})
             self.assertEqual(status, 400)
             self.assertFalse(os.path.exists(os.path.join(os.path.dirname(self.dir), "x.femesh.json")))
+            # The built page when the build made one (web/ beside femesh), else the built-in one.
             status, body = request(url)
             self.assertEqual(status, 200)
-            self.assertIn(b"femesh serve", body)
+            built = os.path.exists(os.path.join(os.path.dirname(FEMESH), "web", "index.html"))
+            self.assertIn(b"<title>femesh editor</title>" if built else b"<title>femesh serve</title>",
+                          body)
         finally:
             self.stop(p)
         # The project exists now: serving the surface again is refused.
@@ -127,9 +130,4 @@ class ServeCase(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--femesh", required=True)
-    ap.add_argument("--data", required=True)
-    args, rest = ap.parse_known_args()
-    FEMESH = args.femesh
-    unittest.main(argv=[sys.argv[0], *rest], verbosity=2)
+    cli_support.main(globals())

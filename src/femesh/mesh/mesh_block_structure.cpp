@@ -7,15 +7,46 @@
 namespace femesh {
 namespace {
 
+// The boundary layer, with the provenance that meshing keeps up to date: the
+// exterior block faces' hexes become the layer's hexes on them (their nodes,
+// the surface nodes, keep their indices) and the copies are no feature nodes.
+void insert_layer(MeshingResult& r, const MeshingOptions& options) {
+  const BoundaryLayer layer = insert_boundary_layer(r.mesh, options.layer);
+  r.layer.inserted = true;
+  r.layer.nodes = static_cast<Index>(layer.outer_nodes.size());
+  r.layer.hexes = static_cast<Index>(layer.base_hex.size());
+  if (!r.feature_node.empty()) r.feature_node.resize(r.mesh.nodes.size(), 0);
+  // The layer's hexes on each old hex, in compressed rows.
+  std::vector<Index> start(layer.first_hex + 1, 0);
+  for (Index b : layer.base_hex) ++start[b + 1];
+  for (size_t h = 1; h < start.size(); ++h) start[h] += start[h - 1];
+  std::vector<Index> on(layer.base_hex.size()), fill(start.begin(), start.end() - 1);
+  for (size_t q = 0; q < layer.base_hex.size(); ++q)
+    on[fill[layer.base_hex[q]]++] = layer.first_hex + static_cast<Index>(q);
+  for (ExteriorBlockFace& ef : r.exterior_faces) {
+    std::vector<Index> hexes;
+    for (Index h : ef.hexes) {
+      for (Index i = start[h]; i < start[h + 1]; ++i) {
+        const Hex& x = r.mesh.hexes[on[i]];
+        bool inside = true;
+        for (int c = 4; c < 8 && inside; ++c)
+          inside = std::binary_search(ef.nodes.begin(), ef.nodes.end(), x[c]);
+        if (inside) hexes.push_back(on[i]);
+      }
+    }
+    ef.hexes = std::move(hexes);
+  }
+}
+
+// held: the feature nodes (feature_node's flags) that stay unless hexes are
+// left invalid with them held.
 void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingOptions& options,
-              PhaseLog& log) {
-  OptimizeSummary& o = r.optimize;
+              const std::vector<std::uint8_t>& held, OptimizeSummary& o, PhaseLog& log) {
   o.ran = true;
   // Feature edges and structure vertices stay (they carry the block
   // structure's shape on the bone); the other surface nodes slide.
-  o.features_fixed = log.run("optimize", [&] {
-    return optimize_hexes(r.mesh, surface, r.feature_node, options.optimizer);
-  });
+  o.features_fixed =
+      log.run("optimize", [&] { return optimize_hexes(r.mesh, surface, held, options.optimizer); });
   if (o.features_fixed.invalid_after == 0 || !options.release_features) return;
   // What is still invalid is untangled with fewer nodes held, and without the
   // improvement phase, so the released nodes move only near invalid hexes:
@@ -23,12 +54,12 @@ void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingO
   // its vertices sit where the box's corners projected) the vertices too.
   OptimizeOptions untangle_only = options.optimizer;
   untangle_only.improve_passes = 0;
-  const bool has_feature_edges = std::find(r.feature_node.begin(), r.feature_node.end(),
-                                           kFeatureEdgeNode) != r.feature_node.end();
+  const bool has_feature_edges =
+      std::find(held.begin(), held.end(), kFeatureEdgeNode) != held.end();
   if (has_feature_edges) {
-    std::vector<std::uint8_t> vertices(r.feature_node.size(), 0);
+    std::vector<std::uint8_t> vertices(held.size(), 0);
     for (size_t n = 0; n < vertices.size(); ++n) {
-      vertices[n] = r.feature_node[n] == kStructureVertexNode ? 1 : 0;
+      vertices[n] = held[n] == kStructureVertexNode ? 1 : 0;
     }
     o.features_released = log.run("optimize, feature edges sliding", [&] {
       return optimize_hexes(r.mesh, surface, vertices, untangle_only);
@@ -62,7 +93,22 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
     });
   }
   if (surface != nullptr && options.optimize) {
-    optimize(r, surface, options, log);
+    optimize(r, surface, options, r.feature_node, r.optimize, log);
+  }
+  if (surface != nullptr && options.boundary_layer) {
+    // The mesh is as good as its topology allows: pillow it, then repair and
+    // improve again with every surface node sliding (the layer's hexes have
+    // one face on the surface, so the block's edges need not stay where they
+    // were for its shape).
+    log.run("boundary layer", [&] { insert_layer(r, options); });
+    r.layer.untangle = log.run("untangle, boundary layer",
+                               [&] { return untangle_hexes(r.mesh, surface, options.untangle); });
+    if (options.optimize) {
+      const std::vector<std::uint8_t> none(r.mesh.nodes.size(), 0);
+      MeshingOptions after = options;
+      after.optimizer = options.layer_optimizer;
+      optimize(r, surface, after, none, r.layer.optimize, log);
+    }
   }
   if (surface != nullptr && options.restore_validity) {
     r.restore = log.run("restore validity", [&] {
