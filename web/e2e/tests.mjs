@@ -220,15 +220,20 @@ export const tests = {
     await page.waitForFunction(() => window.femesh.stats().revision > 0 && window.femesh.idle());
     const divs = (await api.blocks()).blocks[0].divisions;
     check(divs.includes(30), `the chain has 30 divisions (${divs})`);
-    const hexes = divs[0] * divs[1] * divs[2];
+    const blockHexes = divs[0] * divs[1] * divs[2];
+    const before = (await stats(page)).frames;
     await page.click("#panel-build .b-full");
-    await page.waitForFunction((n) => window.femesh.stats().mesh?.hexes === n && window.femesh.idle(), hexes, { timeout: 60000 });
+    await page.waitForFunction(([n, f]) => { const s = window.femesh.stats(); return s.mesh && s.mesh.hexes >= n && !s.mesh.draft && s.meshSeq === s.structureSeq && s.frames > f && window.femesh.idle(); },
+      [blockHexes, before], { timeout: 60000 });
     await waitIdle(page);
     const s = await stats(page);
     check(!s.mesh.draft, "a full build is drawn");
     const br = await api.json("/api/build", "POST", {});
     check(br.cached, "the server has that build cached");
-    check(br.mesh.hexes === hexes && s.mesh.hexes === hexes && s.mesh.nodes === br.mesh.nodes, `page ${s.mesh.hexes} hexes, server ${br.mesh.hexes}, expected ${hexes}`);
+    // The blocks' own divisions, plus one hex per boundary quad where the boundary layer (pillowing) is on.
+    const expected = [blockHexes, blockHexes + br.mesh.boundary_quads];
+    check(expected.includes(br.mesh.hexes), `server ${br.mesh.hexes} hexes, expected ${expected.join(" or ")} for ${divs.join(" x ")} divisions`);
+    check(s.mesh.hexes === br.mesh.hexes && s.mesh.nodes === br.mesh.nodes, `page ${s.mesh.hexes} hexes ${s.mesh.nodes} nodes, server ${br.mesh.hexes} ${br.mesh.nodes}`);
     check(s.shownFaces === br.mesh.boundary_quads, `drawn faces ${s.shownFaces} = boundary quads ${br.mesh.boundary_quads}`);
     check(/full mesh: \d+ hexes/.test(await page.textContent("#status")), "the status line reports the full mesh");
     await screenshot(page, artifacts, "build");
