@@ -125,6 +125,19 @@ export const tests = {
     check(d.vertices.some((x) => norm(sub(x.position, at)) < 1e-5 * norm(pa) + 1e-6), `a new vertex at t = ${t.toFixed(4)} of edge ${ea}-${eb}: ${at}`);
     check((await stats(page)).blocks === 2, "the page draws the two blocks");
     await screenshot(page, artifacts, "split_edge");
+    // Delete tool: hover a block (its faces turn green), click: it is gone.
+    await pressKey(page, "d");
+    const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+    const pos = new Map(d.vertices.map((x) => [x.id, x.position]));
+    const cam = await camera(page), rr = await rect(page);
+    const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + pos.get(id)[i], 0) / 4);
+    const front = faces.map((f) => ({ f, s: projectWith(cam, rr, c(f)) })).sort((a, b) => a.s.z - b.s.z)[0];
+    await page.mouse.move(front.s.x, front.s.y);
+    await page.waitForFunction((b) => window.femesh.stats().selectedBlocks.join() === String(b), front.f.block, { timeout: 5000 });
+    await page.mouse.click(front.s.x, front.s.y);
+    await waitIdle(page);
+    const d2 = await api.blocks();
+    check(d2.blocks.length === 1 && d2.blocks[0].id !== front.f.block, `block ${front.f.block} deleted (blocks left: ${d2.blocks.map((b) => b.id)})`);
   },
 
   /** Extrude tool: hover the face most facing the camera (highlighted), click: a block 4 units out. */
