@@ -43,6 +43,7 @@ export const tests = {
     const { cam } = v;
     const dx = 80, dy = -50;
     const histBefore = await api.json("/api/history");
+    const t0 = await page.evaluate(() => performance.now());
     await page.mouse.move(v.s.x, v.s.y);
     check((await hoverState(page, "vertex")).vertex === v.id, `hovering vertex ${v.id} highlights it`);
     await drag(page, v.s, { x: v.s.x + dx, y: v.s.y + dy }, 16);
@@ -61,6 +62,9 @@ export const tests = {
     check(step.gesture && step.edits.every((e) => e.type === "move_vertex"), "the step is the drag gesture's move_vertex edits");
     const s = await stats(page);
     check(s.mesh && !s.mesh.draft && s.meshSeq === s.structureSeq, `a full build of the moved structure is drawn (${JSON.stringify(s.mesh)})`);
+    const since = s.meshLog.filter((m) => m.at > t0);
+    check(since.some((m) => m.draft) && !since.at(-1).draft && since.filter((m) => m.dragging).every((m) => m.draft),
+      `draft meshes while dragging, the full one after (${JSON.stringify(since.map((m) => [m.revision, m.draft ? "draft" : "full", m.dragging ? "dragging" : ""]))})`);
     await screenshot(page, artifacts, "drag_vertex");
   },
 

@@ -36,6 +36,8 @@ export class App {
   /** Set while a drag gesture runs: builds are drafts until it ends. */
   dragging = false;
   lastMeshShown = { revision: -1, draft: false, hexes: 0, at: 0, frame: 0 };
+  /** The last meshes drawn (test hook): draft or full, and whether a drag was running. */
+  meshLog: { revision: number; draft: boolean; hexes: number; at: number; frame: number; dragging: boolean }[] = [];
   /** Shows one element's number and value (set by the quality panel). */
   inspectHex: (h: number) => void = () => {};
 
@@ -132,6 +134,8 @@ export class App {
     this.viewer.requestRender();
     const shown = { revision: mesh.revision, draft: mesh.draft, hexes: mesh.numHexes, at: performance.now(), frame: this.viewer.frames };
     this.lastMeshShown = shown;
+    this.meshLog.push({ ...shown, dragging: this.dragging });
+    if (this.meshLog.length > 50) this.meshLog.shift();
   }
 
   /** True when the drawn mesh is of the current structure. */

@@ -14,7 +14,7 @@ export function installTestHook(app: App, quality: QualityPanel): void {
       vertices: app.blocks?.vertices.length ?? 0, blocks: app.blocks?.blocks.length ?? 0, valid: app.blocks?.valid ?? false,
       mesh: app.mesh ? { revision: app.mesh.revision, draft: app.mesh.draft, hexes: app.mesh.numHexes, nodes: app.mesh.numNodes, quads: app.mesh.numQuads } : null,
       shownHexes: app.meshView.shownHexes, shownFaces: app.meshView.faceHex.length,
-      frames: v.frames, lastFrameMs: v.lastFrameMs, lastMeshShown: app.lastMeshShown, timings: { ...app.meshView.timings },
+      frames: v.frames, lastFrameMs: v.lastFrameMs, lastMeshShown: app.lastMeshShown, meshLog: [...app.meshLog], timings: { ...app.meshView.timings },
       hot: { ...app.blocksView.hot }, selectedBlocks: [...app.blocksView.selectedBlocks],
       quality: { metric: quality.metric, colouring: quality.colouring, range: quality.range, worst: quality.worst },
       tool: (document.querySelector(".tool.active") as HTMLElement | null)?.dataset.tool ?? null,
