@@ -7,6 +7,11 @@ const sub = (a, b) => a.map((x, i) => x - b[i]);
 const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
 const norm = (a) => Math.hypot(...a);
 const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
+/** Waits (up to 5 s: hover is handled once per frame) until the hover highlight is set, and returns it. */
+async function hoverState(page, key) {
+  await page.waitForFunction((k) => { const h = window.femesh.stats().hot[k]; return Array.isArray(h) ? h.length > 0 : h >= 0; }, key, { timeout: 5000, polling: 30 }).catch(() => {});
+  return (await stats(page)).hot;
+}
 
 async function vertexPositions(api) {
   const d = await api.blocks();
@@ -38,9 +43,9 @@ export const tests = {
     const { cam } = v;
     const dx = 80, dy = -50;
     const histBefore = await api.json("/api/history");
+    const t0 = await page.evaluate(() => performance.now());
     await page.mouse.move(v.s.x, v.s.y);
-    await sleep(50);
-    check((await stats(page)).hot.vertex === v.id, `hovering vertex ${v.id} highlights it`);
+    check((await hoverState(page, "vertex")).vertex === v.id, `hovering vertex ${v.id} highlights it`);
     await drag(page, v.s, { x: v.s.x + dx, y: v.s.y + dy }, 16);
     await waitIdle(page);
     const after = (await vertexPositions(api)).get(v.id);
@@ -57,6 +62,9 @@ export const tests = {
     check(step.gesture && step.edits.every((e) => e.type === "move_vertex"), "the step is the drag gesture's move_vertex edits");
     const s = await stats(page);
     check(s.mesh && !s.mesh.draft && s.meshSeq === s.structureSeq, `a full build of the moved structure is drawn (${JSON.stringify(s.mesh)})`);
+    const since = s.meshLog.filter((m) => m.at > t0);
+    check(since.some((m) => m.draft) && !since.at(-1).draft && since.filter((m) => m.dragging).every((m) => m.draft),
+      `draft meshes while dragging, the full one after (${JSON.stringify(since.map((m) => [m.revision, m.draft ? "draft" : "full", m.dragging ? "dragging" : ""]))})`);
     await screenshot(page, artifacts, "drag_vertex");
   },
 
@@ -103,8 +111,7 @@ export const tests = {
     check((await stats(page)).tool === "split", "S selects the split tool");
     // 30 % along the edge from its end at the front vertex, away from the mid-edge seed-point clutter.
     await page.mouse.move(best.mid.x, best.mid.y);
-    await sleep(80);
-    const hot = (await stats(page)).hot.edge;
+    const hot = (await hoverState(page, "edge")).edge;
     const hotEdge = (await page.evaluate(() => window.femesh.edges()))[hot];
     check(hotEdge && hotEdge.join() === [best.a, best.b].sort((x, y) => x - y).join(), `edge ${best.a}-${best.b} highlighted (got ${hotEdge})`);
     await screenshot(page, artifacts, "split_edge_hover");
@@ -122,6 +129,19 @@ export const tests = {
     check(d.vertices.some((x) => norm(sub(x.position, at)) < 1e-5 * norm(pa) + 1e-6), `a new vertex at t = ${t.toFixed(4)} of edge ${ea}-${eb}: ${at}`);
     check((await stats(page)).blocks === 2, "the page draws the two blocks");
     await screenshot(page, artifacts, "split_edge");
+    // Delete tool: hover a block (its faces turn green), click: it is gone.
+    await pressKey(page, "d");
+    const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+    const pos = new Map(d.vertices.map((x) => [x.id, x.position]));
+    const cam = await camera(page), rr = await rect(page);
+    const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + pos.get(id)[i], 0) / 4);
+    const front = faces.map((f) => ({ f, s: projectWith(cam, rr, c(f)) })).sort((a, b) => a.s.z - b.s.z)[0];
+    await page.mouse.move(front.s.x, front.s.y);
+    await page.waitForFunction((b) => window.femesh.stats().selectedBlocks.join() === String(b), front.f.block, { timeout: 5000 });
+    await page.mouse.click(front.s.x, front.s.y);
+    await waitIdle(page);
+    const d2 = await api.blocks();
+    check(d2.blocks.length === 1 && d2.blocks[0].id !== front.f.block, `block ${front.f.block} deleted (blocks left: ${d2.blocks.map((b) => b.id)})`);
   },
 
   /** Extrude tool: hover the face most facing the camera (highlighted), click: a block 4 units out. */
@@ -142,8 +162,7 @@ export const tests = {
     await page.keyboard.type("4");
     const s = projectWith(v.cam, v.rect, best.c);
     await page.mouse.move(s.x + 3, s.y + 3);
-    await sleep(80);
-    const hot = (await stats(page)).hot.face;
+    const hot = (await hoverState(page, "face")).face;
     const hf = faces[hot];
     check(hf && hf.block === best.f.block && hf.side === best.f.side, `face ${best.f.block}:${best.f.side} highlighted (got ${JSON.stringify(hf)})`);
     await page.mouse.click(s.x + 3, s.y + 3);
@@ -207,8 +226,7 @@ export const tests = {
     const at = { x: ps.x + 0.3 * (po.x - ps.x), y: ps.y + 0.3 * (po.y - ps.y) };
     await pressKey(page, "g");
     await page.mouse.move(at.x, at.y);
-    await sleep(80);
-    const st = await stats(page);
+    const st = { hot: await hoverState(page, "chain") };
     check(st.hot.chain.length === 4, `the whole chain (4 edges) highlighted, got ${st.hot.chain.length}`);
     await page.mouse.click(at.x, at.y);
     await page.waitForFunction(() => document.querySelector(".density-sel").textContent.includes("4 edges"));
@@ -219,15 +237,20 @@ export const tests = {
     await page.waitForFunction(() => window.femesh.stats().revision > 0 && window.femesh.idle());
     const divs = (await api.blocks()).blocks[0].divisions;
     check(divs.includes(30), `the chain has 30 divisions (${divs})`);
-    const hexes = divs[0] * divs[1] * divs[2];
+    const blockHexes = divs[0] * divs[1] * divs[2];
+    const before = (await stats(page)).frames;
     await page.click("#panel-build .b-full");
-    await page.waitForFunction((n) => window.femesh.stats().mesh?.hexes === n && window.femesh.idle(), hexes, { timeout: 60000 });
+    await page.waitForFunction(([n, f]) => { const s = window.femesh.stats(); return s.mesh && s.mesh.hexes >= n && !s.mesh.draft && s.meshSeq === s.structureSeq && s.frames > f && window.femesh.idle(); },
+      [blockHexes, before], { timeout: 60000 });
     await waitIdle(page);
     const s = await stats(page);
     check(!s.mesh.draft, "a full build is drawn");
     const br = await api.json("/api/build", "POST", {});
     check(br.cached, "the server has that build cached");
-    check(br.mesh.hexes === hexes && s.mesh.hexes === hexes && s.mesh.nodes === br.mesh.nodes, `page ${s.mesh.hexes} hexes, server ${br.mesh.hexes}, expected ${hexes}`);
+    // The blocks' own divisions, plus one hex per boundary quad where the boundary layer (pillowing) is on.
+    const expected = [blockHexes, blockHexes + br.mesh.boundary_quads];
+    check(expected.includes(br.mesh.hexes), `server ${br.mesh.hexes} hexes, expected ${expected.join(" or ")} for ${divs.join(" x ")} divisions`);
+    check(s.mesh.hexes === br.mesh.hexes && s.mesh.nodes === br.mesh.nodes, `page ${s.mesh.hexes} hexes ${s.mesh.nodes} nodes, server ${br.mesh.hexes} ${br.mesh.nodes}`);
     check(s.shownFaces === br.mesh.boundary_quads, `drawn faces ${s.shownFaces} = boundary quads ${br.mesh.boundary_quads}`);
     check(/full mesh: \d+ hexes/.test(await page.textContent("#status")), "the status line reports the full mesh");
     await screenshot(page, artifacts, "build");
@@ -271,6 +294,39 @@ export const tests = {
     await sleep(600);
     await waitIdle(page);
     await screenshot(page, artifacts, "quality_colour");
+  },
+
+  /** Threshold and shrink of the quality viewer, save and export under the root (and ../ refused). */
+  async threshold_shrink_save({ page, api, artifacts, server }) {
+    const { existsSync } = await import("node:fs");
+    const { join } = await import("node:path");
+    const st = await stats(page);
+    await page.locator("#panel-quality .q-th-on").check();
+    const th = page.locator("#panel-quality .q-th");
+    await th.click({ clickCount: 3 });
+    await page.keyboard.type("0.4");
+    await page.waitForFunction(() => window.femesh.stats().shownHexes < window.femesh.stats().mesh.hexes);
+    const values = await api.quality("scaled_jacobian", st.mesh.draft);
+    const worse = values.filter((v) => !(v >= 0.4)).length; // undefined values count as worse
+    const s1 = await stats(page);
+    check(s1.shownHexes === worse, `${s1.shownHexes} elements shown, ${worse} have a scaled Jacobian below 0.4`);
+    await page.locator("#panel-quality .q-th-on").uncheck();
+    await page.locator("#panel-quality .q-shrink").fill("0.3");
+    await page.waitForFunction(() => window.femesh.stats().shownFaces === 6 * window.femesh.stats().mesh.hexes);
+    await screenshot(page, artifacts, "threshold_shrink");
+    await page.fill(".x-path", "copy.femesh.json");
+    await page.click(".x-save");
+    await page.waitForFunction(() => /saved copy.femesh.json/.test(document.querySelector("#status").textContent));
+    check(existsSync(join(server.dir, "copy.femesh.json")), "the copy is written in the server's root");
+    await page.fill(".x-out", "bone.msh");
+    await page.click(".x-export");
+    await page.waitForFunction(() => /exported bone.msh/.test(document.querySelector("#status").textContent), null, { timeout: 60000 });
+    check(existsSync(join(server.dir, "bone.msh")), "the export is written in the server's root");
+    await page.fill(".x-path", "../escape.femesh.json");
+    await page.click(".x-save");
+    await page.waitForFunction(() => document.querySelector("#status").dataset.kind === "error");
+    check(/outside the root/.test(await page.textContent("#status")), "a path out of the root is refused and said so");
+    check(!existsSync(join(server.dir, "..", "escape.femesh.json")), "nothing written outside the root");
   },
 
   /** Drag the cutting plane through the mesh: fewer elements shown, interior ones exposed. */
@@ -360,7 +416,7 @@ export const tests = {
     for (let i = 0; i < 2; i++) {
       await page.fill(".nodes-name", names[i]);
       await page.mouse.move(front[i].s.x, front[i].s.y);
-      await sleep(50);
+      await hoverState(page, "face");
       await page.mouse.click(front[i].s.x, front[i].s.y);
       await page.waitForSelector(`.set-row[data-set='${names[i]}']`);
     }
@@ -396,6 +452,43 @@ export const tests = {
     check(/\*BOUNDARY/i.test(inp) && /\*CLOAD/i.test(inp) && /NSET=\w*fixed/i.test(inp) && /\*ELASTIC/i.test(inp), "the .inp has the boundary, the load, the set and the material");
     check(download.suggestedFilename().endsWith(".inp"), `downloaded ${download.suggestedFilename()}`);
     await screenshot(page, artifacts, "boundary_load_export");
+  },
+
+  /** Nodes tool, click mode: hover highlights a node, clicks pick two, Create stores them (ids) as the server then evaluates them. */
+  async click_nodes({ page, api, artifacts }) {
+    await pressKey(page, "n");
+    await page.selectOption(".nodes-mode", "click");
+    const mesh = await api.mesh((await stats(page)).mesh.draft);
+    const cam = await camera(page), r = await rect(page);
+    const surface = new Uint8Array(mesh.numNodes);
+    for (const q of mesh.quads) surface[q] = 1;
+    // Two surface nodes facing the camera, well inside the view: the front-most near two points of the bone.
+    const scr = [];
+    for (let v = 0; v < mesh.numNodes; v++) if (surface[v]) scr.push({ v, ...projectWith(cam, r, [mesh.nodes[3 * v], mesh.nodes[3 * v + 1], mesh.nodes[3 * v + 2]]) });
+    const picked = [];
+    for (const fx of [0.4, 0.6]) {
+      const target = { x: r.left + fx * r.width, y: r.top + 0.5 * r.height };
+      const near = scr.filter((s) => Math.hypot(s.x - target.x, s.y - target.y) < 40).sort((a, b) => a.z - b.z)[0];
+      check(near, `a surface node near (${target.x}, ${target.y})`);
+      await page.mouse.move(near.x, near.y);
+      await page.waitForFunction(() => /^node \d+$/.test(document.querySelector("#hover-info").textContent));
+      const k = Number((await page.textContent("#hover-info")).split(" ")[1]);
+      const s = projectWith(cam, r, [0, 1, 2].map((i) => mesh.nodes[3 * (k - 1) + i]));
+      check(Math.hypot(s.x - near.x, s.y - near.y) <= 10 && surface[k - 1], `the highlighted node ${k} is the surface node under the pointer (${Math.hypot(s.x - near.x, s.y - near.y).toFixed(1)} px away)`);
+      await page.mouse.click(near.x, near.y);
+      picked.push(k);
+    }
+    await page.waitForFunction(() => /2 nodes picked/.test(document.querySelector(".nodes-pending").textContent));
+    await page.fill(".nodes-name", "two");
+    await page.click(".nodes-create");
+    await page.waitForSelector(".set-row[data-set='two']");
+    const set = (await api.json("/api/model")).model.node_sets.find((x) => x.name === "two");
+    check(set && set.ids && set.ids.join() === [...picked].sort((a, b) => a - b).join(), `set 'two' holds ids ${set?.ids}, picked ${picked}`);
+    check(await page.isVisible(".set-row[data-set='two'] .badge"), "the list marks an ids set as valid for this mesh only");
+    const ev = await api.json(`/api/sets${(await stats(page)).mesh.draft ? "?draft=1" : ""}`);
+    const e = ev.node_sets.find((x) => x.name === "two");
+    check(e && e.nodes.join() === [...picked].sort((a, b) => a - b).map((k) => k - 1).join(), `the server evaluates it to nodes ${e?.nodes}`);
+    await screenshot(page, artifacts, "click_nodes");
   },
 
   /** Rubber band over the top view, surface nodes only: the set has the nodes the box covers on screen. */
