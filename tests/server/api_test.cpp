@@ -108,6 +108,33 @@ TEST(ServerApi, GesturesMergeAndTheProjectDescribesItself) {
   EXPECT_GE(index["endpoints"].size(), 15u);
 }
 
+TEST(ServerApi, EveryPartsBlocks) {
+  ServerTempDir dir;
+  const fs::path file = test::write_block_project(dir.root());
+  ProjectFile p = read_project(file);
+  ProjectPart second;
+  second.name = "second";
+  second.history = History(test::block_grid(1, 1, 1, 3));
+  p.more_parts.push_back(second);
+  write_project(file, p);
+  EditorSession session(file);
+  const json move = {{"type", "move_vertex"}, {"vertex", 0}, {"by", {0, 0, 1}}, {"part", "second"}};
+  ASSERT_EQ(post(session, "/api/edit", move).status, 200);
+  const json b = body_of(get(session, "/api/blocks?part=second"));
+  EXPECT_EQ(b["part"], "second");
+  EXPECT_EQ(b["parts"], json::array({"blocks", "second"}));
+  EXPECT_EQ(b["revision"], 1);
+  EXPECT_EQ(b["valid"], true);
+  EXPECT_EQ(b["blocks"], describe_block_structure(session.project().part(1).blocks()));
+  EXPECT_EQ(b["blocks"]["blocks"].size(), 1u);
+  // The first part by default, untouched by the edit of the second.
+  const json first = body_of(get(session, "/api/blocks"));
+  EXPECT_EQ(first["part"], "blocks");
+  EXPECT_EQ(first["blocks"], describe_block_structure(test::block_grid(2, 1, 1, 2)));
+  expect_refused(session, make_api_request("GET", "/api/blocks?part=nope"), 400, "part");
+  expect_refused(session, make_api_request("GET", "/api/blocks?prat=second"), 400, "prat");
+}
+
 TEST(ServerApi, BadRequestsAreRefusedAndChangeNothing) {
   ServerTempDir dir;
   EditorSession session(test::write_block_project(dir.root()));

@@ -110,7 +110,19 @@ TEST(ServerHttp, RoundTrip) {
   r = client.Get("/app.js");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
-  EXPECT_EQ(r->get_header_value("Content-Type"), "text/javascript; charset=utf-8");
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/javascript; charset=utf-8");
+  // Scripts and JSON are sent as they are even when the browser offers brotli
+  // (cpp-httplib's brotli takes seconds on the page's bundle).
+  client.set_decompress(false);
+  for (const char* path : {"/app.js", "/api/project"}) {
+    r = client.Get(path, {{"Accept-Encoding", "gzip, deflate, br"}});
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 200) << path;
+    EXPECT_FALSE(r->has_header("Content-Encoding"))
+        << path << ": " << r->get_header_value("Content-Encoding");
+  }
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/json; charset=utf-8");
+  EXPECT_NO_THROW((void)nlohmann::json::parse(r->body));
   r = client.Get("/");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);  // no index.html in web/: the built-in page

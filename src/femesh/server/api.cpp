@@ -209,6 +209,28 @@ ApiResponse get_history(EditorSession& s, const ApiRequest& r, const json&) {
   return json_response(j);
 }
 
+ApiResponse get_blocks(EditorSession& s, const ApiRequest& r, const json&) {
+  check_query(r, {"part"});
+  const std::string name = query_string(r, "part");
+  json j;
+  s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t revision) {
+    const Index i = name.empty() ? 0 : p.find_part(name);
+    if (i < 0) {
+      throw InputError(
+          "part", fmt::format("no part \"{}\"; parts: {}", name, fmt::join(p.part_names(), ", ")));
+    }
+    const BlockStructure& blocks = p.part(i).blocks();
+    const std::vector<Diagnostic> diagnostics = check_block_structure(blocks);
+    j = {{"part", p.part(i).name},
+         {"revision", revision},
+         {"parts", p.part_names()},
+         {"valid", is_valid(diagnostics)},
+         {"diagnostics", to_json(diagnostics)},
+         {"blocks", describe_block_structure(blocks)}};
+  });
+  return json_response(j);
+}
+
 ApiResponse get_model(EditorSession& s, const ApiRequest& r, const json&) {
   check_query(r, {});
   json j;
@@ -386,6 +408,7 @@ constexpr std::array kRoutes = {
     Route{"/api/undo", "POST", post_undo, "{part}: undo the last step"},
     Route{"/api/redo", "POST", post_redo, "{part}: redo the next step"},
     Route{"/api/history", "GET", get_history, "?part=: cursor, states, steps"},
+    Route{"/api/blocks", "GET", get_blocks, "?part=: a part's block structure, described"},
     Route{"/api/model", "GET", get_model, "the model definition"},
     Route{"/api/model", "PUT", put_model, "replace the model definition (docs/model.md)"},
     Route{"/api/build", "POST", post_build, "{part, draft}: mesh; counts, quality, timings"},

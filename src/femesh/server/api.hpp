@@ -12,6 +12,7 @@
 //   POST /api/edit              an edit (docs/project_file.md) + "gesture", "part"
 //   POST /api/undo, /api/redo   {"part"} optional
 //   GET  /api/history           ?part=: cursor, states, the steps' edits
+//   GET  /api/blocks            ?part=: a part's structure as a change describes it
 //   GET  /api/model, PUT /api/model   the model definition (sets, materials, ...)
 //   POST /api/build             {"part", "draft"}: mesh; counts, quality, timings
 //   GET  /api/build/status      the build running now: phase, elapsed seconds

@@ -33,10 +33,19 @@ std::string host_name_of(const std::string& header) {
   return header.substr(0, header.find(':'));
 }
 
+// cpp-httplib compresses a reply whose Content-Type is exactly one of a list
+// (text/*, application/json, application/javascript, ...) when the request
+// offers it, and prefers brotli at its slowest quality: about 1.5 s for a
+// reply of 600 KB (a node set of 10^5 ids), far more than sending it over
+// loopback or a tunnel. JSON is sent with its charset, which is off that list.
+std::string wire_content_type(const std::string& type) {
+  return type == "application/json" ? "application/json; charset=utf-8" : type;
+}
+
 void send(httplib::Response& res, const ApiResponse& r) {
   res.status = r.status;
   for (const auto& [name, value] : r.headers) res.set_header(name, value);
-  res.set_content(r.body, r.content_type);
+  res.set_content(r.body, wire_content_type(r.content_type));
 }
 
 ApiRequest api_request_of(const httplib::Request& req) {
@@ -122,7 +131,8 @@ HttpServer::HttpServer(EditorSession& session, const HttpServerOptions& options)
         if (res.status == 413) {
           message = "body: over the limit of " + std::to_string(limits.max_body_bytes) + " bytes";
         }
-        res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
+        res.set_content(nlohmann::json{{"error", message}}.dump(),
+                        wire_content_type("application/json"));
         return httplib::Server::HandlerResponse::Handled;
       }));
   s.set_exception_handler(

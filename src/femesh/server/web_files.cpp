@@ -20,11 +20,15 @@ std::string mime_type_of(const fs::path& path) {
   static const std::pair<const char*, const char*> kTypes[] = {
       {".html", "text/html; charset=utf-8"},
       {".htm", "text/html; charset=utf-8"},
-      {".js", "text/javascript; charset=utf-8"},
-      {".mjs", "text/javascript; charset=utf-8"},
+      // Not text/javascript: cpp-httplib (0.11, as Debian builds it) compresses
+      // text/* with brotli at its slowest setting whenever the browser offers
+      // "br", about 2 s for the page's 850 KB bundle at every load; a type
+      // with a parameter is not on its list (server/http_server.cpp).
+      {".js", "application/javascript; charset=utf-8"},
+      {".mjs", "application/javascript; charset=utf-8"},
       {".css", "text/css; charset=utf-8"},
-      {".json", "application/json"},
-      {".map", "application/json"},
+      {".json", "application/json; charset=utf-8"},
+      {".map", "application/json; charset=utf-8"},
       {".svg", "image/svg+xml"},
       {".png", "image/png"},
       {".jpg", "image/jpeg"},
