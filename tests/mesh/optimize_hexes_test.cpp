@@ -323,7 +323,8 @@ TEST(OptimizeHexes, RepairsThePhalanxThatNodeWiseUntanglingLeavesInvalid) {
   const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
   PhaseLog log;
   MeshSurfaceOptions options;
-  options.meshing.optimize = false;  // the pipeline's own call is what this test checks
+  options.meshing.optimize = false;        // the pipeline's own call is what this test checks
+  options.meshing.boundary_layer = false;  // the blocks' own hexes, as the node-wise pass left them
   MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   ASSERT_GT(r.untangle.num_inverted_after, 0) << "the node-wise pass no longer leaves a fold here";
   const ClosestPointIndex index(loaded.surface);

@@ -49,10 +49,12 @@ struct MeshingOptions {
   // surface node sliding. On by default (docs/benchmarks.md).
   bool boundary_layer = true;
   BoundaryLayerOptions layer{};
-  // The optimization after the layer: the improvement phase reaches further
-  // (hexes below scaled Jacobian 0.5, 4 rings around them), which raised the
-  // lunate O-grid's minimum from 0.26 to 0.36 at no measurable cost.
-  OptimizeOptions layer_optimizer{.improve_below = 0.5, .improve_rings = 4};
+  // The optimization after the layer. Taking in more hexes in its improvement
+  // phase (below scaled Jacobian 0.5 instead of 0.3, and 4 rings) raised the
+  // lunate O-grid's minimum from 0.26 to 0.36, but cost the coarse (1.5 mm)
+  // oriented lunate 3-4 % of its volume (surface nodes slide off its tips):
+  // left at the defaults (docs/benchmarks.md).
+  OptimizeOptions layer_optimizer{};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
