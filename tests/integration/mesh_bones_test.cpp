@@ -13,27 +13,12 @@
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "support/boundary_distance.hpp"
 
 namespace femesh {
 namespace {
 
 const std::filesystem::path kData = FEMESH_SHARED_DATA;
-
-// Largest distance from a surface node to the surface, by brute force.
-double max_boundary_distance(const HexMesh& mesh, const TriangleSurface& s) {
-  std::vector<double> d(mesh.nodes.size(), 0.0);
-  tbb::parallel_for(size_t{0}, mesh.nodes.size(), [&](size_t n) {
-    if (!mesh.node_on_surface[n]) return;
-    double best = std::numeric_limits<double>::infinity();
-    for (const Tri& t : s.triangles) {
-      const Vec3 c =
-          closest_point_on_triangle(mesh.nodes[n], s.points[t[0]], s.points[t[1]], s.points[t[2]]);
-      best = std::min(best, (c - mesh.nodes[n]).squaredNorm());
-    }
-    d[n] = std::sqrt(best);
-  });
-  return *std::max_element(d.begin(), d.end());
-}
 
 struct BoneCase {
   std::string file;
@@ -78,7 +63,7 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
   EXPECT_TRUE(t.boundary_closed());
   // Boundary nodes on the surface.
   const double diag = loaded.surface.bounds().diagonal();
-  EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
+  EXPECT_LE(test::max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
   // Volume of the mesh within 3 % of the enclosed volume.
   double volume = 0;  // exact (the integral of det J), not Verdict's hex volume
   for (const Hex& h : r.mesh.hexes) {
@@ -116,7 +101,7 @@ TEST(MeshFemur, MeshesAndReportsItsFigures) {
   const MeshSurfaceResult r = mesh_surface(loaded.surface, {}, log);
   const HexTopologyReport t = check_hex_topology(r.mesh);
   EXPECT_TRUE(t.boundary_closed());
-  EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface),
+  EXPECT_LE(test::max_boundary_distance(r.mesh, loaded.surface),
             1e-6 * loaded.surface.bounds().diagonal());
   std::cout << fmt::format("femur_r: {} hexes, {} invalid, min scaled Jacobian {:.3f}\n",
                            r.mesh.num_hexes(), r.summary.num_nonpositive_jacobian,

@@ -21,26 +21,12 @@
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "support/boundary_distance.hpp"
 
 namespace femesh {
 namespace {
 
 const std::filesystem::path kData = FEMESH_SHARED_DATA;
-
-double max_boundary_distance(const HexMesh& mesh, const TriangleSurface& s) {
-  std::vector<double> d(mesh.nodes.size(), 0.0);
-  tbb::parallel_for(size_t{0}, mesh.nodes.size(), [&](size_t n) {
-    if (!mesh.node_on_surface[n]) return;
-    double best = std::numeric_limits<double>::infinity();
-    for (const Tri& t : s.triangles) {
-      const Vec3 c =
-          closest_point_on_triangle(mesh.nodes[n], s.points[t[0]], s.points[t[1]], s.points[t[2]]);
-      best = std::min(best, (c - mesh.nodes[n]).squaredNorm());
-    }
-    d[n] = std::sqrt(best);
-  });
-  return *std::max_element(d.begin(), d.end());
-}
 
 struct Case {
   std::string name, file;
@@ -93,7 +79,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   }
 
   const double diag = loaded.surface.bounds().diagonal();
-  EXPECT_LE(max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
+  EXPECT_LE(test::max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
   EXPECT_LE(r.fit.relative_distance, 1e-6);
   if (c.check_volume) EXPECT_NEAR(volume / r.diagnosis.enclosed_volume, 1.0, 0.03);
   std::cout << fmt::format("{}: {} hexes, {} invalid, min scaled Jacobian {:.3f}, volume {:.4f}\n",

@@ -191,16 +191,22 @@ ApiResponse post_redo(EditorSession& s, const ApiRequest&, const json& body) {
   return json_response(change_json(s.redo(body_string(body, "part"))));
 }
 
+// The index of the part named `name` ("" = the first); InputError("part") listing them.
+Index part_named(const ProjectFile& p, const std::string& name) {
+  const Index i = name.empty() ? 0 : p.find_part(name);
+  if (i < 0) {
+    throw InputError(
+        "part", fmt::format("no part \"{}\"; parts: {}", name, fmt::join(p.part_names(), ", ")));
+  }
+  return i;
+}
+
 ApiResponse get_history(EditorSession& s, const ApiRequest& r, const json&) {
   check_query(r, {"part"});
   const std::string name = query_string(r, "part");
   json j;
   s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t revision) {
-    const Index i = name.empty() ? 0 : p.find_part(name);
-    if (i < 0) {
-      throw InputError(
-          "part", fmt::format("no part \"{}\"; parts: {}", name, fmt::join(p.part_names(), ", ")));
-    }
+    const Index i = part_named(p, name);
     const History& h = p.part(i).history;
     j = {{"part", p.part(i).name},          {"revision", revision},     {"cursor", h.cursor()},
          {"num_states", h.states().size()}, {"can_undo", h.can_undo()}, {"can_redo", h.can_redo()},
@@ -214,11 +220,7 @@ ApiResponse get_blocks(EditorSession& s, const ApiRequest& r, const json&) {
   const std::string name = query_string(r, "part");
   json j;
   s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t revision) {
-    const Index i = name.empty() ? 0 : p.find_part(name);
-    if (i < 0) {
-      throw InputError(
-          "part", fmt::format("no part \"{}\"; parts: {}", name, fmt::join(p.part_names(), ", ")));
-    }
+    const Index i = part_named(p, name);
     const BlockStructure& blocks = p.part(i).blocks();
     const std::vector<Diagnostic> diagnostics = check_block_structure(blocks);
     j = {{"part", p.part(i).name},

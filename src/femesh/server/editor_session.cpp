@@ -335,7 +335,11 @@ BuildOutcome EditorSession::build(const BuildRequest& request) {
   const auto start = std::chrono::steady_clock::now();
   {
     std::lock_guard status_lock(status_mutex_);
-    status_ = {.running = true, .part = one.name, .draft = request.draft, .revision = revision};
+    status_ = BuildStatus{};
+    status_.running = true;
+    status_.part = one.name;
+    status_.draft = request.draft;
+    status_.revision = revision;
     status_start_ = start;
   }
   struct StatusReset {
