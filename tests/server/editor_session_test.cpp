@@ -207,12 +207,17 @@ TEST(ServerSession, ABuildWithASurfaceMatchesBuildProject) {
   EXPECT_TRUE(full.build->result.optimize.ran);
   ASSERT_NE(session.surface(), nullptr);
   EXPECT_EQ(session.surface()->surface.num_triangles(), 2 * 32 * 31);
-  // A draft of another structure skips optimization.
+  // A draft of another structure skips optimization and the boundary layer:
+  // the blocks' own hexes, one fewer per boundary quad of the draft.
   session.apply(json{{"type", "move_vertex"}, {"vertex", 0}, {"by", {-0.2, 0, 0}}}, "drag");
   const BuildOutcome draft = session.build({.part = "", .draft = true});
   EXPECT_TRUE(draft.build->draft);
   EXPECT_FALSE(draft.build->result.optimize.ran);
-  EXPECT_EQ(draft.build->result.mesh.num_hexes(), full.build->result.mesh.num_hexes());
+  EXPECT_FALSE(draft.build->result.layer.inserted);
+  EXPECT_TRUE(full.build->result.layer.inserted);
+  EXPECT_EQ(
+      draft.build->result.mesh.num_hexes() + static_cast<Index>(draft.build->boundary.quads.size()),
+      full.build->result.mesh.num_hexes());
 }
 
 TEST(ServerSession, SaveAndLoadStayUnderTheRoot) {

@@ -351,7 +351,13 @@ BuildOutcome EditorSession::build(const BuildRequest& request) {
     }
   } reset{*this};
   MeshingOptions options = project_meshing_options(one.meshing, project_path.string());
-  if (request.draft) options.optimize = false;
+  if (request.draft) {
+    // A preview while the user drags: no optimization, and no boundary layer
+    // (inserted after optimization, it adds a second untangling and about 15 %
+    // of the hexes: 1.2 s instead of 0.7 s for a draft of 10^5 hexes).
+    options.optimize = false;
+    options.boundary_layer = false;
+  }
   // PhaseLog notes "<phase> ..." when a phase starts and "<phase> done (...)"
   // when it ends: the running phases are a stack.
   PhaseLog log([this](const std::string& message) {

@@ -24,10 +24,11 @@
 // mesh, quality and export requests after one build cost nothing, and undoing
 // to an earlier structure finds its mesh again. The surface is read and
 // indexed once per file (and re-read if the file changes). A draft build skips
-// optimization (MeshingOptions::optimize = false): quick feedback while the
-// user drags; a draft request is answered by a full build when one of the
-// same structure is cached. Builds run one at a time, outside the edit lock:
-// edits keep being applied while a build runs, and each build meshes the
+// optimization and the boundary layer (MeshingOptions::optimize and
+// boundary_layer false): quick feedback while the user drags; a draft request
+// is answered by a full build when one of the same structure is cached.
+// Builds run one at a time, outside the edit lock: edits keep being applied
+// while a build runs, and each build meshes the
 // structure current when it started.
 //
 // Paths a client gives (load, save, export) are relative to the root and
