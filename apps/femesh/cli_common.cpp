@@ -76,6 +76,11 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
   if (!r.inserted) return "";
   std::string out = fmt::format("boundary layer: {} hexes, {} nodes added\n", r.hexes, r.nodes);
   if (r.optimize.ran) out += "  then " + optimize_line(r.optimize);
+  if (r.interior) {
+    out += fmt::format("  then, surface fixed: min scaled Jacobian {:.3f} -> {:.3f} ({:.2f} s)\n",
+                       r.interior->min_scaled_jacobian_before,
+                       r.interior->min_scaled_jacobian_after, r.interior->seconds);
+  }
   return out;
 }
 

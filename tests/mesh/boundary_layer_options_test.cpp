@@ -1,6 +1,7 @@
 // The boundary layer in the meshing job: the project file's key, the block
 // faces' provenance on the layered mesh (for node sets and surfaces by block
-// face), and the blocks' own divisions without it.
+// face), the blocks' own divisions without it, and the last, surface-fixed
+// improvement: boundary and volume untouched, the worst hex no worse.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,15 +9,17 @@
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/build_project.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
 
 namespace femesh {
 namespace {
 
-MeshSurfaceResult mesh_sample(bool layer) {
+MeshSurfaceResult mesh_sample(bool layer, bool interior_improvement = true) {
   MeshSurfaceOptions options;
   options.seeds.element_size = 1.5;
   options.meshing.boundary_layer = layer;
+  options.meshing.interior_improvement = interior_improvement;
   PhaseLog log;
   return mesh_surface(make_sample_phalanx(), options, log);
 }
@@ -65,6 +68,42 @@ TEST(BoundaryLayerOptions, OffGivesTheBlocksOwnDivisions) {
   const MeshSurfaceResult r = mesh_sample(false);
   EXPECT_FALSE(r.layer.inserted);
   EXPECT_EQ(r.mesh.num_hexes(), r.divisions[0] * r.divisions[1] * r.divisions[2]);
+}
+
+double mesh_volume(const HexMesh& mesh) {
+  double v = 0;
+  for (const Hex& h : mesh.hexes) {
+    HexCorners x;
+    for (int k = 0; k < 8; ++k) x[k] = mesh.nodes[h[k]];
+    v += exact_hex_volume(x);
+  }
+  return v;
+}
+
+TEST(BoundaryLayerOptions, SurfaceFixedImprovementKeepsTheBoundary) {
+  const MeshSurfaceResult without = mesh_sample(true, false);
+  ASSERT_FALSE(without.layer.interior);
+  // The same job with the last phase: it starts from `without` (the job is
+  // deterministic) and may move only nodes off the surface.
+  const MeshSurfaceResult with = mesh_sample(true, true);
+  ASSERT_TRUE(with.layer.interior);
+  ASSERT_EQ(with.mesh.nodes.size(), without.mesh.nodes.size());
+  Index moved = 0;
+  for (size_t n = 0; n < with.mesh.nodes.size(); ++n) {
+    if (with.mesh.node_on_surface[n] != 0) {
+      ASSERT_EQ(with.mesh.nodes[n], without.mesh.nodes[n]) << "surface node " << n;
+    } else {
+      moved += with.mesh.nodes[n] != without.mesh.nodes[n];
+    }
+  }
+  EXPECT_GT(moved, 0);
+  // A valid mesh's volume is what its boundary encloses.
+  const double v0 = mesh_volume(without.mesh);
+  EXPECT_NEAR(mesh_volume(with.mesh), v0, 1e-9 * v0);
+  EXPECT_EQ(with.summary.num_invalid, 0);
+  const double before = without.summary[HexMetric::scaled_jacobian].min;
+  EXPECT_NEAR(with.layer.interior->min_scaled_jacobian_before, before, 1e-9);
+  EXPECT_GE(with.summary[HexMetric::scaled_jacobian].min, before);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ struct Case {
   Index max_invalid = 0;       // 0: the target; else the figure reached, not to get worse
   bool check_volume = true;    // false where the enclosed volume is not the bone's
   double min_scaled_jacobian;  // at least this (target 2, 0.3 on the phalanx and lunate
-                               // O-grids, is not met: the figures reached)
+                               // O-grids: met on the lunate; elsewhere the figures reached)
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -99,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 5, true,
              -0.1},
         Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.3},
-        Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.25},
+        Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
         Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.0},
         Case{"ct_femur", "ct_femur_right.stl", 1, false, 21, false, -1.0},
         Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.0},

@@ -108,6 +108,12 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
       MeshingOptions after = options;
       after.optimizer = options.layer_optimizer;
       optimize(r, surface, after, none, r.layer.optimize, log);
+      if (options.interior_improvement) {
+        // No surface: optimize_hexes holds every node_on_surface node.
+        r.layer.interior = log.run("optimize, surface fixed", [&] {
+          return optimize_hexes(r.mesh, nullptr, none, options.interior_optimizer);
+        });
+      }
     }
   }
   if (surface != nullptr && options.restore_validity) {

@@ -6,7 +6,8 @@
 // barrier energy over whole regions; on by default) -> the boundary layer
 // (pillowing, insert_boundary_layer: on by default) and, on the layered mesh,
 // untangling and optimization again with every surface node sliding ->
-// Verdict quality.
+// the worst hexes improved once more with the surface fixed (the volume is
+// what the boundary encloses, so it cannot change) -> Verdict quality.
 // The repair stages need a surface: without one the blocks are meshed as they
 // stand. Validity is det J > 0 in the whole element (the 27 Bernstein
 // coefficients); what is left invalid becomes a warning, not an error.
@@ -55,6 +56,14 @@ struct MeshingOptions {
   // oriented lunate 3-4 % of its volume (surface nodes slide off its tips):
   // left at the defaults (docs/benchmarks.md).
   OptimizeOptions layer_optimizer{};
+  // Then the worst hexes improved once more with every surface node fixed:
+  // the boundary, and so the volume, stay exactly as they are, while the
+  // layer's inner nodes and the interior move (hexes below scaled Jacobian
+  // 0.5, 3 rings). This is where the thin layer hexes on a concave or curved
+  // patch gain their height. Off with interior_improvement = false.
+  bool interior_improvement = true;
+  OptimizeOptions interior_optimizer{.max_passes = 0, .improve_passes = 3,
+                                     .improve_below = 0.5, .improve_rings = 3};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
@@ -94,6 +103,7 @@ struct BoundaryLayerReport {
   Index hexes = 0;           // the layer's hexes (the last ones of the mesh)
   UntangleReport untangle;   // after it
   OptimizeSummary optimize;  // after it, if options.optimize
+  std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
 };
 
 struct MeshingResult : MultiblockMesh {

@@ -77,7 +77,8 @@ nlohmann::json to_json(const BoundaryLayerReport& r) {
           {"nodes", r.nodes},
           {"hexes", r.hexes},
           {"untangle", to_json(r.untangle)},
-          {"optimize", to_json(r.optimize)}};
+          {"optimize", to_json(r.optimize)},
+          {"interior", r.interior ? to_json(*r.interior) : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json to_json(const RestoreValidityReport& r) {
