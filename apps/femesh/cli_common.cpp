@@ -76,6 +76,15 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
   if (!r.inserted) return "";
   std::string out = fmt::format("boundary layer: {} hexes, {} nodes added\n", r.hexes, r.nodes);
   if (r.optimize.ran) out += "  then " + optimize_line(r.optimize);
+  if (r.guarded.sweeps > 0) {
+    out += fmt::format("  then guarded smoothing: min scaled Jacobian {:.3f} -> {:.3f} ({} moves)\n",
+                       r.guarded.min_scaled_jacobian_before, r.guarded.min_scaled_jacobian_after,
+                       r.guarded.moves);
+  }
+  if (r.retry) {
+    out += fmt::format("  then optimized again: invalid {} -> {} ({})\n", r.retry->invalid_before(),
+                       r.retry->invalid_after(), r.retry_kept ? "kept" : "not kept: no fewer");
+  }
   if (r.interior) {
     out += fmt::format("  then, surface fixed: min scaled Jacobian {:.3f} -> {:.3f} ({:.2f} s)\n",
                        r.interior->min_scaled_jacobian_before,

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "femesh/quality/jacobian_bernstein.hpp"
+
 namespace femesh {
 namespace {
 
@@ -70,6 +72,16 @@ void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingO
                                 [&] { return optimize_hexes(r.mesh, surface, {}, untangle_only); });
 }
 
+Index count_invalid_hexes(const HexMesh& mesh) {
+  Index n = 0;
+  for (const Hex& h : mesh.hexes) {
+    HexCorners x;
+    for (int c = 0; c < 8; ++c) x[c] = mesh.nodes[h[c]];
+    n += min_jacobian_bound(x) <= 0;
+  }
+  return n;
+}
+
 }  // namespace
 
 MeshingResult mesh_block_structure(const BlockStructure& structure,
@@ -108,6 +120,26 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
       MeshingOptions after = options;
       after.optimizer = options.layer_optimizer;
       optimize(r, surface, after, none, r.layer.optimize, log);
+      // The optimizer stops at its work limit with hexes it never reached
+      // below 0.3; guarded Laplacian moves reach every node, cheaply, and
+      // never lower a local minimum (nor, so, the mesh's).
+      if (options.layer_guarded.sweeps > 0) {
+        r.layer.guarded = log.run("guarded smoothing, boundary layer", [&] {
+          return guarded_smooth(r.mesh, surface, none, options.layer_guarded);
+        });
+      }
+      // Smoothing moves nodes the optimizer could not reach: what is still
+      // invalid gets one more optimization from there, kept only if it
+      // leaves fewer invalid hexes (the phalanx O-grid: 3 -> 0).
+      const Index invalid = count_invalid_hexes(r.mesh);
+      if (invalid > 0) {
+        const std::vector<Vec3> kept = r.mesh.nodes;
+        OptimizeSummary retry;
+        optimize(r, surface, after, none, retry, log);
+        r.layer.retry_kept = retry.invalid_after() < invalid;
+        if (!r.layer.retry_kept) r.mesh.nodes = kept;
+        r.layer.retry = std::move(retry);
+      }
       if (options.interior_improvement) {
         // No surface: optimize_hexes holds every node_on_surface node.
         r.layer.interior = log.run("optimize, surface fixed", [&] {

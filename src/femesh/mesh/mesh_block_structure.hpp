@@ -6,7 +6,7 @@
 // barrier energy over whole regions; on by default) -> the boundary layer
 // (pillowing, insert_boundary_layer: on by default) and, on the layered mesh,
 // untangling and optimization again with every surface node sliding ->
-// the worst hexes improved once more with the surface fixed (the volume is
+// quality-guarded smoothing of every node -> the worst hexes improved once more with the surface fixed (the volume is
 // what the boundary encloses, so it cannot change) -> Verdict quality.
 // The repair stages need a surface: without one the blocks are meshed as they
 // stand. Validity is det J > 0 in the whole element (the 27 Bernstein
@@ -56,6 +56,11 @@ struct MeshingOptions {
   // oriented lunate 3-4 % of its volume (surface nodes slide off its tips):
   // left at the defaults (docs/benchmarks.md).
   OptimizeOptions layer_optimizer{};
+  // Then quality-guarded smoothing of every node, the surface nodes sliding
+  // (guarded_smoothing.hpp): on the shared bones it raised every minimum
+  // scaled Jacobian it could (the lunate O-grid's 0.32 -> 0.48) and brought
+  // the CT femur's volume from 4.6 % to 1.7 % over (docs/benchmarks.md).
+  GuardedSmoothOptions layer_guarded{.sweeps = 20};
   // Then the worst hexes improved once more with every surface node fixed:
   // the boundary, and so the volume, stay exactly as they are, while the
   // layer's inner nodes and the interior move (hexes below scaled Jacobian
@@ -103,6 +108,9 @@ struct BoundaryLayerReport {
   Index hexes = 0;           // the layer's hexes (the last ones of the mesh)
   UntangleReport untangle;   // after it
   OptimizeSummary optimize;  // after it, if options.optimize
+  GuardedSmoothReport guarded;  // then (sweeps 0: it did not run)
+  std::optional<OptimizeSummary> retry;  // then, if hexes were still invalid
+  bool retry_kept = false;               // ... kept: it left fewer invalid hexes
   std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
 };
 

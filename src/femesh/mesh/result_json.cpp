@@ -78,6 +78,9 @@ nlohmann::json to_json(const BoundaryLayerReport& r) {
           {"hexes", r.hexes},
           {"untangle", to_json(r.untangle)},
           {"optimize", to_json(r.optimize)},
+          {"guarded_smoothing", to_json(r.guarded)},
+          {"retry", r.retry ? to_json(*r.retry) : nlohmann::json(nullptr)},
+          {"retry_kept", r.retry_kept},
           {"interior", r.interior ? to_json(*r.interior) : nlohmann::json(nullptr)}};
 }
 
