@@ -90,6 +90,11 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
                        r.interior->min_scaled_jacobian_before,
                        r.interior->min_scaled_jacobian_after, r.interior->seconds);
   }
+  if (r.search.sweeps > 0) {
+    out += fmt::format("  then, surface fixed, the worst nodes searched: {:.3f} -> {:.3f} ({} moves)\n",
+                       r.search.min_scaled_jacobian_before, r.search.min_scaled_jacobian_after,
+                       r.search.moves);
+  }
   return out;
 }
 

@@ -15,11 +15,13 @@
 namespace femesh {
 namespace {
 
-MeshSurfaceResult mesh_sample(bool layer, bool interior_improvement = true) {
+// surface_fixed: the last phases, with every surface node fixed.
+MeshSurfaceResult mesh_sample(bool layer, bool surface_fixed = true) {
   MeshSurfaceOptions options;
   options.seeds.element_size = 1.5;
   options.meshing.boundary_layer = layer;
-  options.meshing.interior_improvement = interior_improvement;
+  options.meshing.interior_improvement = surface_fixed;
+  if (!surface_fixed) options.meshing.interior_search.sweeps = 0;
   PhaseLog log;
   return mesh_surface(make_sample_phalanx(), options, log);
 }
@@ -83,10 +85,12 @@ double mesh_volume(const HexMesh& mesh) {
 TEST(BoundaryLayerOptions, SurfaceFixedImprovementKeepsTheBoundary) {
   const MeshSurfaceResult without = mesh_sample(true, false);
   ASSERT_FALSE(without.layer.interior);
-  // The same job with the last phase: it starts from `without` (the job is
+  // The same job with the last phases: they start from `without` (the job is
   // deterministic) and may move only nodes off the surface.
   const MeshSurfaceResult with = mesh_sample(true, true);
   ASSERT_TRUE(with.layer.interior);
+  EXPECT_GT(with.layer.search.sweeps, 0);
+  EXPECT_EQ(without.layer.search.sweeps, 0);
   ASSERT_EQ(with.mesh.nodes.size(), without.mesh.nodes.size());
   Index moved = 0;
   for (size_t n = 0; n < with.mesh.nodes.size(); ++n) {

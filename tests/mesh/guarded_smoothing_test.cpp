@@ -75,6 +75,37 @@ TEST(MeshGuardedSmoothing, FixedNodesStayAndAValidMeshStaysValid) {
   for (Index n : g.boundary_nodes()) EXPECT_EQ(m.nodes[n], before[n]);
 }
 
+// The pattern search maximises the worst hex around a node directly: on a
+// jittered grid it raises the minimum to about its threshold (and no
+// further: nodes above it stay), moves nothing it must not, and keeps every
+// hex valid.
+TEST(MeshGuardedSmoothing, SearchRaisesTheWorstHexesToItsThreshold) {
+  const BlockGrid g{{8, 8, 8}};
+  const HexMesh start = jittered_grid(8, 0.25, 4);
+  std::vector<std::uint8_t> fixed(start.nodes.size(), 0);
+  for (Index n : g.boundary_nodes()) fixed[n] = 1;
+  HexMesh search = start, none = start;
+  const GuardedSmoothReport b = guarded_smooth(
+      search, nullptr, fixed, {.sweeps = 10, .search_below = 0.6, .search_only = true});
+  ASSERT_GT(b.min_scaled_jacobian_before, 0);
+  EXPECT_GT(b.min_scaled_jacobian_after, b.min_scaled_jacobian_before + 0.05);
+  EXPECT_GT(b.min_scaled_jacobian_after, 0.55);
+  EXPECT_LT(b.min_scaled_jacobian_after, 0.9);
+  EXPECT_EQ(b.search_moves, b.moves);
+  EXPECT_GT(b.moves, 0);
+  for (Index n : g.boundary_nodes()) EXPECT_EQ(search.nodes[n], start.nodes[n]);
+  for (const Hex& h : search.hexes) {
+    HexCorners c;
+    for (int k = 0; k < 8; ++k) c[k] = search.nodes[h[k]];
+    EXPECT_GT(min_jacobian_bound(c), 0);
+  }
+  // Search only, with no threshold: nothing moves.
+  const GuardedSmoothReport c =
+      guarded_smooth(none, nullptr, fixed, {.sweeps = 3, .search_only = true});
+  EXPECT_EQ(c.moves, 0);
+  EXPECT_EQ(none.nodes, start.nodes);
+}
+
 TEST(MeshGuardedSmoothing, RaisesTheWorstElementOfABoneMeshOnItsSurface) {
   const auto path = kData / "surfaces" / "lunate.vtp";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;

@@ -5,6 +5,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "femesh/blocks/hex_convention.hpp"
@@ -87,6 +88,52 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       if (k < 32 && proven_valid(mesh.nodes, mesh.hexes[incidence.slots[s] / 8])) mask |= 1u << k;
   };
 
+  // The worst hexes: a pattern search that maximises the local minimum
+  // directly (the max-min of Freitag and Plassmann's optimization-based
+  // smoothing), where the Laplacian's target need not help. Directions: to
+  // and from every neighbour, and the axes; steps of 1/4, 1/16 and 1/64 of
+  // the mean edge. The best trial that raises the local minimum wins. Only
+  // for nodes off the surface: on it (sliding, along the surface edges) such
+  // moves folded boundary quads over each other near invalid hexes, even
+  // when no corner of a boundary face could turn over (the CT femur's volume
+  // grew by 1-4 %, and no bone lost an invalid hex for good).
+  auto search_worst = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
+    std::array<Vec3, 40> dirs;
+    int num_dirs = 0;
+    double length = 0;
+    int count = 0;
+    for (Index a = edges.offsets[n]; a < edges.offsets[n + 1] && num_dirs + 2 <= 34; ++a) {
+      const Vec3 e = mesh.nodes[edges.neighbours[a]] - x0;
+      const double len = e.norm();
+      if (len == 0) continue;
+      length += len;
+      ++count;
+      dirs[num_dirs++] = e / len;
+      dirs[num_dirs++] = -e / len;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      dirs[num_dirs++] = Vec3::Unit(axis);
+      dirs[num_dirs++] = -Vec3::Unit(axis);
+    }
+    if (count == 0) return false;
+    length /= count;
+    for (double step : {0.25, 0.0625, 0.015625}) {
+      double best = before;
+      Vec3 best_x = x0;
+      for (int d = 0; d < num_dirs; ++d) {
+        const Vec3 trial = x0 + step * length * dirs[d];
+        if (trial == x0) continue;
+        // The scaled Jacobian first: it is cheaper than proving validity.
+        mesh.nodes[n] = trial;
+        const double m = local_min(n);
+        if (m > best && allowed(trial)) best = m, best_x = trial;
+      }
+      mesh.nodes[n] = best_x;
+      if (best_x != x0) return true;
+    }
+    return false;
+  };
+
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     for (const std::vector<size_t>& cls : classes) {
       tbb::parallel_for(
@@ -106,21 +153,39 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
               moved_flag[s] = 0;
               if (count == 0) continue;
               const Vec3 x0 = mesh.nodes[n];
+              const double before = local_min(n);
+              const bool search =
+                  !slide && options.search_below > 0 && before < options.search_below;
+              if (!search && options.search_only) continue;
+              // A trial position is allowed if every hex proven valid at x0
+              // stays so (x0's validity found at the first trial that needs it:
+              // proving validity costs more than the scaled Jacobian).
+              std::uint32_t valid_before = 0, valid_after = 0;
+              bool have_before = false;
+              auto allowed = [&](const Vec3& trial) {
+                if (!have_before) {
+                  mesh.nodes[n] = x0;
+                  validity(n, valid_before);
+                  have_before = true;
+                }
+                mesh.nodes[n] = trial;
+                validity(n, valid_after);
+                return (valid_after & valid_before) == valid_before;
+              };
+              if (search) {
+                moved_flag[s] = search_worst(n, x0, before, allowed) ? 2 : 0;
+                continue;
+              }
               Vec3 move = mean / count - x0;
-              Vec3 normal = Vec3::Zero();
               if (slide) {
-                normal = surface->normal_at(x0);
+                const Vec3 normal = surface->normal_at(x0);
                 move -= move.dot(normal) * normal;
               }
-              const double before = local_min(n);
-              std::uint32_t valid_before = 0, valid_after = 0;
-              validity(n, valid_before);
               for (double t : {1.0, 0.5, 0.25}) {
                 Vec3 trial = x0 + t * move;
                 if (slide) trial = surface->closest(trial);
                 mesh.nodes[n] = trial;
-                validity(n, valid_after);
-                if ((valid_after & valid_before) == valid_before && local_min(n) >= before) {
+                if (local_min(n) >= before && allowed(trial)) {
                   moved_flag[s] = trial != x0;
                   break;
                 }
@@ -130,8 +195,11 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
           });
     }
     report.sweeps = sweep + 1;
-    const Index moves = static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 1));
+    const Index searched = static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 2));
+    const Index moves =
+        searched + static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 1));
     report.moves += moves;
+    report.search_moves += searched;
     if (moves == 0) break;
   }
   report.min_scaled_jacobian_after = mesh_min_scaled_jacobian(mesh);

@@ -6,8 +6,12 @@
 // every free node (Freitag's "smart" Laplacian) tries the move to the mean of
 // its hex-edge neighbours (surface nodes: the mean of their neighbours on the
 // surface, restricted to the tangent plane and projected back exactly), then
-// half of it; a trial is kept only if the worst scaled Jacobian of the hexes
-// around the node does not fall and no hex that was proven valid (27 positive
+// half of it (or, for a node off the surface whose worst hex is below
+// options.search_below, a pattern search for the position that most raises
+// it: to and from each neighbour and along the axes, steps of 1/4, 1/16, 1/64
+// of its mean edge); a trial is
+// kept only if the worst scaled Jacobian of the hexes around the node does
+// not fall and no hex that was proven valid (27 positive
 // Bernstein coefficients of its Jacobian) stops being so. So the mesh's
 // minimum scaled Jacobian never decreases and a valid mesh stays valid.
 //
@@ -28,11 +32,17 @@ namespace femesh {
 
 struct GuardedSmoothOptions {
   int sweeps = 10;  // 0 disables
+  // Nodes off the surface whose worst hex is below this scaled Jacobian try a
+  // pattern search instead of the Laplacian move (above); 0: none does.
+  double search_below = 0;
+  // Only that search: the other nodes stay.
+  bool search_only = false;
 };
 
 struct GuardedSmoothReport {
   int sweeps = 0;
   Index moves = 0;                        // accepted moves, all sweeps
+  Index search_moves = 0;                 // ... of which by the pattern search
   double min_scaled_jacobian_before = 0;  // over the mesh
   double min_scaled_jacobian_after = 0;
 };

@@ -146,6 +146,12 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
           return optimize_hexes(r.mesh, nullptr, none, options.interior_optimizer);
         });
       }
+      if (options.interior_search.sweeps > 0) {
+        // No surface: guarded_smooth holds every node_on_surface node.
+        r.layer.search = log.run("search, surface fixed", [&] {
+          return guarded_smooth(r.mesh, nullptr, none, options.interior_search);
+        });
+      }
     }
   }
   if (surface != nullptr && options.restore_validity) {

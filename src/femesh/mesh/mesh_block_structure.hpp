@@ -69,6 +69,11 @@ struct MeshingOptions {
   bool interior_improvement = true;
   OptimizeOptions interior_optimizer{.max_passes = 0, .improve_passes = 3,
                                      .improve_below = 0.5, .improve_rings = 3};
+  // Last, with the surface still fixed, guarded smoothing whose nodes next
+  // to hexes below search_below search for the position that most raises
+  // their worst hex (guarded_smoothing.hpp): the barrier energy improves the
+  // worst hexes on the whole; this raises the minimum itself.
+  GuardedSmoothOptions interior_search{.sweeps = 10, .search_below = 0.6};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
@@ -112,6 +117,7 @@ struct BoundaryLayerReport {
   std::optional<OptimizeSummary> retry;  // then, if hexes were still invalid
   bool retry_kept = false;               // ... kept: it left fewer invalid hexes
   std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
+  GuardedSmoothReport search;              // last, surface fixed (sweeps 0: it did not run)
 };
 
 struct MeshingResult : MultiblockMesh {

@@ -38,6 +38,7 @@ nlohmann::json smoothing_json(const MultiblockMesh& m) {
 nlohmann::json to_json(const GuardedSmoothReport& g) {
   return {{"sweeps", g.sweeps},
           {"moves", g.moves},
+          {"search_moves", g.search_moves},
           {"min_scaled_jacobian_before", g.min_scaled_jacobian_before},
           {"min_scaled_jacobian_after", g.min_scaled_jacobian_after}};
 }
@@ -81,7 +82,8 @@ nlohmann::json to_json(const BoundaryLayerReport& r) {
           {"guarded_smoothing", to_json(r.guarded)},
           {"retry", r.retry ? to_json(*r.retry) : nlohmann::json(nullptr)},
           {"retry_kept", r.retry_kept},
-          {"interior", r.interior ? to_json(*r.interior) : nlohmann::json(nullptr)}};
+          {"interior", r.interior ? to_json(*r.interior) : nlohmann::json(nullptr)},
+          {"search", to_json(r.search)}};
 }
 
 nlohmann::json to_json(const RestoreValidityReport& r) {
