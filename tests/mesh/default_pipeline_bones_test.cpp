@@ -94,14 +94,14 @@ INSTANTIATE_TEST_SUITE_P(
     Bones, DefaultPipeline,
     ::testing::Values(
         Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.0},
-        Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 3, true, -0.4},
+        Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 0, true, 0.0},
         Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 6, true, -0.1},
-        Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 5, true,
+        Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 2, true,
              -0.1},
         Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.3},
         Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
         Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.0},
-        Case{"ct_femur", "ct_femur_right.stl", 1, false, 21, false, -1.0},
+        Case{"ct_femur", "ct_femur_right.stl", 1, false, 18, true, -0.5},
         Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.0},
         Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false, 0.0}),
     [](const auto& info) { return info.param.name; });
