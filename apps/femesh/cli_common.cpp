@@ -77,9 +77,9 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
   std::string out = fmt::format("boundary layer: {} hexes, {} nodes added\n", r.hexes, r.nodes);
   if (r.optimize.ran) out += "  then " + optimize_line(r.optimize);
   if (r.guarded.sweeps > 0) {
-    out += fmt::format("  then guarded smoothing: min scaled Jacobian {:.3f} -> {:.3f} ({} moves)\n",
-                       r.guarded.min_scaled_jacobian_before, r.guarded.min_scaled_jacobian_after,
-                       r.guarded.moves);
+    out += fmt::format(
+        "  then guarded smoothing: min scaled Jacobian {:.3f} -> {:.3f} ({} moves)\n",
+        r.guarded.min_scaled_jacobian_before, r.guarded.min_scaled_jacobian_after, r.guarded.moves);
   }
   if (r.retry) {
     out += fmt::format("  then optimized again: invalid {} -> {} ({})\n", r.retry->invalid_before(),
@@ -91,9 +91,9 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
                        r.interior->min_scaled_jacobian_after, r.interior->seconds);
   }
   if (r.search.sweeps > 0) {
-    out += fmt::format("  then, surface fixed, the worst nodes searched: {:.3f} -> {:.3f} ({} moves)\n",
-                       r.search.min_scaled_jacobian_before, r.search.min_scaled_jacobian_after,
-                       r.search.moves);
+    out += fmt::format(
+        "  then, surface fixed, the worst nodes searched: {:.3f} -> {:.3f} ({} moves)\n",
+        r.search.min_scaled_jacobian_before, r.search.min_scaled_jacobian_after, r.search.moves);
   }
   return out;
 }

@@ -6,11 +6,11 @@
 // barrier energy over whole regions; on by default) -> the boundary layer
 // (pillowing, insert_boundary_layer: on by default) and, on the layered mesh,
 // untangling and optimization again with every surface node sliding ->
-// quality-guarded smoothing of every node -> the worst hexes improved once more with the surface fixed (the volume is
-// what the boundary encloses, so it cannot change) -> Verdict quality.
-// The repair stages need a surface: without one the blocks are meshed as they
-// stand. Validity is det J > 0 in the whole element (the 27 Bernstein
-// coefficients); what is left invalid becomes a warning, not an error.
+// quality-guarded smoothing of every node -> the worst hexes improved once more with the surface
+// fixed (the volume is what the boundary encloses, so it cannot change) -> Verdict quality. The
+// repair stages need a surface: without one the blocks are meshed as they stand. Validity is det J
+// > 0 in the whole element (the 27 Bernstein coefficients); what is left invalid becomes a warning,
+// not an error.
 //
 // Optimization keeps the structure vertices and the feature-edge nodes where
 // they are and lets every other surface node slide on the surface. If hexes
@@ -67,8 +67,8 @@ struct MeshingOptions {
   // 0.5, 3 rings). This is where the thin layer hexes on a concave or curved
   // patch gain their height. Off with interior_improvement = false.
   bool interior_improvement = true;
-  OptimizeOptions interior_optimizer{.max_passes = 0, .improve_passes = 3,
-                                     .improve_below = 0.5, .improve_rings = 3};
+  OptimizeOptions interior_optimizer{
+      .max_passes = 0, .improve_passes = 3, .improve_below = 0.5, .improve_rings = 3};
   // Last, with the surface still fixed, guarded smoothing whose nodes next
   // to hexes below search_below search for the position that most raises
   // their worst hex (guarded_smoothing.hpp): the barrier energy improves the
@@ -109,13 +109,13 @@ struct OptimizeSummary {
 
 struct BoundaryLayerReport {
   bool inserted = false;
-  Index nodes = 0;           // the inner copies added
-  Index hexes = 0;           // the layer's hexes (the last ones of the mesh)
-  UntangleReport untangle;   // after it
-  OptimizeSummary optimize;  // after it, if options.optimize
-  GuardedSmoothReport guarded;  // then (sweeps 0: it did not run)
-  std::optional<OptimizeSummary> retry;  // then, if hexes were still invalid
-  bool retry_kept = false;               // ... kept: it left fewer invalid hexes
+  Index nodes = 0;                         // the inner copies added
+  Index hexes = 0;                         // the layer's hexes (the last ones of the mesh)
+  UntangleReport untangle;                 // after it
+  OptimizeSummary optimize;                // after it, if options.optimize
+  GuardedSmoothReport guarded;             // then (sweeps 0: it did not run)
+  std::optional<OptimizeSummary> retry;    // then, if hexes were still invalid
+  bool retry_kept = false;                 // ... kept: it left fewer invalid hexes
   std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
   GuardedSmoothReport search;              // last, surface fixed (sweeps 0: it did not run)
 };
