@@ -59,8 +59,10 @@ struct MeshingOptions {
   // Then quality-guarded smoothing of every node, the surface nodes sliding
   // (guarded_smoothing.hpp): on the shared bones it raised every minimum
   // scaled Jacobian it could (the lunate O-grid's 0.32 -> 0.48) and brought
-  // the CT femur's volume from 4.6 % to 1.7 % over (docs/benchmarks.md).
-  GuardedSmoothOptions layer_guarded{.sweeps = 20};
+  // the CT femur's volume from 4.6 % to 1.7 % over (docs/benchmarks.md);
+  // 20 sweeps (and 10 for the search below) gained up to 0.014 more at twice
+  // the cost.
+  GuardedSmoothOptions layer_guarded{.sweeps = 10};
   // Then the worst hexes improved once more with every surface node fixed:
   // the boundary, and so the volume, stay exactly as they are, while the
   // layer's inner nodes and the interior move (hexes below scaled Jacobian
@@ -73,7 +75,7 @@ struct MeshingOptions {
   // to hexes below search_below search for the position that most raises
   // their worst hex (guarded_smoothing.hpp): the barrier energy improves the
   // worst hexes on the whole; this raises the minimum itself.
-  GuardedSmoothOptions interior_search{.sweeps = 10, .search_below = 0.6};
+  GuardedSmoothOptions interior_search{.sweeps = 5, .search_below = 0.6};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
