@@ -134,64 +134,59 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     return false;
   };
 
+  // One node's step: 0 if it stays, 1 for a Laplacian move, 2 for a search's.
+  auto step_node = [&](Index n) -> std::uint8_t {
+    const bool slide = on_surface(n);
+    Vec3 mean = Vec3::Zero();
+    int count = 0;
+    for (Index a = edges.offsets[n]; a < edges.offsets[n + 1]; ++a) {
+      const Index m = edges.neighbours[a];
+      if (slide && !on_surface(m)) continue;
+      mean += mesh.nodes[m];
+      ++count;
+    }
+    if (count == 0) return 0;
+    const Vec3 x0 = mesh.nodes[n];
+    const double before = local_min(n);
+    const bool search = !slide && options.search_below > 0 && before < options.search_below;
+    if (!search && options.search_only) return 0;
+    // A trial position is allowed if every hex proven valid at x0 stays so
+    // (x0's validity found at the first trial that needs it: proving validity
+    // costs more than the scaled Jacobian).
+    std::uint32_t valid_before = 0, valid_after = 0;
+    bool have_before = false;
+    auto allowed = [&](const Vec3& trial) {
+      if (!have_before) {
+        mesh.nodes[n] = x0;
+        validity(n, valid_before);
+        have_before = true;
+      }
+      mesh.nodes[n] = trial;
+      validity(n, valid_after);
+      return (valid_after & valid_before) == valid_before;
+    };
+    if (search) return search_worst(n, x0, before, allowed) ? 2 : 0;
+    Vec3 move = mean / count - x0;
+    if (slide) {
+      const Vec3 normal = surface->normal_at(x0);
+      move -= move.dot(normal) * normal;
+    }
+    for (double t : {1.0, 0.5, 0.25}) {
+      Vec3 trial = x0 + t * move;
+      if (slide) trial = surface->closest(trial);
+      mesh.nodes[n] = trial;
+      if (local_min(n) >= before && allowed(trial)) return trial != x0 ? 1 : 0;
+      mesh.nodes[n] = x0;
+    }
+    return 0;
+  };
+
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     for (const std::vector<size_t>& cls : classes) {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, cls.size(), 64),
                         [&](const tbb::blocked_range<size_t>& r) {
-                          for (size_t q = r.begin(); q != r.end(); ++q) {
-                            const size_t s = cls[q];
-                            const Index n = free_nodes[s];
-                            const bool slide = on_surface(n);
-                            Vec3 mean = Vec3::Zero();
-                            int count = 0;
-                            for (Index a = edges.offsets[n]; a < edges.offsets[n + 1]; ++a) {
-                              const Index m = edges.neighbours[a];
-                              if (slide && !on_surface(m)) continue;
-                              mean += mesh.nodes[m];
-                              ++count;
-                            }
-                            moved_flag[s] = 0;
-                            if (count == 0) continue;
-                            const Vec3 x0 = mesh.nodes[n];
-                            const double before = local_min(n);
-                            const bool search =
-                                !slide && options.search_below > 0 && before < options.search_below;
-                            if (!search && options.search_only) continue;
-                            // A trial position is allowed if every hex proven valid at x0
-                            // stays so (x0's validity found at the first trial that needs it:
-                            // proving validity costs more than the scaled Jacobian).
-                            std::uint32_t valid_before = 0, valid_after = 0;
-                            bool have_before = false;
-                            auto allowed = [&](const Vec3& trial) {
-                              if (!have_before) {
-                                mesh.nodes[n] = x0;
-                                validity(n, valid_before);
-                                have_before = true;
-                              }
-                              mesh.nodes[n] = trial;
-                              validity(n, valid_after);
-                              return (valid_after & valid_before) == valid_before;
-                            };
-                            if (search) {
-                              moved_flag[s] = search_worst(n, x0, before, allowed) ? 2 : 0;
-                              continue;
-                            }
-                            Vec3 move = mean / count - x0;
-                            if (slide) {
-                              const Vec3 normal = surface->normal_at(x0);
-                              move -= move.dot(normal) * normal;
-                            }
-                            for (double t : {1.0, 0.5, 0.25}) {
-                              Vec3 trial = x0 + t * move;
-                              if (slide) trial = surface->closest(trial);
-                              mesh.nodes[n] = trial;
-                              if (local_min(n) >= before && allowed(trial)) {
-                                moved_flag[s] = trial != x0;
-                                break;
-                              }
-                              mesh.nodes[n] = x0;
-                            }
-                          }
+                          for (size_t q = r.begin(); q != r.end(); ++q)
+                            moved_flag[cls[q]] = step_node(free_nodes[cls[q]]);
                         });
     }
     report.sweeps = sweep + 1;

@@ -9,10 +9,9 @@
 // half of it (or, for a node off the surface whose worst hex is below
 // options.search_below, a pattern search for the position that most raises
 // it: to and from each neighbour and along the axes, steps of 1/4, 1/16, 1/64
-// of its mean edge); a trial is
-// kept only if the worst scaled Jacobian of the hexes around the node does
-// not fall and no hex that was proven valid (27 positive
-// Bernstein coefficients of its Jacobian) stops being so. So the mesh's
+// of its mean edge); a trial is kept only if the worst scaled Jacobian of the
+// hexes around the node does not fall and no hex that was proven valid (27
+// positive Bernstein coefficients of its Jacobian) stops being so. So the mesh's
 // minimum scaled Jacobian never decreases and a valid mesh stays valid.
 //
 // Sweeps are Gauss-Seidel by colour (nodes sharing a hex never move together),

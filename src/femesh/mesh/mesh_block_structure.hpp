@@ -57,11 +57,11 @@ struct MeshingOptions {
   // left at the defaults (docs/benchmarks.md).
   OptimizeOptions layer_optimizer{};
   // Then quality-guarded smoothing of every node, the surface nodes sliding
-  // (guarded_smoothing.hpp): on the shared bones it raised every minimum
-  // scaled Jacobian it could (the lunate O-grid's 0.32 -> 0.48) and brought
-  // the CT femur's volume from 4.6 % to 1.7 % over (docs/benchmarks.md);
-  // 20 sweeps (and 10 for the search below) gained up to 0.014 more at twice
-  // the cost.
+  // (guarded_smoothing.hpp): on the shared bones, at 20 sweeps, it raised
+  // every minimum scaled Jacobian it could (the lunate O-grid's 0.32 -> 0.48)
+  // and brought the CT femur's volume from 4.6 % to 1.7 % over; 10 sweeps
+  // here and 5 for the search below lose at most 0.014 of the final minima at
+  // half the cost (docs/benchmarks.md).
   GuardedSmoothOptions layer_guarded{.sweeps = 10};
   // Then the worst hexes improved once more with every surface node fixed:
   // the boundary, and so the volume, stay exactly as they are, while the
