@@ -98,4 +98,12 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
   return out;
 }
 
+std::string fallback_line(const FallbackReport& f) {
+  if (!f.ran) return "";
+  return fmt::format(
+      "{} invalid: meshed again with the surface quads' worst angles opened first: {} invalid "
+      "({})\n",
+      f.invalid_first, f.invalid_after, f.kept ? "kept" : "not kept: the first is the result");
+}
+
 }  // namespace femesh::cli

@@ -40,5 +40,7 @@ std::string quality_table(const QualitySummary& s);
 std::string optimize_line(const OptimizeSummary& o);
 // "boundary layer: N hexes, M nodes added" and the optimization after it; "" if none.
 std::string boundary_layer_line(const BoundaryLayerReport& r);
+// "N invalid: meshed again ..." if MeshingOptions::fallback_surface_quads ran, else "".
+std::string fallback_line(const FallbackReport& f);
 
 }  // namespace femesh::cli

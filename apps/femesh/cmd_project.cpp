@@ -472,6 +472,7 @@ void run_build(const BuildArgs& a) {
                m.num_nodes(), m.num_hexes(), log.total_seconds());
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
+    fmt::print("{}", fallback_line(r.fallback));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }

@@ -36,6 +36,7 @@ struct Case {
   bool check_volume = true;    // false where the enclosed volume is not the bone's
   double min_scaled_jacobian;  // at least this (target 2, 0.3 on the phalanx and lunate
                                // O-grids: met on the lunate; elsewhere the figures reached)
+  bool by_fallback = false;    // valid only through the second build (FallbackReport)
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -62,6 +63,12 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   }
   EXPECT_EQ(invalid, r.summary.num_invalid);
   EXPECT_LE(invalid, c.max_invalid);
+  // The fallback runs only where the first build leaves hexes invalid, and
+  // is kept only if it leaves none.
+  EXPECT_EQ(r.fallback.kept, c.by_fallback);
+  if (c.by_fallback) EXPECT_GT(r.fallback.invalid_first, 0);
+  if (r.fallback.ran && !r.fallback.kept) EXPECT_EQ(invalid, r.fallback.invalid_first);
+  if (!r.fallback.ran) EXPECT_EQ(r.fallback.invalid_first, 0);
   if (c.max_invalid == 0) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, 0.0);
   EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
 
@@ -92,18 +99,20 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
 // defaults (about 8000 hexes per block's worth of volume).
 INSTANTIATE_TEST_SUITE_P(
     Bones, DefaultPipeline,
-    ::testing::Values(
-        Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.0},
-        Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 0, true, 0.0},
-        Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 6, true, -0.1},
-        Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 2, true,
-             -0.1},
-        Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.3},
-        Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
-        Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.0},
-        Case{"ct_femur", "ct_femur_right.stl", 1, false, 18, true, -0.5},
-        Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.0},
-        Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false, 0.0}),
+    ::testing::Values(Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.0},
+                      Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 0, true, 0.0},
+                      // Valid through the fallback (its first pass leaves 6 invalid).
+                      Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 0,
+                           true, 0.05, true},
+                      Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000,
+                           true, 2, true, -0.1},
+                      Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.3},
+                      Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
+                      Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.0},
+                      Case{"ct_femur", "ct_femur_right.stl", 1, false, 18, true, -0.5},
+                      Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.0},
+                      Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false,
+                           0.0}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -6,6 +6,7 @@ target_sources(femesh_lib PRIVATE
   ray_surface_index.cpp
   project_nodes.cpp
   smooth_surface_nodes.cpp
+  improve_surface_quads.cpp
   equalize_edge_chain.cpp
   untangle_hexes.cpp
   harmonic_nodes.cpp

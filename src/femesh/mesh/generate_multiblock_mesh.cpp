@@ -299,11 +299,21 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       });
       for (Index g : face_nodes) exterior[g] = 1;
       const Index n2 = static_cast<Index>(face_nodes.size()) / (n1 + 1) - 1;
+      // Wound outwards (improve_surface_quads measures corners by it): away
+      // from the block's centre, judged on the block as interpolated.
+      Vec3 centre = Vec3::Zero();
+      for (const Vec3& c : corners) centre += c / 8.0;
       for (Index y = 0; y < n2; ++y)
-        for (Index x = 0; x < n1; ++x)
-          quads.push_back({face_nodes[x + (n1 + 1) * y], face_nodes[x + 1 + (n1 + 1) * y],
-                           face_nodes[x + 1 + (n1 + 1) * (y + 1)],
-                           face_nodes[x + (n1 + 1) * (y + 1)]});
+        for (Index x = 0; x < n1; ++x) {
+          std::array<Index, 4> q{face_nodes[x + (n1 + 1) * y], face_nodes[x + 1 + (n1 + 1) * y],
+                                 face_nodes[x + 1 + (n1 + 1) * (y + 1)],
+                                 face_nodes[x + (n1 + 1) * (y + 1)]};
+          const auto& p = mesh.nodes;
+          const Vec3 normal = (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]);
+          const Vec3 mid = (p[q[0]] + p[q[1]] + p[q[2]] + p[q[3]]) / 4.0;
+          if (normal.dot(mid - centre) < 0) std::swap(q[1], q[3]);
+          quads.push_back(q);
+        }
       ef.nodes = face_nodes;
       std::sort(ef.nodes.begin(), ef.nodes.end());
       out.exterior_faces.push_back(std::move(ef));
@@ -381,6 +391,28 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       out.surface_smoothing =
           smooth_surface_nodes(*surface, adjacency, free_nodes, options.smooth, mesh.nodes);
     });
+    if (options.smooth.iterations > 0 && options.surface_quads.sweeps > 0)
+      log.run("surface quads", [&] {
+        // Smoothing leaves the quads where three blocks' faces meet almost
+        // flat-angled; a max-min angle search opens them. Vertices ending
+        // feature edges stay (the edges' chains are evened out from them);
+        // the others (an O-grid's, a seam's ends) move as well, for a corner
+        // vertex is where the worst angles are.
+        std::vector<std::uint8_t> ends_feature(mesh.nodes.size(), 0);
+        for (const auto& [key, blocks] : exterior_edge_faces) {
+          const bool seam = blocks.size() == 2 && blocks[0] != blocks[1];
+          if (seam) continue;
+          const std::vector<Index> chain = edge_chain(key);
+          ends_feature[chain.front()] = ends_feature[chain.back()] = 1;
+        }
+        std::vector<Index> movable;
+        for (Index n : exterior_nodes) {
+          const std::uint8_t f = out.feature_node[n];
+          if (f == 0 || (f == kStructureVertexNode && !ends_feature[n])) movable.push_back(n);
+        }
+        out.surface_quads =
+            improve_surface_quads(*surface, quads, movable, options.surface_quads, mesh.nodes);
+      });
   }
 
   log.run("interpolate interior", [&] {

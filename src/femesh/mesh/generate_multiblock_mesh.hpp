@@ -30,6 +30,7 @@
 #include "femesh/core/phase_log.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/mesh/improve_surface_quads.hpp"
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 #include "femesh/mesh/winslow_nodes.hpp"
@@ -57,6 +58,9 @@ enum class Projection {
 
 struct MultiblockMeshOptions {
   SmoothOptions smooth{};
+  // After smoothing (improve_surface_quads.hpp); off by default, the
+  // fallback of MeshingOptions::fallback_surface_quads turns it on.
+  SurfaceQuadOptions surface_quads{.sweeps = 0};
   Projection projection = Projection::closest_point;
   double line_core = 0.5;  // along_grid_lines, blocks with no inside face opposite
   InteriorMethod interior_method = InteriorMethod::harmonic;
@@ -77,6 +81,7 @@ struct MultiblockMesh {
   HexMesh mesh;
   std::vector<ExteriorBlockFace> exterior_faces;
   SmoothReport surface_smoothing;     // iterations spent, and the last RMS move
+  SurfaceQuadReport surface_quads;    // the max-min angle search after it
   HarmonicReport interior_smoothing;  // CG iterations, and the final residual
   WinslowReport elliptic;             // with InteriorMethod::elliptic
   Index projection_fallbacks = 0;     // along grid lines: nodes whose line missed the surface

@@ -1,8 +1,11 @@
 #include "femesh/mesh/mesh_block_structure.hpp"
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "femesh/quality/jacobian_bernstein.hpp"
 
@@ -72,21 +75,25 @@ void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingO
                                 [&] { return optimize_hexes(r.mesh, surface, {}, untangle_only); });
 }
 
+// Hexes not proven valid (a Bernstein coefficient of det J <= 0), in parallel.
 Index count_invalid_hexes(const HexMesh& mesh) {
-  Index n = 0;
-  for (const Hex& h : mesh.hexes) {
-    HexCorners x;
-    for (int c = 0; c < 8; ++c) x[c] = mesh.nodes[h[c]];
-    n += min_jacobian_bound(x) <= 0;
-  }
-  return n;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096), Index{0},
+      [&](const tbb::blocked_range<size_t>& r, Index n) {
+        for (size_t h = r.begin(); h != r.end(); ++h) {
+          HexCorners x;
+          for (int c = 0; c < 8; ++c) x[c] = mesh.nodes[mesh.hexes[h][c]];
+          n += min_jacobian_bound(x) <= 0;
+        }
+        return n;
+      },
+      std::plus<>());
 }
 
-}  // namespace
-
-MeshingResult mesh_block_structure(const BlockStructure& structure,
-                                   const SurfaceConstraint* surface, const MeshingOptions& options,
-                                   PhaseLog& log) {
+// One pass of the pipeline up to (not including) restoring validity and the
+// quality report.
+MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstraint* surface,
+                           const MeshingOptions& options, PhaseLog& log) {
   MeshingResult r;
   static_cast<MultiblockMesh&>(r) = generate_multiblock_mesh(structure, surface, options.mesh, log);
   if (surface != nullptr) {
@@ -152,6 +159,39 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
           return guarded_smooth(r.mesh, nullptr, none, options.interior_search);
         });
       }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+MeshingResult mesh_block_structure(const BlockStructure& structure,
+                                   const SurfaceConstraint* surface, const MeshingOptions& options,
+                                   PhaseLog& log) {
+  MeshingResult r = mesh_attempt(structure, surface, options, log);
+  // Hexes left invalid stand, as a rule, on surface quads that projection
+  // and smoothing left almost flat-angled (where three blocks' faces meet, or
+  // over a hole's rim); the whole pipeline again from a surface whose quads'
+  // worst angles are opened (improve_surface_quads.hpp) is kept if it leaves
+  // no invalid hex. Only then: by default it is not the better choice (the
+  // one-block femur and the IA-FEMesh bone leave 34 and 6 invalid with it,
+  // against none), but where the first pass has failed it can mend it (the
+  // open low-resolution phalanx, 6 -> 0).
+  const bool can_fall_back =
+      surface != nullptr && options.optimize && options.fallback_surface_quads.sweeps > 0 &&
+      options.mesh.surface_quads.sweeps == 0 && options.mesh.smooth.iterations > 0;
+  if (can_fall_back) {
+    const Index invalid = count_invalid_hexes(r.mesh);
+    if (invalid > 0) {
+      MeshingOptions again = options;
+      again.mesh.surface_quads = options.fallback_surface_quads;
+      MeshingResult second = mesh_attempt(structure, surface, again, log);
+      FallbackReport fallback{.ran = true, .invalid_first = invalid};
+      fallback.invalid_after = count_invalid_hexes(second.mesh);
+      fallback.kept = fallback.invalid_after == 0;
+      if (fallback.kept) r = std::move(second);
+      r.fallback = fallback;
     }
   }
   if (surface != nullptr && options.restore_validity) {

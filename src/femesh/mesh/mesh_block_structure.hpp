@@ -89,6 +89,18 @@ struct MeshingOptions {
   // moves boundary nodes off the surface by up to about an element.
   bool restore_validity = false;
   RestoreValidityOptions restore{};
+  // If hexes are left invalid (and mesh.surface_quads did not run), the whole
+  // pipeline once more with the surface quads' worst angles opened first
+  // (improve_surface_quads.hpp), kept if it leaves none. Off with sweeps = 0.
+  SurfaceQuadOptions fallback_surface_quads{};
+};
+
+// The second pass of MeshingOptions::fallback_surface_quads, if it ran.
+struct FallbackReport {
+  bool ran = false;
+  Index invalid_first = 0;  // invalid hexes the first pass left
+  Index invalid_after = 0;  // ... and the second
+  bool kept = false;        // the second is the result (it left none)
 };
 
 struct OptimizeSummary {
@@ -127,6 +139,7 @@ struct MeshingResult : MultiblockMesh {
   UntangleReport untangle;
   GuardedSmoothReport guarded;
   OptimizeSummary optimize;
+  FallbackReport fallback;
   RestoreValidityReport restore;
   HexQuality quality;
   QualitySummary summary;

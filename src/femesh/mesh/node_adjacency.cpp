@@ -61,6 +61,14 @@ NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<
   });
 }
 
+NodeAdjacency quad_node_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads) {
+  return adjacency_from_edges(num_nodes, [&](auto&& edge) {
+    for (const auto& q : quads)
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b) edge(q[a], q[b]);
+  });
+}
+
 NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes) {
   return adjacency_from_edges(num_nodes, [&](auto&& edge) {
     for (const Hex& h : hexes)

@@ -22,6 +22,10 @@ struct NodeAdjacency {
 
 NodeAdjacency quad_edge_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads);
 
+// Nodes that share a quad (its edges and its diagonals): the nodes whose moves
+// change a common quad.
+NodeAdjacency quad_node_adjacency(Index num_nodes, const std::vector<std::array<Index, 4>>& quads);
+
 // The same along the 12 edges of every hex.
 NodeAdjacency hex_edge_adjacency(Index num_nodes, const std::vector<Hex>& hexes);
 

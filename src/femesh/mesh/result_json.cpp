@@ -32,7 +32,12 @@ nlohmann::json smoothing_json(const MultiblockMesh& m) {
           {"elliptic_iterations", m.elliptic.iterations},
           {"elliptic_residual", m.elliptic.relative_residual},
           {"elliptic_irregular_nodes", m.elliptic.irregular_nodes},
-          {"projection_fallbacks", m.projection_fallbacks}};
+          {"projection_fallbacks", m.projection_fallbacks},
+          {"surface_quads",
+           {{"sweeps", m.surface_quads.sweeps},
+            {"moves", m.surface_quads.moves},
+            {"min_sine_before", m.surface_quads.min_before},
+            {"min_sine_after", m.surface_quads.min_after}}}};
 }
 
 nlohmann::json to_json(const GuardedSmoothReport& g) {
@@ -118,6 +123,10 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   j["untangle"] = to_json(r.untangle);
   j["guarded_smoothing"] = to_json(r.guarded);
   j["optimize"] = to_json(r.optimize);
+  j["fallback"] = {{"ran", r.fallback.ran},
+                   {"invalid_first", r.fallback.invalid_first},
+                   {"invalid_after", r.fallback.invalid_after},
+                   {"kept", r.fallback.kept}};
   j["restore_validity"] = to_json(r.restore);
   j["quality"] = to_json(r.summary);
   j["warnings"] = r.warnings;
