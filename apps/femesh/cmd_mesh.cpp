@@ -31,6 +31,7 @@ struct MeshArgs {
   bool untangle = true;
   bool optimize = true;
   bool restore_validity = MeshingOptions{}.restore_validity;
+  bool fallback = true;
   bool boundary_layer = MeshingOptions{}.boundary_layer;
   std::string element_type = "C3D8";
   std::vector<std::string> skins;
@@ -82,6 +83,7 @@ void run_mesh(const MeshArgs& a) {
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
   options.meshing.optimize = a.optimize;
   options.meshing.restore_validity = a.restore_validity;
+  if (!a.fallback) options.meshing.fallback_surface_quads.sweeps = 0;
   options.meshing.boundary_layer = a.boundary_layer;
   if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
   options.meshing.guarded.sweeps = a.guarded;
@@ -188,6 +190,10 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag("--restore-validity,!--no-restore-validity", args->restore_validity,
                 "If hexes are still invalid, let their boundary nodes leave the surface as "
                 "little as makes them valid (default off; a warning says how far)");
+  cmd->add_flag("--fallback,!--no-fallback", args->fallback,
+                "If hexes are still invalid, mesh once more with the surface quads' worst angles "
+                "opened first, and keep that if every hex is valid (default on; it costs one more "
+                "build, only where the first leaves invalid hexes)");
   CLI::Option* ogrid = cmd->add_flag(
       "--ogrid", args->ogrid,
       "Mesh an O-grid of the block: a core and a layer of 6 blocks, so no block edge lies on "

@@ -240,6 +240,17 @@ class GoodInput(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("warning", p.stderr)
             self.assertIn("boundary edge", p.stderr)
+            # Its first build leaves hexes invalid at the hole's rim; the
+            # fallback's second build leaves none, and the summary says so.
+            self.assertRegex(p.stdout, r"\d+ invalid: meshed again .*: 0 invalid \(kept\)")
+            self.assertNotIn("elements are invalid", p.stderr)
+            p = femesh("mesh", surface, "--scale", "1000", "--no-fallback", "--json", "-q",
+                       "-o", os.path.join(d, "o.vtu"))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.loads(p.stdout)
+            self.assertFalse(j["fallback"]["ran"])
+            self.assertGreater(j["quality"]["num_invalid"], 0)
+            self.assertIn("elements are invalid", p.stderr)
 
     def test_iafemesh_meshes_quality(self):
         mesh = os.path.join(DATA, "meshes", "iafemesh_finger_hex.vtk")
