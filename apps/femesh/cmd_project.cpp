@@ -457,13 +457,7 @@ void run_build(const BuildArgs& a) {
     j["blocks"] = p.blocks().num_blocks();
     j["mesh"] = mesh_counts_json(m);
     j["mesh"]["exterior_block_faces"] = r.exterior_faces.size();
-    j["smoothing"] = smoothing_json(r);
-    j["untangle"] = to_json(r.untangle);
-    j["guarded_smoothing"] = to_json(r.guarded);
-    j["optimize"] = to_json(r.optimize);
-    j["boundary_layer"] = to_json(r.layer);
-    j["quality"] = to_json(r.summary);
-    j["warnings"] = r.warnings;
+    j.update(meshing_json(r));
     j["outputs"] = a.outputs;
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";

@@ -114,23 +114,31 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
                 {"extent", vec_json(r.block.extent)},
                 {"divisions", {r.divisions[0], r.divisions[1], r.divisions[2]}}};
   j["mesh"] = mesh_counts_json(r.mesh);
-  j["boundary_layer"] = to_json(r.layer);
   j["fit"] = {{"max_surface_distance", r.fit.max_distance},
               {"relative_surface_distance", r.fit.relative_distance},
               {"volume", r.fit.volume},
               {"volume_ratio", r.fit.volume_ratio}};
-  j["smoothing"] = smoothing_json(r);
-  j["untangle"] = to_json(r.untangle);
-  j["guarded_smoothing"] = to_json(r.guarded);
-  j["optimize"] = to_json(r.optimize);
-  j["fallback"] = {{"ran", r.fallback.ran},
-                   {"invalid_first", r.fallback.invalid_first},
-                   {"invalid_after", r.fallback.invalid_after},
-                   {"kept", r.fallback.kept}};
-  j["restore_validity"] = to_json(r.restore);
-  j["quality"] = to_json(r.summary);
-  j["warnings"] = r.warnings;
+  j.update(meshing_json(r));
   return j;
+}
+
+nlohmann::json to_json(const FallbackReport& f) {
+  return {{"ran", f.ran},
+          {"invalid_first", f.invalid_first},
+          {"invalid_after", f.invalid_after},
+          {"kept", f.kept}};
+}
+
+nlohmann::json meshing_json(const MeshingResult& r) {
+  return {{"smoothing", smoothing_json(r)},
+          {"untangle", to_json(r.untangle)},
+          {"guarded_smoothing", to_json(r.guarded)},
+          {"optimize", to_json(r.optimize)},
+          {"boundary_layer", to_json(r.layer)},
+          {"fallback", to_json(r.fallback)},
+          {"restore_validity", to_json(r.restore)},
+          {"quality", to_json(r.summary)},
+          {"warnings", r.warnings}};
 }
 
 }  // namespace femesh

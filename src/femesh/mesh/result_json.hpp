@@ -22,5 +22,11 @@ nlohmann::json to_json(const OptimizeReport& o);
 nlohmann::json to_json(const OptimizeSummary& o);
 nlohmann::json to_json(const RestoreValidityReport& r);
 nlohmann::json to_json(const BoundaryLayerReport& r);
+nlohmann::json to_json(const FallbackReport& f);
+
+// The stages' reports of mesh_block_structure, as keys of one object:
+// smoothing, untangle, guarded_smoothing, optimize, boundary_layer, fallback,
+// restore_validity, quality, warnings.
+nlohmann::json meshing_json(const MeshingResult& r);
 
 }  // namespace femesh
