@@ -90,6 +90,12 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
                        r.interior->min_scaled_jacobian_before,
                        r.interior->min_scaled_jacobian_after, r.interior->seconds);
   }
+  if (r.surface_search.sweeps > 0) {
+    out += fmt::format(
+        "  then the worst nodes searched, surface nodes sliding: {:.3f} -> {:.3f} ({} moves)\n",
+        r.surface_search.min_scaled_jacobian_before, r.surface_search.min_scaled_jacobian_after,
+        r.surface_search.moves);
+  }
   if (r.search.sweeps > 0) {
     out += fmt::format(
         "  then, surface fixed, the worst nodes searched: {:.3f} -> {:.3f} ({} moves)\n",

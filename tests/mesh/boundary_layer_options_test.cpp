@@ -22,6 +22,9 @@ MeshSurfaceResult mesh_sample(bool layer, bool surface_fixed = true) {
   options.meshing.boundary_layer = layer;
   options.meshing.interior_improvement = surface_fixed;
   if (!surface_fixed) options.meshing.interior_search.sweeps = 0;
+  // The surface-fixed passes alone (the search with surface nodes sliding,
+  // between them, is guarded_smoothing_test's).
+  options.meshing.surface_search.sweeps = 0;
   PhaseLog log;
   return mesh_surface(make_sample_phalanx(), options, log);
 }

@@ -96,23 +96,24 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
 }
 
 // The figures of docs/benchmarks.md ("Every shared surface..."), at the
-// defaults (about 8000 hexes per block's worth of volume).
+// defaults (about 8000 hexes per block's worth of volume); the minimum scaled
+// Jacobians about 20 % under those of 2026-12-15.
 INSTANTIATE_TEST_SUITE_P(
     Bones, DefaultPipeline,
-    ::testing::Values(Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.0},
-                      Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 0, true, 0.0},
-                      // Valid through the fallback (its first pass leaves 6 invalid).
-                      Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 0,
-                           true, 0.05, true},
-                      Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000,
-                           true, 2, true, -0.1},
-                      Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.3},
-                      Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
-                      Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.0},
-                      Case{"ct_femur", "ct_femur_right.stl", 1, false, 18, true, -0.5},
-                      Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.0},
-                      Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false,
-                           0.0}),
+    ::testing::Values(
+        Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.01},
+        Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 0, true, 0.03},
+        // Valid through the fallback (its first pass leaves 6 invalid).
+        Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 0, true, 0.12,
+             true},
+        Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 2, true,
+             -0.1},
+        Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.5},
+        Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.5},
+        Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.05},
+        Case{"ct_femur", "ct_femur_right.stl", 1, false, 18, true, -0.3},
+        Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.12},
+        Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false, 0.1}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -106,6 +106,107 @@ TEST(MeshGuardedSmoothing, SearchRaisesTheWorstHexesToItsThreshold) {
   EXPECT_EQ(none.nodes, start.nodes);
 }
 
+// A 6 x 6 x 6 grid of unit cubes whose top face (z = 6) lies on a square of
+// two triangles; the top face's inner nodes are on the surface and shaken in
+// its plane, every other node fixed.
+struct TopOnPlane {
+  TriangleSurface plane;
+  HexMesh mesh;
+  std::vector<std::uint8_t> fixed;
+};
+
+TopOnPlane top_on_plane(double amount) {
+  TopOnPlane t;
+  t.plane.points = {Vec3(-1, -1, 6), Vec3(7, -1, 6), Vec3(7, 7, 6), Vec3(-1, 7, 6)};
+  t.plane.triangles = {Tri{0, 1, 2}, Tri{0, 2, 3}};
+  t.mesh = jittered_grid(6, 0, 1);
+  const BlockGrid g{{6, 6, 6}};
+  t.fixed.assign(t.mesh.nodes.size(), 1);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-amount, amount);
+  for (Index j = 0; j <= 6; ++j)
+    for (Index i = 0; i <= 6; ++i) {
+      const Index n = g.node(i, j, 6);
+      t.mesh.node_on_surface[n] = 1;
+      if (i == 0 || j == 0 || i == 6 || j == 6) continue;
+      t.fixed[n] = 0;
+      t.mesh.nodes[n] += Vec3(d(rng), d(rng), 0);
+    }
+  return t;
+}
+
+TEST(MeshGuardedSmoothing, SurfaceSearchSlidesTheWorstSurfaceNodesOnTheSurface) {
+  TopOnPlane t = top_on_plane(0.3);
+  const ClosestPointIndex index(t.plane);
+  const SurfaceConstraint surface{t.plane, index};
+  const HexMesh start = t.mesh;
+  // Without surface_search the surface nodes do not search: nothing moves.
+  GuardedSmoothReport r = guarded_smooth(t.mesh, &surface, t.fixed,
+                                         {.sweeps = 5, .search_below = 0.9, .search_only = true});
+  EXPECT_EQ(r.moves, 0);
+  EXPECT_EQ(t.mesh.nodes, start.nodes);
+  r = guarded_smooth(
+      t.mesh, &surface, t.fixed,
+      {.sweeps = 10, .search_below = 0.9, .search_only = true, .surface_search = true});
+  ASSERT_GT(r.min_scaled_jacobian_before, 0);
+  EXPECT_GT(r.moves, 0);
+  EXPECT_EQ(r.search_moves, r.moves);
+  EXPECT_GT(r.min_scaled_jacobian_after, r.min_scaled_jacobian_before + 0.05);
+  for (Index n = 0; n < t.mesh.num_nodes(); ++n) {
+    if (t.fixed[n]) EXPECT_EQ(t.mesh.nodes[n], start.nodes[n]);
+    if (t.mesh.node_on_surface[n]) EXPECT_NEAR(t.mesh.nodes[n].z(), 6.0, 1e-12);
+  }
+}
+
+TEST(MeshGuardedSmoothing, SurfaceSearchLeavesNodesNextToAnInvalidHex) {
+  TopOnPlane t = top_on_plane(0.3);
+  const BlockGrid g{{6, 6, 6}};
+  // Node (3, 3) on top pushed past (4, 3): the hexes around it fold.
+  const Index folded = g.node(3, 3, 6);
+  t.mesh.nodes[folded] = Vec3(4.4, 3.1, 6);
+  const ClosestPointIndex index(t.plane);
+  const SurfaceConstraint surface{t.plane, index};
+  std::vector<std::uint8_t> next_to_invalid(t.mesh.nodes.size(), 0);
+  for (const Hex& h : t.mesh.hexes) {
+    HexCorners c;
+    for (int k = 0; k < 8; ++k) c[k] = t.mesh.nodes[h[k]];
+    if (min_jacobian_bound(c) <= 0)
+      for (Index n : h) next_to_invalid[n] = 1;
+  }
+  ASSERT_EQ(next_to_invalid[folded], 1);
+  const HexMesh start = t.mesh;
+  const GuardedSmoothReport r = guarded_smooth(
+      t.mesh, &surface, t.fixed,
+      {.sweeps = 1, .search_below = 0.9, .search_only = true, .surface_search = true});
+  EXPECT_GT(r.moves, 0);  // the nodes away from the fold do move
+  for (Index n = 0; n < t.mesh.num_nodes(); ++n)
+    if (next_to_invalid[n] && t.mesh.node_on_surface[n])
+      EXPECT_EQ(t.mesh.nodes[n], start.nodes[n]) << "node " << n;
+}
+
+TEST(MeshGuardedSmoothing, SurfaceSearchKeepsNodesOnSharpEdges) {
+  // The plane cut to the grid's top face: its rim is a boundary (sharp) edge,
+  // and the top's rim nodes on it are free this time.
+  TopOnPlane t = top_on_plane(0.3);
+  t.plane.points = {Vec3(0, 0, 6), Vec3(6, 0, 6), Vec3(6, 6, 6), Vec3(0, 6, 6)};
+  const BlockGrid g{{6, 6, 6}};
+  std::vector<Index> rim;
+  for (Index j = 0; j <= 6; ++j)
+    for (Index i = 0; i <= 6; ++i)
+      if (i == 0 || j == 0 || i == 6 || j == 6) {
+        t.fixed[g.node(i, j, 6)] = 0;
+        rim.push_back(g.node(i, j, 6));
+      }
+  const ClosestPointIndex index(t.plane);
+  const SurfaceConstraint surface{t.plane, index};
+  const HexMesh start = t.mesh;
+  const GuardedSmoothReport r = guarded_smooth(
+      t.mesh, &surface, t.fixed,
+      {.sweeps = 10, .search_below = 0.9, .search_only = true, .surface_search = true});
+  EXPECT_GT(r.moves, 0);
+  for (Index n : rim) EXPECT_EQ(t.mesh.nodes[n], start.nodes[n]) << "rim node " << n;
+}
+
 TEST(MeshGuardedSmoothing, RaisesTheWorstElementOfABoneMeshOnItsSurface) {
   const auto path = kData / "surfaces" / "lunate.vtp";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;

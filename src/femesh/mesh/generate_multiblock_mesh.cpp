@@ -365,6 +365,8 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
       out.projection_fallbacks =
           project_nodes_along(rays, surface->index, exterior_nodes, to, mesh.nodes);
     });
+    // The ends of feature edges (structure vertices on them).
+    std::vector<std::uint8_t> ends_feature(mesh.nodes.size(), 0);
     log.run("smooth", [&] {
       // Features: exterior edges whose two exterior faces are one block's.
       std::vector<std::uint8_t> fixed(mesh.nodes.size(), 0);
@@ -374,6 +376,7 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
         const std::vector<Index> chain = edge_chain(key);
         equalize_edge_chain(surface->index, chain, 5, mesh.nodes);
         for (Index n : chain) fixed[n] = 1;
+        ends_feature[chain.front()] = ends_feature[chain.back()] = 1;
       }
       // Structure vertices stay where projection put them, seams' ends
       // included: they anchor the grid. A closed grid smoothed freely (an
@@ -398,13 +401,6 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
         // feature edges stay (the edges' chains are evened out from them);
         // the others (an O-grid's, a seam's ends) move as well, for a corner
         // vertex is where the worst angles are.
-        std::vector<std::uint8_t> ends_feature(mesh.nodes.size(), 0);
-        for (const auto& [key, blocks] : exterior_edge_faces) {
-          const bool seam = blocks.size() == 2 && blocks[0] != blocks[1];
-          if (seam) continue;
-          const std::vector<Index> chain = edge_chain(key);
-          ends_feature[chain.front()] = ends_feature[chain.back()] = 1;
-        }
         std::vector<Index> movable;
         for (Index n : exterior_nodes) {
           const std::uint8_t f = out.feature_node[n];

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "femesh/blocks/hex_convention.hpp"
 #include "femesh/core/error.hpp"
@@ -47,6 +50,60 @@ double mesh_min_scaled_jacobian(const HexMesh& mesh) {
       },
       [](double a, double b) { return std::min(a, b); });
 }
+
+// The surface's sharp edges: those whose two triangles' normals are more than
+// 45 degrees apart (a box's, an implant's), and boundary edges. A surface node
+// on one stays put in the surface search: sliding it off would cut the
+// corner the edge makes.
+class SharpEdges {
+ public:
+  explicit SharpEdges(const TriangleSurface& s) : surface_(s) {
+    std::unordered_map<std::uint64_t, std::pair<Index, int>> first;  // edge: triangle, count
+    for (Index t = 0; t < s.num_triangles(); ++t)
+      for (int e = 0; e < 3; ++e) {
+        const std::uint64_t k = key(s.triangles[t][e], s.triangles[t][(e + 1) % 3]);
+        auto [it, inserted] = first.try_emplace(k, t, 1);
+        if (inserted) continue;
+        ++it->second.second;
+        if (normal(it->second.first).dot(normal(t)) < kCos45) sharp_.insert(k);
+      }
+    for (const auto& [k, use] : first)
+      if (use.second == 1) sharp_.insert(k);
+  }
+
+  // Whether p, on triangle t, lies on one of t's sharp edges (to rounding).
+  bool on_sharp_edge(const Vec3& p, Index t) const {
+    if (t < 0 || sharp_.empty()) return false;
+    const Tri& tri = surface_.triangles[t];
+    for (int e = 0; e < 3; ++e) {
+      const Index a = tri[e], b = tri[(e + 1) % 3];
+      if (!sharp_.count(key(a, b))) continue;
+      const Vec3 &pa = surface_.points[a], &pb = surface_.points[b];
+      const Vec3 ab = pb - pa;
+      const double t01 = std::clamp((p - pa).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      if ((pa + t01 * ab - p).norm() <= 1e-9 * ab.norm()) return true;
+    }
+    return false;
+  }
+
+  Vec3 normal(Index t) const {
+    if (t < 0) return Vec3::Zero();
+    const Tri& tri = surface_.triangles[t];
+    const auto& x = surface_.points;
+    const Vec3 n = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
+    return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+  }
+
+  static constexpr double kCos45 = 0.70710678118654752;
+
+ private:
+  static std::uint64_t key(Index a, Index b) {
+    if (a > b) std::swap(a, b);
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+  }
+  const TriangleSurface& surface_;
+  std::unordered_set<std::uint64_t> sharp_;
+};
 
 }  // namespace
 
@@ -90,13 +147,34 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
 
   // The worst hexes: a pattern search that maximises the local minimum
   // directly (the max-min of Freitag and Plassmann's optimization-based
-  // smoothing), where the Laplacian's target need not help. Directions: to
-  // and from every neighbour, and the axes; steps of 1/4, 1/16 and 1/64 of
-  // the mean edge. The best trial that raises the local minimum wins. Only
-  // for nodes off the surface: on it (sliding, along the surface edges) such
-  // moves folded boundary quads over each other near invalid hexes, even
-  // when no corner of a boundary face could turn over (the CT femur's volume
-  // grew by 1-4 %, and no bone lost an invalid hex for good).
+  // smoothing), where the Laplacian's target need not help: steps of 1/4,
+  // 1/16 and 1/64 of the mean edge along each direction, each trial put
+  // where `place` says; the best trial that raises the local minimum wins.
+  auto pattern_search = [&](Index n, const Vec3& x0, double before,
+                            const std::array<Vec3, 40>& dirs, int num_dirs, double length,
+                            const auto& place, const auto& allowed) {
+    for (double step : {0.25, 0.0625, 0.015625}) {
+      double best = before;
+      Vec3 best_x = x0;
+      for (int d = 0; d < num_dirs; ++d) {
+        const Vec3 trial = place(x0 + step * length * dirs[d]);
+        if (trial == x0) continue;
+        // The scaled Jacobian first: it is cheaper than proving validity.
+        mesh.nodes[n] = trial;
+        const double m = local_min(n);
+        if (m > best && allowed(trial)) best = m, best_x = trial;
+      }
+      mesh.nodes[n] = best_x;
+      if (best_x != x0) return true;
+    }
+    return false;
+  };
+
+  // Off the surface: to and from every neighbour, and the axes. On it (below)
+  // only where every hex around is valid: next to invalid hexes, sliding
+  // moves folded boundary quads over each other, even when no corner of a
+  // boundary face could turn over (the CT femur's volume grew by 1-4 %, and
+  // no bone lost an invalid hex for good).
   auto search_worst = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
     std::array<Vec3, 40> dirs;
     int num_dirs = 0;
@@ -116,22 +194,49 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       dirs[num_dirs++] = -Vec3::Unit(axis);
     }
     if (count == 0) return false;
-    length /= count;
-    for (double step : {0.25, 0.0625, 0.015625}) {
-      double best = before;
-      Vec3 best_x = x0;
-      for (int d = 0; d < num_dirs; ++d) {
-        const Vec3 trial = x0 + step * length * dirs[d];
-        if (trial == x0) continue;
-        // The scaled Jacobian first: it is cheaper than proving validity.
-        mesh.nodes[n] = trial;
-        const double m = local_min(n);
-        if (m > best && allowed(trial)) best = m, best_x = trial;
-      }
-      mesh.nodes[n] = best_x;
-      if (best_x != x0) return true;
+    return pattern_search(
+        n, x0, before, dirs, num_dirs, length / count, [](const Vec3& x) { return x; }, allowed);
+  };
+
+  // The same search for a surface node, in its tangent plane (to and from
+  // every surface neighbour, and two tangent axes), each trial put back on
+  // the surface by its closest point: with options.surface_search, and only
+  // where every hex around the node is proven valid (the folds of the comment
+  // above were next to invalid hexes).
+  std::optional<SharpEdges> sharp;
+  if (options.surface_search && surface != nullptr) sharp.emplace(surface->surface);
+  auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
+    const auto at = surface->index.closest(x0);
+    if (sharp->on_sharp_edge(at.point, at.triangle)) return false;
+    const Vec3 normal = sharp->normal(at.triangle);
+    std::array<Vec3, 40> dirs;
+    int num_dirs = 0;
+    double length = 0;
+    int count = 0;
+    auto add = [&](Vec3 d) {
+      d -= d.dot(normal) * normal;
+      const double len = d.norm();
+      if (len > 0 && num_dirs < 40) dirs[num_dirs++] = d / len;
+    };
+    for (Index a = edges.offsets[n]; a < edges.offsets[n + 1] && num_dirs + 2 <= 36; ++a) {
+      const Index m = edges.neighbours[a];
+      if (!on_surface(m)) continue;
+      const Vec3 e = mesh.nodes[m] - x0;
+      length += e.norm();
+      ++count;
+      add(e);
+      add(-e);
     }
-    return false;
+    if (count == 0 || normal.isZero()) return false;
+    const Vec3 t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
+    add(t1), add(-t1), add(t2), add(-t2);
+    // A trial that lands on a triangle turned more than 45 degrees from the
+    // node's has crossed a crease: it stays where it was.
+    auto place = [&](const Vec3& x) {
+      const auto hit = surface->index.closest(x, at.triangle);
+      return sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45 ? x0 : hit.point;
+    };
+    return pattern_search(n, x0, before, dirs, num_dirs, length / count, place, allowed);
   };
 
   // One node's step: 0 if it stays, 1 for a Laplacian move, 2 for a search's.
@@ -148,7 +253,8 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     if (count == 0) return 0;
     const Vec3 x0 = mesh.nodes[n];
     const double before = local_min(n);
-    const bool search = !slide && options.search_below > 0 && before < options.search_below;
+    const bool worst = options.search_below > 0 && before < options.search_below;
+    const bool search = worst && (!slide || options.surface_search);
     if (!search && options.search_only) return 0;
     // A trial position is allowed if every hex proven valid at x0 stays so
     // (x0's validity found at the first trial that needs it: proving validity
@@ -165,6 +271,14 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       validity(n, valid_after);
       return (valid_after & valid_before) == valid_before;
     };
+    if (search && slide) {
+      validity(n, valid_before);
+      have_before = true;
+      const Index around = incidence.offsets[n + 1] - incidence.offsets[n];
+      const std::uint32_t all = around >= 32 ? ~0u : (1u << around) - 1;
+      if (valid_before != all) return 0;
+      return search_on_surface(n, x0, before, allowed) ? 2 : 0;
+    }
     if (search) return search_worst(n, x0, before, allowed) ? 2 : 0;
     Vec3 move = mean / count - x0;
     if (slide) {

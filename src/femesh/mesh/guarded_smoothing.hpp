@@ -11,7 +11,11 @@
 // it: to and from each neighbour and along the axes, steps of 1/4, 1/16, 1/64
 // of its mean edge); a trial is kept only if the worst scaled Jacobian of the
 // hexes around the node does not fall and no hex that was proven valid (27
-// positive Bernstein coefficients of its Jacobian) stops being so. So the mesh's
+// positive Bernstein coefficients of its Jacobian) stops being so. With
+// options.surface_search, surface nodes search as well, in their tangent
+// plane and put back on the surface, but only where every hex around them is
+// proven valid (next to invalid hexes such moves folded boundary quads over
+// each other). So the mesh's
 // minimum scaled Jacobian never decreases and a valid mesh stays valid.
 //
 // Sweeps are Gauss-Seidel by colour (nodes sharing a hex never move together),
@@ -36,6 +40,9 @@ struct GuardedSmoothOptions {
   double search_below = 0;
   // Only that search: the other nodes stay.
   bool search_only = false;
+  // Surface nodes search too (sliding on the surface, in its tangent plane),
+  // where every hex around them is proven valid.
+  bool surface_search = false;
 };
 
 struct GuardedSmoothReport {

@@ -11,30 +11,12 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
+#include "femesh/mesh/node_hex_incidence.hpp"
 
 namespace femesh {
 namespace {
 
 using Quads = std::vector<std::array<Index, 4>>;
-
-// For every node, the (quad, corner) pairs it is a corner of, in compressed rows.
-struct NodeQuads {
-  std::vector<Index> offsets;
-  std::vector<std::pair<Index, int>> uses;
-};
-
-NodeQuads node_quads(Index num_nodes, const Quads& quads) {
-  NodeQuads nq;
-  nq.offsets.assign(static_cast<size_t>(num_nodes) + 1, 0);
-  for (const auto& q : quads)
-    for (Index n : q) ++nq.offsets[n + 1];
-  for (Index n = 0; n < num_nodes; ++n) nq.offsets[n + 1] += nq.offsets[n];
-  nq.uses.resize(nq.offsets.back());
-  std::vector<Index> fill(nq.offsets.begin(), nq.offsets.end() - 1);
-  for (Index q = 0; q < static_cast<Index>(quads.size()); ++q)
-    for (int k = 0; k < 4; ++k) nq.uses[fill[quads[q][k]]++] = {q, k};
-  return nq;
-}
 
 // The sine of corner k of quad q in the quad's own plane (its diagonals'
 // normal), negative where that plane is turned over against the surface's
@@ -61,7 +43,7 @@ SurfaceQuadReport improve_surface_quads(const SurfaceConstraint& surface, const 
   if (options.sweeps < 0) throw InputError("surface quad sweeps", "must be >= 0");
   SurfaceQuadReport report;
   const Index num_nodes = static_cast<Index>(nodes.size());
-  const NodeQuads nq = node_quads(num_nodes, quads);
+  const NodeHexIncidence nq = node_cell_incidence(num_nodes, quads);
 
   // Each quad node's normal: the surface's under it, turned to agree with the
   // quads around it (whose winding is outwards even where the surface's
@@ -73,7 +55,7 @@ SurfaceQuadReport improve_surface_quads(const SurfaceConstraint& surface, const 
       if (nq.offsets[n] == nq.offsets[n + 1]) return;
       Vec3 around = Vec3::Zero();
       for (Index u = nq.offsets[n]; u < nq.offsets[n + 1]; ++u) {
-        const auto& c = quads[nq.uses[u].first];
+        const auto& c = quads[nq.slots[u] / 4];
         around += (nodes[c[2]] - nodes[c[0]]).cross(nodes[c[3]] - nodes[c[1]]);
       }
       const auto hit = surface.index.closest(nodes[n], triangle[n]);
@@ -89,7 +71,8 @@ SurfaceQuadReport improve_surface_quads(const SurfaceConstraint& surface, const 
   auto worst_at = [&](Index n) {
     double w = std::numeric_limits<double>::infinity();
     for (Index u = nq.offsets[n]; u < nq.offsets[n + 1]; ++u) {
-      const auto [q, k] = nq.uses[u];
+      const Index q = nq.slots[u] / 4;
+      const int k = nq.slots[u] % 4;
       for (int d : {0, 1, 3}) w = std::min(w, corner_sine(quads, q, (k + d) % 4, nodes, normal));
     }
     return w;
@@ -99,7 +82,7 @@ SurfaceQuadReport improve_surface_quads(const SurfaceConstraint& surface, const 
     double w = 1.0;
     for (Index n : which)
       for (Index u = nq.offsets[n]; u < nq.offsets[n + 1]; ++u) {
-        const Index q = nq.uses[u].first;
+        const Index q = nq.slots[u] / 4;
         if (seen[q]) continue;
         seen[q] = 1;
         for (int k = 0; k < 4; ++k) w = std::min(w, corner_sine(quads, q, k, nodes, normal));
@@ -139,7 +122,8 @@ SurfaceQuadReport improve_surface_quads(const SurfaceConstraint& surface, const 
               double edge = 0;
               int edges = 0;
               for (Index u = nq.offsets[n]; u < nq.offsets[n + 1]; ++u) {
-                const auto [q, k] = nq.uses[u];
+                const Index q = nq.slots[u] / 4;
+                const int k = nq.slots[u] % 4;
                 for (int d : {1, 3}) {
                   Vec3 e = nodes[quads[q][(k + d) % 4]] - nodes[n];
                   edge += e.norm();

@@ -153,6 +153,15 @@ MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstra
           return optimize_hexes(r.mesh, nullptr, none, options.interior_optimizer);
         });
       }
+      if (options.surface_search.sweeps > 0) {
+        // The worst hexes' nodes search, the surface nodes sliding where the
+        // hexes around them are all valid: the layer hexes on a poor surface
+        // quad can only gain by moving its nodes (the open phalanx 0.076 ->
+        // 0.154, the IA-FEMesh bone 0.098 -> 0.140).
+        r.layer.surface_search = log.run("search, surface nodes", [&] {
+          return guarded_smooth(r.mesh, surface, none, options.surface_search);
+        });
+      }
       if (options.interior_search.sweeps > 0) {
         // No surface: guarded_smooth holds every node_on_surface node.
         r.layer.search = log.run("search, surface fixed", [&] {

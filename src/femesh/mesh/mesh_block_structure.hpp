@@ -77,6 +77,10 @@ struct MeshingOptions {
   // worst hexes on the whole; this raises the minimum itself.
   GuardedSmoothOptions interior_search{.sweeps = 5, .search_below = 0.6};
   UntangleOptions untangle{};
+  // Before it, the same search with the surface nodes sliding on the surface
+  // (those with every hex around them valid; guarded_smoothing.hpp).
+  GuardedSmoothOptions surface_search{
+      .sweeps = 5, .search_below = 0.6, .search_only = true, .surface_search = true};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
   OptimizeOptions optimizer{};
@@ -131,6 +135,7 @@ struct BoundaryLayerReport {
   std::optional<OptimizeSummary> retry;    // then, if hexes were still invalid
   bool retry_kept = false;                 // ... kept: it left fewer invalid hexes
   std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
+  GuardedSmoothReport surface_search;      // then, surface nodes sliding (sweeps 0: did not run)
   GuardedSmoothReport search;              // last, surface fixed (sweeps 0: it did not run)
 };
 

@@ -88,6 +88,7 @@ nlohmann::json to_json(const BoundaryLayerReport& r) {
           {"retry", r.retry ? to_json(*r.retry) : nlohmann::json(nullptr)},
           {"retry_kept", r.retry_kept},
           {"interior", r.interior ? to_json(*r.interior) : nlohmann::json(nullptr)},
+          {"surface_search", to_json(r.surface_search)},
           {"search", to_json(r.search)}};
 }
 
