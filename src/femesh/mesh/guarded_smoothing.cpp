@@ -57,7 +57,8 @@ double mesh_min_scaled_jacobian(const HexMesh& mesh) {
 // corner the edge makes.
 class SharpEdges {
  public:
-  explicit SharpEdges(const TriangleSurface& s) : surface_(s) {
+  explicit SharpEdges(const SurfaceConstraint& c) : constraint_(c), surface_(c.surface) {
+    const TriangleSurface& s = c.surface;
     std::unordered_map<std::uint64_t, std::pair<Index, int>> first;  // edge: triangle, count
     for (Index t = 0; t < s.num_triangles(); ++t)
       for (int e = 0; e < 3; ++e) {
@@ -86,13 +87,7 @@ class SharpEdges {
     return false;
   }
 
-  Vec3 normal(Index t) const {
-    if (t < 0) return Vec3::Zero();
-    const Tri& tri = surface_.triangles[t];
-    const auto& x = surface_.points;
-    const Vec3 n = (x[tri[1]] - x[tri[0]]).cross(x[tri[2]] - x[tri[0]]);
-    return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
-  }
+  Vec3 normal(Index t) const { return constraint_.triangle_normal(t); }
 
   static constexpr double kCos45 = 0.70710678118654752;
 
@@ -101,6 +96,7 @@ class SharpEdges {
     if (a > b) std::swap(a, b);
     return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
   }
+  const SurfaceConstraint& constraint_;
   const TriangleSurface& surface_;
   std::unordered_set<std::uint64_t> sharp_;
 };
@@ -204,7 +200,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   // where every hex around the node is proven valid (the folds of the comment
   // above were next to invalid hexes).
   std::optional<SharpEdges> sharp;
-  if (options.surface_search && surface != nullptr) sharp.emplace(surface->surface);
+  if (options.surface_search && surface != nullptr) sharp.emplace(*surface);
   auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
     const auto at = surface->index.closest(x0);
     if (sharp->on_sharp_edge(at.point, at.triangle)) return false;

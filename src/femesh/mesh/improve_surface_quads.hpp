@@ -5,13 +5,13 @@
 // corner angles of 170-180 degrees: the three block edges land on the surface
 // almost in line. A hex standing on such a quad can be no better than the
 // quad's sine at its worst corner, whatever the interior does, so the
-// boundary layer and the optimizer inherit it (the phalanx O-grid's minimum
-// scaled Jacobian was 0.013 for that reason alone).
+// boundary layer and the optimizer inherit it.
 //
 // This pass moves the nodes in `which` on the surface, one at a time, to
 // raise the worst corner of the quads around them. A corner's quality is the
-// sine of its angle, signed by the surface's normal at the corner's node
-// (negative where the quad is folded over on the surface): the 2D scaled
+// sine of its angle in the quad's plane (its diagonals' normal), negative at a
+// reflex corner or where that plane is turned over against the surface's
+// normal at the node (a quad folded over on the surface): the 2D scaled
 // Jacobian, measured on the bone. A node whose worst corner is below
 // `search_below` tries moves in its tangent plane (8 directions and towards
 // each neighbour, at 1/4, 1/16 and 1/64 of its mean edge), each put back on

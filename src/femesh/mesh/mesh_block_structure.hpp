@@ -6,11 +6,16 @@
 // barrier energy over whole regions; on by default) -> the boundary layer
 // (pillowing, insert_boundary_layer: on by default) and, on the layered mesh,
 // untangling and optimization again with every surface node sliding ->
-// quality-guarded smoothing of every node -> the worst hexes improved once more with the surface
-// fixed (the volume is what the boundary encloses, so it cannot change) -> Verdict quality. The
-// repair stages need a surface: without one the blocks are meshed as they stand. Validity is det J
-// > 0 in the whole element (the 27 Bernstein coefficients); what is left invalid becomes a warning,
-// not an error.
+// quality-guarded smoothing of every node -> the worst hexes improved once
+// more with the surface fixed (the volume is what the boundary encloses, so
+// it cannot change) -> the worst hexes' nodes searched, surface nodes sliding
+// where their hexes are valid, then with the surface fixed -> if hexes are
+// left invalid, all of it once more from surface quads whose worst angles
+// were opened, kept if it leaves none (fallback_surface_quads) -> Verdict
+// quality. The repair stages need a surface: without one the blocks are
+// meshed as they stand. Validity is det J > 0 in the whole element (the 27
+// Bernstein coefficients); what is left invalid becomes a warning, not an
+// error.
 //
 // Optimization keeps the structure vertices and the feature-edge nodes where
 // they are and lets every other surface node slide on the surface. If hexes
@@ -76,11 +81,11 @@ struct MeshingOptions {
   // their worst hex (guarded_smoothing.hpp): the barrier energy improves the
   // worst hexes on the whole; this raises the minimum itself.
   GuardedSmoothOptions interior_search{.sweeps = 5, .search_below = 0.6};
-  UntangleOptions untangle{};
   // Before it, the same search with the surface nodes sliding on the surface
   // (those with every hex around them valid; guarded_smoothing.hpp).
   GuardedSmoothOptions surface_search{
       .sweeps = 5, .search_below = 0.6, .search_only = true, .surface_search = true};
+  UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
   OptimizeOptions optimizer{};
