@@ -27,7 +27,7 @@ std::filesystem::path shared_data() {
 
 // The phalanx's oriented block split in three along its long axis, seeded at h.
 BlockStructure three_blocks(const TriangleSurface& surface, double h) {
-  const FittedBlock fitted = fit_block(surface, {.oriented = true});
+  const FittedBlock fitted = fit_block(surface, {.alignment = BlockAlignment::principal});
   BlockStructure s;
   Block b;
   for (int c = 0; c < 8; ++c) b.vertices[c] = s.add_vertex({fitted.corners[c], false});

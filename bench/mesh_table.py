@@ -2,7 +2,7 @@
 """The table of docs/benchmarks.md: every shared surface, default and O-grid.
 
   /usr/bin/python3 bench/mesh_table.py [--femesh build/femesh] [--data DIR]
-      [--configs default,ogrid,ogrid_oriented] [--surfaces name,...] [-- EXTRA femesh mesh args]
+      [--configs default,ogrid,axis_aligned,ogrid_axis_aligned] [--surfaces name,...] [-- EXTRA femesh mesh args]
 
 Runs `femesh mesh SURFACE --scale S [options] -o OUT.vtu --json` and reads,
 from the JSON: hexes, hexes not proven valid before and after optimization,
@@ -38,7 +38,12 @@ SURFACES = [  # name, file, scale
 CONFIGS = {
     "default": [],
     "ogrid": ["--ogrid"],
+    "axis_aligned": ["--axis-aligned"],
+    "ogrid_axis_aligned": ["--ogrid", "--axis-aligned"],
+    "oriented": ["--oriented"],
     "ogrid_oriented": ["--ogrid", "--oriented"],
+    "harmonic": ["--interior", "harmonic"],
+    "ogrid_harmonic": ["--ogrid", "--interior", "harmonic"],
 }
 
 
@@ -91,14 +96,14 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--femesh", default="build/femesh")
     ap.add_argument("--data", default="../shared/data/surfaces")
-    ap.add_argument("--configs", default="default,ogrid,ogrid_oriented")
+    ap.add_argument("--configs", default="default,ogrid,axis_aligned,ogrid_axis_aligned")
     ap.add_argument("--surfaces", default="")
     ap.add_argument("extra", nargs="*")
     a = ap.parse_args()
     wanted = set(a.surfaces.split(",")) if a.surfaces else None
-    print("| surface | options | hexes | invalid before → after | min SJ before → after | "
+    print("| surface | options | block | hexes | invalid before → after | min SJ before → after | "
           "mean SJ before → after | max distance / diagonal | volume | time (s) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, file, scale in SURFACES:
@@ -135,6 +140,7 @@ def main():
                     vol_ratio = volume / info["enclosed_volume"]
                 row = {
                     "surface": name, "options": " ".join(opts) or "default",
+                    "block": j["block"].get("alignment", "?"),
                     "hexes": j["mesh"]["hexes"],
                     "invalid_before": o["invalid_before"] if ff else None,
                     "invalid_after": q["num_invalid"],
@@ -148,7 +154,7 @@ def main():
 
                 def f(x, fmt):
                     return "–" if x is None else format(x, fmt)
-                print(f"| {name} | {row['options']} | {row['hexes']} | "
+                print(f"| {name} | {row['options']} | {row['block']} | {row['hexes']} | "
                       f"{f(row['invalid_before'], 'd')} → {row['invalid_after']} | "
                       f"{f(row['min_sj_before'], '.3f')} → {row['min_sj_after']:.3f} | "
                       f"{f(row['mean_sj_before'], '.3f')} → {row['mean_sj_after']:.3f} | "

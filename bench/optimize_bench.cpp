@@ -34,7 +34,7 @@ void optimize_phalanx(benchmark::State& state) {
   const bool oriented = state.range(0) != 0;
   const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
   MeshSurfaceOptions options;
-  options.block.oriented = oriented;
+  options.block.alignment = oriented ? BlockAlignment::principal : BlockAlignment::axes;
   options.seeds.element_size = oriented ? 0.38 : 0.45;
   PhaseLog log;
   const MeshSurfaceResult meshed = mesh_surface(loaded.surface, options, log);

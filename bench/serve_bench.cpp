@@ -37,7 +37,7 @@ class BenchProject {
     write_surface_stl(stl, make_sample_phalanx({.length = 40.0, .resolution = 128}));
     SeedOptions seeds;
     seeds.element_size = element_size;
-    ProjectFile p = new_project_from_surface(stl, 1.0, {.oriented = true}, seeds);
+    ProjectFile p = new_project_from_surface(stl, 1.0, {.alignment = BlockAlignment::principal}, seeds);
     p.surface = "phalanx.stl";
     write_project(dir_ / "phalanx.femesh.json", p);
     session_ = std::make_unique<EditorSession>(dir_ / "phalanx.femesh.json");

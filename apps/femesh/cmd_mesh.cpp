@@ -24,7 +24,7 @@ struct MeshArgs {
   double scale = 1.0;
   std::string divisions;
   double element_size = 0;
-  bool oriented = false;
+  AlignmentFlags alignment;
   double padding = 0;
   int smooth = SmoothOptions{}.iterations;
   int interior_smooth = MultiblockMeshOptions{}.interior.max_iterations;
@@ -36,7 +36,7 @@ struct MeshArgs {
   std::string element_type = "C3D8";
   std::vector<std::string> skins;
   bool skin_triangles = false;
-  std::string interior = "harmonic";
+  std::string interior = "elliptic";
   std::string projection = "closest";
   int guarded = 0;
   bool ogrid = false;
@@ -58,17 +58,19 @@ void run_mesh(const MeshArgs& a) {
       log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
 
   MeshSurfaceOptions options;
-  options.block = {.oriented = a.oriented, .padding = a.padding};
+  options.block = {.alignment = a.alignment.value(), .padding = a.padding};
   options.seeds.max_hexes = a.max_elements;
   if (!a.divisions.empty()) options.seeds.divisions = parse_divisions(a.divisions);
   if (a.element_size != 0) options.seeds.element_size = a.element_size;
   options.meshing.mesh.smooth.iterations = a.smooth;
   options.meshing.mesh.interior.max_iterations = a.interior_smooth;
-  if (a.interior == "elliptic") {
+  if (a.interior == "harmonic") {
+    options.meshing.mesh.interior_method = InteriorMethod::harmonic;
+  } else if (a.interior == "elliptic") {
     options.meshing.mesh.interior_method = InteriorMethod::elliptic;
   } else if (a.interior == "transfinite") {
     options.meshing.mesh.interior_method = InteriorMethod::transfinite;
-  } else if (a.interior != "harmonic") {
+  } else {
     throw InputError("--interior", "unknown method \"" + a.interior +
                                        "\"; valid: harmonic, elliptic, transfinite");
   }
@@ -123,8 +125,10 @@ void run_mesh(const MeshArgs& a) {
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
   } else {
-    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}), {:.2f} s\n", a.surface, r.mesh.num_nodes(),
-               r.mesh.num_hexes(), r.divisions[0], r.divisions[1], r.divisions[2],
+    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}, block along {}), {:.2f} s\n", a.surface,
+               r.mesh.num_nodes(), r.mesh.num_hexes(), r.divisions[0], r.divisions[1],
+               r.divisions[2],
+               r.block.alignment == BlockAlignment::principal ? "the principal axes" : "x, y, z",
                log.total_seconds());
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
@@ -148,7 +152,7 @@ void register_mesh(CLI::App& app) {
   cmd->add_option("--element-size", args->element_size,
                   "Target element size H: each axis gets ceil(length / H) elements")
       ->excludes("--divisions");
-  cmd->add_flag("--oriented", args->oriented, "Align the block with the surface's principal axes");
+  add_alignment_flags(*cmd, args->alignment);
   cmd->add_option("--padding", args->padding, "Grow the block by P on every side (surface units)");
   cmd->add_option("--smooth", args->smooth,
                   "At most N smoothing sweeps of the surface nodes (0: projection only)")

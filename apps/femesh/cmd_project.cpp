@@ -38,7 +38,7 @@ struct NewArgs {
   std::string blocks;
   std::string output;
   double scale = 1.0;
-  bool oriented = false;
+  AlignmentFlags alignment;
   double padding = 0;
   std::string divisions;
   double element_size = 0;
@@ -62,8 +62,8 @@ void run_new(const NewArgs& a) {
     seeds.max_hexes = a.max_elements;
     if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
     if (a.element_size != 0) seeds.element_size = a.element_size;
-    p = new_project_from_surface(a.surface, a.scale, {.oriented = a.oriented, .padding = a.padding},
-                                 seeds);
+    p = new_project_from_surface(a.surface, a.scale,
+                                 {.alignment = a.alignment.value(), .padding = a.padding}, seeds);
   }
   if (p.surface) {
     p.name = part_name_for_surface(*p.surface);
@@ -487,8 +487,9 @@ void register_project(CLI::App& app) {
   CLI::Option* blocks =
       cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");
   cmd->add_option("--scale", na->scale, "Multiply surface coordinates by S (1000: m to mm)");
-  cmd->add_flag("--oriented", na->oriented, "Align the block with the surface's principal axes")
-      ->excludes(blocks);
+  const auto [oriented, axis_aligned] = add_alignment_flags(*cmd, na->alignment);
+  oriented->excludes(blocks);
+  axis_aligned->excludes(blocks);
   cmd->add_option("--padding", na->padding, "Grow the block by P on every side")->excludes(blocks);
   CLI::Option* div =
       cmd->add_option("--divisions", na->divisions, "Elements per block axis: N or I,J,K")
@@ -501,7 +502,7 @@ void register_project(CLI::App& app) {
   cmd->add_flag("--force", na->force, "Overwrite an existing project file");
   add_common_flags(*cmd, na->flags);
   cmd->footer(
-      "Example: femesh project new bone.vtp --scale 1000 --oriented --element-size 1 -o "
+      "Example: femesh project new bone.vtp --scale 1000 --element-size 1 -o "
       "bone.femesh.json\nThe surface path is stored relative to the project file.");
   cmd->callback([na] { run_new(*na); });
 

@@ -139,7 +139,7 @@ struct ModelArgs {
   // parts
   std::string surface_file, divisions, element_type;
   double scale = 1, padding = 0, element_size = 0;
-  bool oriented = false;
+  AlignmentFlags alignment;
 };
 
 // What a verb did, for the summary and the mesh check.
@@ -270,13 +270,14 @@ void register_part(CLI::App& project) {
   VerbApp v = add_verb(
       *part, "add", "Add a part: one block around a surface, meshed on its own",
       "Example: femesh project part add p.femesh.json --name lunate --surface lunate.vtp --scale "
-      "1000 --oriented --element-size 1",
+      "1000 --element-size 1",
       [](ProjectFile& p, const ModelArgs& a) {
         SeedOptions seeds;
         if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
         if (a.element_size != 0) seeds.element_size = a.element_size;
         ProjectFile q = new_project_from_surface(
-            a.surface_file, a.scale, {.oriented = a.oriented, .padding = a.padding}, seeds);
+            a.surface_file, a.scale, {.alignment = a.alignment.value(), .padding = a.padding},
+            seeds);
         ProjectPart part = static_cast<const ProjectPart&>(q);
         part.name = a.name.empty() ? part_name_for_surface(a.surface_file) : a.name;
         part.surface = path_for_project(a.surface_file, a.project);
@@ -302,7 +303,7 @@ void register_part(CLI::App& project) {
   v.app->add_option("--surface", v.args->surface_file, "Surface file: .stl .obj .ply .vtk .vtp")
       ->required();
   v.app->add_option("--scale", v.args->scale, "Multiply surface coordinates by S (1000: m to mm)");
-  v.app->add_flag("--oriented", v.args->oriented, "Align the block with the principal axes");
+  add_alignment_flags(*v.app, v.args->alignment);
   v.app->add_option("--padding", v.args->padding, "Grow the block by P on every side");
   v.app->add_option("--divisions", v.args->divisions, "Elements per block axis: N or I,J,K");
   v.app->add_option("--element-size", v.args->element_size, "Target element size H");

@@ -38,7 +38,7 @@ struct ServeArgs {
   double max_body_mib = 16;
   // A new project from a surface:
   double scale = 1.0;
-  bool oriented = false;
+  AlignmentFlags alignment;
   double element_size = 0;
   CommonFlags flags;
 };
@@ -58,7 +58,8 @@ fs::path create_project_for_surface(const ServeArgs& a) {
   }
   SeedOptions seeds;
   if (a.element_size > 0) seeds.element_size = a.element_size;
-  ProjectFile p = new_project_from_surface(surface, a.scale, {.oriented = a.oriented}, seeds);
+  ProjectFile p =
+      new_project_from_surface(surface, a.scale, {.alignment = a.alignment.value()}, seeds);
   p.name = part_name_for_surface(*p.surface);
   p.surface = path_for_project(*p.surface, project);
   write_project(project, p);
@@ -163,8 +164,7 @@ void register_serve(CLI::App& app) {
   cmd->add_option("--max-body", args->max_body_mib, "Largest request body, in MiB")
       ->capture_default_str();
   cmd->add_option("--scale", args->scale, "With a surface: multiply its coordinates by S");
-  cmd->add_flag("--oriented", args->oriented,
-                "With a surface: align the block with its principal axes");
+  add_alignment_flags(*cmd, args->alignment);
   cmd->add_option("--element-size", args->element_size, "With a surface: target element size H");
   add_common_flags(*cmd, args->flags);
   cmd->footer(

@@ -36,8 +36,10 @@ TEST(BlocksFitBlock, AxisAlignedIsTheBoundingBoxWithPadding) {
 TEST(BlocksFitBlock, OrientedFollowsARotatedBox) {
   const Mat3 rot = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const TriangleSurface s = box_surface({6, 3, 1.5}, rot);
-  const FittedBlock aligned = fit_block(s, {});
-  const FittedBlock oriented = fit_block(s, {.oriented = true});
+  const FittedBlock aligned = fit_block(s, {.alignment = BlockAlignment::axes});
+  const FittedBlock oriented = fit_block(s, {.alignment = BlockAlignment::principal});
+  EXPECT_EQ(aligned.alignment, BlockAlignment::axes);
+  EXPECT_EQ(oriented.alignment, BlockAlignment::principal);
   // The oriented block has the box's own extents (in some axis order); the
   // axis-aligned one is larger.
   std::array<double, 3> e{oriented.extent[0], oriented.extent[1], oriented.extent[2]};
@@ -48,6 +50,27 @@ TEST(BlocksFitBlock, OrientedFollowsARotatedBox) {
   EXPECT_GT(aligned.extent.prod(), 1.2 * oriented.extent.prod());
   EXPECT_GT(block_orientation(oriented.corners), 0);
   EXPECT_NEAR(oriented.axes.determinant(), 1.0, 1e-12);
+}
+
+TEST(BlocksFitBlock, TighterTakesTheSmallerBoxAndAxesOnATie) {
+  // Rotated: the oriented box is the box itself, far smaller than the bounding box.
+  const Mat3 rot = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const FittedBlock rotated = fit_block(box_surface({6, 3, 1.5}, rot), {});
+  EXPECT_EQ(rotated.alignment, BlockAlignment::principal);
+  EXPECT_NEAR(rotated.extent.prod(), 6 * 3 * 1.5, 1e-9);
+  // Axis-aligned already: the same volume both ways, so the bounding box,
+  // with the identity frame exactly.
+  const FittedBlock aligned = fit_block(box_surface({3, 2, 1}, Mat3::Identity()), {});
+  EXPECT_EQ(aligned.alignment, BlockAlignment::axes);
+  EXPECT_EQ(aligned.axes, Mat3::Identity());
+  // Slightly rotated (the oriented box 1 % smaller, under kTighterBy): the bounding box.
+  const Mat3 tilt = Eigen::AngleAxisd(0.003, Vec3(0, 0, 1)).toRotationMatrix();
+  const FittedBlock tilted = fit_block(box_surface({3, 2, 1}, tilt), {});
+  const FittedBlock tilted_box =
+      fit_block(box_surface({3, 2, 1}, tilt), {.alignment = BlockAlignment::principal});
+  ASSERT_GT(tilted_box.extent.prod(), (1 - kTighterBy) * tilted.extent.prod());
+  EXPECT_EQ(tilted.alignment, BlockAlignment::axes);
+  EXPECT_STREQ(alignment_name(BlockAlignment::tighter), "tighter");
 }
 
 TEST(BlocksFitBlock, RejectsEmptySurfaceAndNegativePadding) {

@@ -240,11 +240,20 @@ class GoodInput(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("warning", p.stderr)
             self.assertIn("boundary edge", p.stderr)
-            # Its first build leaves hexes invalid at the hole's rim; the
-            # fallback's second build leaves none, and the summary says so.
+            self.assertIn("block along the principal axes", p.stdout)
+            self.assertNotIn("elements are invalid", p.stderr)
+            self.assertNotIn("meshed again", p.stdout)
+            # With the axis-aligned box and the harmonic interior (the
+            # defaults until 2026-12-15) its first build leaves hexes invalid
+            # at the hole's rim; the fallback's second build leaves none, and
+            # the summary says so.
+            old = ("--axis-aligned", "--interior", "harmonic")
+            p = femesh("mesh", surface, "--scale", "1000", *old, "-o", os.path.join(d, "o.vtu"))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("block along x, y, z", p.stdout)
             self.assertRegex(p.stdout, r"\d+ invalid: meshed again .*: 0 invalid \(kept\)")
             self.assertNotIn("elements are invalid", p.stderr)
-            p = femesh("mesh", surface, "--scale", "1000", "--no-fallback", "--json", "-q",
+            p = femesh("mesh", surface, "--scale", "1000", *old, "--no-fallback", "--json", "-q",
                        "-o", os.path.join(d, "o.vtu"))
             self.assertEqual(p.returncode, 0, p.stderr)
             j = json.loads(p.stdout)

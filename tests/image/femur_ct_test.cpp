@@ -20,7 +20,7 @@ const HexMesh& femur_mesh() {
   static const HexMesh mesh = [] {
     const LoadedSurface s = read_surface(kData / "surfaces/ct_femur_right.stl");
     MeshSurfaceOptions options;
-    options.block.oriented = true;
+    options.block.alignment = BlockAlignment::principal;
     options.seeds.element_size = 4.5;
     PhaseLog log;
     return mesh_surface(s.surface, options, log).mesh;

@@ -39,7 +39,7 @@ TEST_P(MeshBone, IsValidConformingAndOnTheSurface) {
   const LoadedSurface loaded = read_surface(path, {.scale = GetParam().scale});
   PhaseLog log;
   MeshSurfaceOptions options;
-  options.block.oriented = true;
+  options.block.alignment = BlockAlignment::principal;
   options.seeds.element_size = GetParam().element_size;
   if (GetParam().ogrid) options.ogrid = OGrid{};
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);

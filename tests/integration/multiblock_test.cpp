@@ -65,7 +65,7 @@ TEST(MultiblockMesh, PhalanxInThreeStackedBlocksIsValidAndOnTheSurface) {
   const auto path = kData / "surfaces" / "phalanx_index_proximal.vtp";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
   const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
-  const FittedBlock fitted = fit_block(loaded.surface, {.oriented = true});
+  const FittedBlock fitted = fit_block(loaded.surface, {.alignment = BlockAlignment::principal});
   // One block around the bone, split twice along its long axis.
   BlockStructure s;
   Block b;

@@ -213,7 +213,7 @@ TEST(MeshGuardedSmoothing, RaisesTheWorstElementOfABoneMeshOnItsSurface) {
   const LoadedSurface loaded = read_surface(path, {.scale = 1000.0});
   PhaseLog log;
   MeshSurfaceOptions options;
-  options.block.oriented = true;
+  options.block.alignment = BlockAlignment::principal;
   options.seeds.element_size = 1.5;
   MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   const ClosestPointIndex index(loaded.surface);

@@ -325,6 +325,10 @@ TEST(OptimizeHexes, RepairsThePhalanxThatNodeWiseUntanglingLeavesInvalid) {
   MeshSurfaceOptions options;
   options.meshing.optimize = false;        // the pipeline's own call is what this test checks
   options.meshing.boundary_layer = false;  // the blocks' own hexes, as the node-wise pass left them
+  // The axis-aligned box and the harmonic interior, where that pass leaves
+  // folds (the default tighter box and elliptic interior leave none).
+  options.block.alignment = BlockAlignment::axes;
+  options.meshing.mesh.interior_method = InteriorMethod::harmonic;
   MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   ASSERT_GT(r.untangle.num_inverted_after, 0) << "the node-wise pass no longer leaves a fold here";
   const ClosestPointIndex index(loaded.surface);

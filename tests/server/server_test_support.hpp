@@ -78,7 +78,7 @@ inline std::filesystem::path write_phalanx_project(
   write_surface_stl(stl, make_sample_phalanx({.length = 40.0, .resolution = 32}));
   SeedOptions seeds;
   seeds.element_size = element_size;
-  ProjectFile p = new_project_from_surface(stl, 1.0, {.oriented = true}, seeds);
+  ProjectFile p = new_project_from_surface(stl, 1.0, {.alignment = BlockAlignment::principal}, seeds);
   p.name = "phalanx";
   p.surface = path_for_project(stl, dir / name);
   p.meshing = {{"smooth", 20}, {"interior_smooth", 50}};

@@ -204,7 +204,7 @@ Bone mesh_bone(const std::string& file, double element_size) {
   Bone b;
   b.surface = read_surface(path, {.scale = 1000}).surface;
   MeshSurfaceOptions options;
-  options.block.oriented = true;
+  options.block.alignment = BlockAlignment::principal;
   options.seeds.element_size = element_size;
   PhaseLog log;
   b.mesh = mesh_surface(b.surface, options, log).mesh;

@@ -51,7 +51,35 @@ Mat3 principal_axes(const TriangleSurface& s) {
   return ordered;
 }
 
+// The surface's bounds in the frame of `axes` (columns), grown by padding.
+Bounds local_bounds(const TriangleSurface& surface, const Mat3& axes, double padding) {
+  Bounds local;
+  for (const Tri& t : surface.triangles) {
+    for (Index v : t) local.add(axes.transpose() * surface.points[v]);
+  }
+  local.min.array() -= padding;
+  local.max.array() += padding;
+  return local;
+}
+
+double volume(const Bounds& b) {
+  const Vec3 s = b.size();
+  return s.x() * s.y() * s.z();
+}
+
 }  // namespace
+
+const char* alignment_name(BlockAlignment a) {
+  switch (a) {
+    case BlockAlignment::tighter:
+      return "tighter";
+    case BlockAlignment::axes:
+      return "axes";
+    case BlockAlignment::principal:
+      return "principal";
+  }
+  return "?";
+}
 
 FittedBlock fit_block(const TriangleSurface& surface, const FitBlockOptions& options) {
   if (surface.triangles.empty()) throw InputError("surface", "has no triangles to fit a block to");
@@ -59,13 +87,20 @@ FittedBlock fit_block(const TriangleSurface& surface, const FitBlockOptions& opt
     throw InputError("--padding", "must be a finite distance >= 0");
   }
   FittedBlock block;
-  block.axes = options.oriented ? principal_axes(surface) : Mat3::Identity();
-  Bounds local;  // bounds in the block's frame
-  for (const Tri& t : surface.triangles) {
-    for (Index v : t) local.add(block.axes.transpose() * surface.points[v]);
+  block.alignment = options.alignment == BlockAlignment::principal ? BlockAlignment::principal
+                                                                   : BlockAlignment::axes;
+  block.axes =
+      block.alignment == BlockAlignment::principal ? principal_axes(surface) : Mat3::Identity();
+  Bounds local = local_bounds(surface, block.axes, options.padding);
+  if (options.alignment == BlockAlignment::tighter) {
+    const Mat3 principal = principal_axes(surface);
+    const Bounds oriented = local_bounds(surface, principal, options.padding);
+    if (volume(oriented) < (1.0 - kTighterBy) * volume(local)) {
+      block.alignment = BlockAlignment::principal;
+      block.axes = principal;
+      local = oriented;
+    }
   }
-  local.min.array() -= options.padding;
-  local.max.array() += options.padding;
   block.extent = local.size();
   for (int c = 0; c < 8; ++c) {
     Vec3 p;

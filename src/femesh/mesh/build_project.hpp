@@ -15,7 +15,7 @@
 //   "guarded_smooth"  int >= 0, sweeps of quality-guarded smoothing (default 0)
 //   "optimize"        bool, untangle and improve by optimize_hexes (default true;
 //                     surface only)
-//   "interior"        "harmonic" (default), "elliptic" or "transfinite"
+//   "interior"        "elliptic" (default), "harmonic" or "transfinite"
 //   "boundary_layer"  bool, pillow the fitted mesh: one layer of hexes along the
 //                     surface, then untangle and optimize again (default true;
 //                     surface only; mesh_block_structure.hpp)

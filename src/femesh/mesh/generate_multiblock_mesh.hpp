@@ -38,9 +38,13 @@
 namespace femesh {
 
 // How interior nodes are placed after transfinite interpolation (with a surface).
+// Elliptic is the default: Winslow's interior does not fold where the
+// harmonic one does over a concave stretch of the surface (the CT femur's
+// intercondylar notch: 18 hexes left invalid at the end of the pipeline with
+// the harmonic interior, none with the elliptic; docs/benchmarks.md).
 enum class InteriorMethod {
   transfinite,  // as interpolated
-  harmonic,     // discrete harmonic positions (converged Laplacian), the default
+  harmonic,     // discrete harmonic positions (converged Laplacian)
   elliptic,     // harmonic, then Winslow's elliptic equations (winslow_nodes.hpp)
 };
 
@@ -63,7 +67,7 @@ struct MultiblockMeshOptions {
   SurfaceQuadOptions surface_quads{.sweeps = 0};
   Projection projection = Projection::closest_point;
   double line_core = 0.5;  // along_grid_lines, blocks with no inside face opposite
-  InteriorMethod interior_method = InteriorMethod::harmonic;
+  InteriorMethod interior_method = InteriorMethod::elliptic;
   HarmonicOptions interior{.max_iterations = 200, .tolerance = 1e-2};
   WinslowOptions winslow{};
 };

@@ -53,8 +53,8 @@ double mesh_min_scaled_jacobian(const HexMesh& mesh) {
 
 // The surface's sharp edges: those whose two triangles' normals are more than
 // 45 degrees apart (a box's, an implant's), and boundary edges. A surface node
-// on one stays put in the surface search: sliding it off would cut the
-// corner the edge makes.
+// on one stays put, in the Laplacian moves and in the surface search: sliding
+// it off would cut the corner the edge makes.
 class SharpEdges {
  public:
   explicit SharpEdges(const SurfaceConstraint& c) : constraint_(c), surface_(c.surface) {
@@ -200,7 +200,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   // where every hex around the node is proven valid (the folds of the comment
   // above were next to invalid hexes).
   std::optional<SharpEdges> sharp;
-  if (options.surface_search && surface != nullptr) sharp.emplace(*surface);
+  if (surface != nullptr) sharp.emplace(*surface);
   auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
     const auto at = surface->index.closest(x0);
     if (sharp->on_sharp_edge(at.point, at.triangle)) return false;
@@ -277,13 +277,25 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     }
     if (search) return search_worst(n, x0, before, allowed) ? 2 : 0;
     Vec3 move = mean / count - x0;
+    ClosestPointIndex::Hit at{};
+    Vec3 normal = Vec3::Zero();
     if (slide) {
-      const Vec3 normal = surface->normal_at(x0);
+      // As in the search: a node on a sharp edge stays, and a move that
+      // lands past a crease does not count (a box meshed at 3 x 3 x 6 lost
+      // 0.06 % of its volume to an edge node that slid one quarter of an
+      // element onto a face, and CalculiX's compression reaction as much).
+      at = surface->index.closest(x0);
+      if (sharp->on_sharp_edge(at.point, at.triangle)) return 0;
+      normal = sharp->normal(at.triangle);
       move -= move.dot(normal) * normal;
     }
     for (double t : {1.0, 0.5, 0.25}) {
       Vec3 trial = x0 + t * move;
-      if (slide) trial = surface->closest(trial);
+      if (slide) {
+        const auto hit = surface->index.closest(trial, at.triangle);
+        if (sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45) continue;
+        trial = hit.point;
+      }
       mesh.nodes[n] = trial;
       if (local_min(n) >= before && allowed(trial)) return trial != x0 ? 1 : 0;
       mesh.nodes[n] = x0;

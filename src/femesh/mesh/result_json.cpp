@@ -110,7 +110,8 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   for (const Vec3& c : r.block.corners) corners.push_back(vec_json(c));
   nlohmann::json axes = nlohmann::json::array();
   for (int a = 0; a < 3; ++a) axes.push_back(vec_json(r.block.axes.col(a)));
-  j["block"] = {{"corners", corners},
+  j["block"] = {{"alignment", alignment_name(r.block.alignment)},
+                {"corners", corners},
                 {"axes", axes},
                 {"extent", vec_json(r.block.extent)},
                 {"divisions", {r.divisions[0], r.divisions[1], r.divisions[2]}}};
