@@ -215,6 +215,9 @@ TEST(ServerSession, ABuildWithASurfaceMatchesBuildProject) {
   EXPECT_FALSE(draft.build->result.optimize.ran);
   EXPECT_FALSE(draft.build->result.layer.inserted);
   EXPECT_TRUE(full.build->result.layer.inserted);
+  // ... and Winslow's interior (the full build's default) for the harmonic one.
+  EXPECT_EQ(draft.build->result.elliptic.iterations, 0);
+  EXPECT_GT(full.build->result.elliptic.iterations, 0);
   EXPECT_EQ(
       draft.build->result.mesh.num_hexes() + static_cast<Index>(draft.build->boundary.quads.size()),
       full.build->result.mesh.num_hexes());

@@ -357,6 +357,12 @@ BuildOutcome EditorSession::build(const BuildRequest& request) {
     // of the hexes: 1.2 s instead of 0.7 s for a draft of 10^5 hexes).
     options.optimize = false;
     options.boundary_layer = false;
+    // Nor Winslow's interior after the harmonic one: it more than doubles a
+    // draft of 10^5 hexes (335 -> 806 ms) and moves only interior nodes,
+    // which the full build after the gesture places.
+    if (options.mesh.interior_method == InteriorMethod::elliptic) {
+      options.mesh.interior_method = InteriorMethod::harmonic;
+    }
   }
   // PhaseLog notes "<phase> ..." when a phase starts and "<phase> done (...)"
   // when it ends: the running phases are a stack.
