@@ -204,7 +204,42 @@ TEST(MeshGuardedSmoothing, SurfaceSearchKeepsNodesOnSharpEdges) {
       t.mesh, &surface, t.fixed,
       {.sweeps = 10, .search_below = 0.9, .search_only = true, .surface_search = true});
   EXPECT_GT(r.moves, 0);
-  for (Index n : rim) EXPECT_EQ(t.mesh.nodes[n], start.nodes[n]) << "rim node " << n;
+  // Each rim node stays on its side of the rim (it may slide along it), and
+  // the four corners stay put.
+  for (Index n : rim) {
+    const Vec3 &x = t.mesh.nodes[n], &x0 = start.nodes[n];
+    EXPECT_EQ(x.z(), 6.0);
+    for (int a = 0; a < 2; ++a)
+      if (x0[a] == 0 || x0[a] == 6) EXPECT_EQ(x[a], x0[a]) << "rim node " << n << " left the rim";
+  }
+  for (Index c : {g.node(0, 0, 6), g.node(6, 0, 6), g.node(6, 6, 6), g.node(0, 6, 6)})
+    EXPECT_EQ(t.mesh.nodes[c], start.nodes[c]) << "corner " << c;
+}
+
+TEST(MeshGuardedSmoothing, NodesCrowdedOnASharpEdgeSpreadAlongIt) {
+  // As above, with two rim nodes of the side y = 0 pushed together: the
+  // Laplacian moves and the search slide them apart along the rim, and no
+  // rim node leaves it.
+  TopOnPlane t = top_on_plane(0.0);
+  t.plane.points = {Vec3(0, 0, 6), Vec3(6, 0, 6), Vec3(6, 6, 6), Vec3(0, 6, 6)};
+  const BlockGrid g{{6, 6, 6}};
+  for (Index j = 0; j <= 6; ++j)
+    for (Index i = 0; i <= 6; ++i)
+      if (i == 0 || j == 0 || i == 6 || j == 6) t.fixed[g.node(i, j, 6)] = 0;
+  const Index a = g.node(3, 0, 6), b = g.node(4, 0, 6);
+  t.mesh.nodes[a].x() = 3.7;
+  t.mesh.nodes[b].x() = 4.1;
+  const ClosestPointIndex index(t.plane);
+  const SurfaceConstraint surface{t.plane, index};
+  const double gap = t.mesh.nodes[b].x() - t.mesh.nodes[a].x();
+  const GuardedSmoothReport r =
+      guarded_smooth(t.mesh, &surface, t.fixed, {.sweeps = 10, .search_below = 0.9});
+  EXPECT_GT(r.min_scaled_jacobian_after, r.min_scaled_jacobian_before + 0.1);
+  EXPECT_GT(t.mesh.nodes[b].x() - t.mesh.nodes[a].x(), gap + 0.3);
+  for (Index i = 0; i <= 6; ++i) {
+    EXPECT_EQ(t.mesh.nodes[g.node(i, 0, 6)].y(), 0.0) << "rim node " << i;
+    EXPECT_EQ(t.mesh.nodes[g.node(i, 0, 6)].z(), 6.0) << "rim node " << i;
+  }
 }
 
 TEST(MeshGuardedSmoothing, RaisesTheWorstElementOfABoneMeshOnItsSurface) {

@@ -1,9 +1,11 @@
 // The whole one-block job on the built-in sample: valid, on the surface, and
 // reproducible bit for bit at any thread count (a project rebuilds exactly).
+#include "femesh/mesh/mesh_surface.hpp"
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/core/error.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
 
@@ -44,6 +46,32 @@ TEST(MeshSurface, IsBitForBitReproducibleAtAnyThreadCount) {
   for (size_t n = 0; n < one.mesh.nodes.size(); ++n)
     ASSERT_EQ(one.mesh.nodes[n], two.mesh.nodes[n]) << "node " << n;
   EXPECT_EQ(one.mesh.hexes, two.mesh.hexes);
+}
+
+// The element limit counts what the mesh will have: the O-grid's blocks and
+// the boundary layer's hexes, not only the seeds' I*J*K; refused before any
+// meshing, naming the counts.
+TEST(MeshSurface, TheElementLimitCountsTheOgridAndTheLayer) {
+  const TriangleSurface surface = make_sample_phalanx();
+  MeshSurfaceOptions options;
+  options.seeds.divisions = Divisions{4, 4, 12};  // 192 by the seeds
+  options.ogrid = OGrid{};
+  options.meshing.optimize = false;
+  PhaseLog log;
+  const MeshSurfaceResult r = mesh_surface(surface, options, log);
+  ASSERT_GT(r.mesh.num_hexes(), 192);
+  // Exactly the mesh's count passes; one fewer is refused.
+  options.seeds.max_hexes = r.mesh.num_hexes();
+  EXPECT_EQ(mesh_surface(surface, options, log).mesh.num_hexes(), r.mesh.num_hexes());
+  options.seeds.max_hexes = r.mesh.num_hexes() - 1;
+  try {
+    mesh_surface(surface, options, log);
+    FAIL() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("boundary layer"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(r.mesh.num_hexes())), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

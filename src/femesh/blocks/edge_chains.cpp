@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "femesh/blocks/block_topology.hpp"
+
 namespace femesh {
 namespace {
 
@@ -126,6 +128,17 @@ std::int64_t num_hexes(const BlockStructure& s) {
   for (const BlockId id : s.block_ids()) {
     const Divisions d = block_seeds(s, id).divisions;
     n += std::int64_t{d[0]} * d[1] * d[2];
+  }
+  return n;
+}
+
+std::int64_t num_boundary_quads(const BlockStructure& s) {
+  std::int64_t n = 0;
+  for (const TopologyFace& f : block_topology(s).faces) {
+    if (f.uses.size() != 1) continue;
+    const Divisions d = block_seeds(s, f.uses[0].block).divisions;
+    const int normal = f.uses[0].side / 2;  // sides u=0, u=1, v=0, ...
+    n += std::int64_t{d[(normal + 1) % 3]} * d[(normal + 2) % 3];
   }
   return n;
 }

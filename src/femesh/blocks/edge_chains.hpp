@@ -62,6 +62,9 @@ BlockSeeds block_seeds(const BlockStructure& s, BlockId b);
 
 // Sum over blocks of I*J*K.
 std::int64_t num_hexes(const BlockStructure& s);
+// Quads on the exterior block faces (faces used by one block): the hexes a
+// boundary layer adds.
+std::int64_t num_boundary_quads(const BlockStructure& s);
 
 // Gives every edge without a seed the seed of its chain: that of the chain's
 // smallest seeded edge (its grading turned to the edge's direction), or

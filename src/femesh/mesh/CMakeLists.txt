@@ -11,6 +11,7 @@ target_sources(femesh_lib PRIVATE
   untangle_hexes.cpp
   harmonic_nodes.cpp
   guarded_smoothing.cpp
+  sharp_edges.cpp
   winslow_nodes.cpp
   generate_multiblock_mesh.cpp
   insert_boundary_layer.cpp

@@ -8,13 +8,12 @@
 #include <array>
 #include <limits>
 #include <optional>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "femesh/blocks/hex_convention.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/node_hex_incidence.hpp"
+#include "femesh/mesh/sharp_edges.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
@@ -50,56 +49,6 @@ double mesh_min_scaled_jacobian(const HexMesh& mesh) {
       },
       [](double a, double b) { return std::min(a, b); });
 }
-
-// The surface's sharp edges: those whose two triangles' normals are more than
-// 45 degrees apart (a box's, an implant's), and boundary edges. A surface node
-// on one stays put, in the Laplacian moves and in the surface search: sliding
-// it off would cut the corner the edge makes.
-class SharpEdges {
- public:
-  explicit SharpEdges(const SurfaceConstraint& c) : constraint_(c), surface_(c.surface) {
-    const TriangleSurface& s = c.surface;
-    std::unordered_map<std::uint64_t, std::pair<Index, int>> first;  // edge: triangle, count
-    for (Index t = 0; t < s.num_triangles(); ++t)
-      for (int e = 0; e < 3; ++e) {
-        const std::uint64_t k = key(s.triangles[t][e], s.triangles[t][(e + 1) % 3]);
-        auto [it, inserted] = first.try_emplace(k, t, 1);
-        if (inserted) continue;
-        ++it->second.second;
-        if (normal(it->second.first).dot(normal(t)) < kCos45) sharp_.insert(k);
-      }
-    for (const auto& [k, use] : first)
-      if (use.second == 1) sharp_.insert(k);
-  }
-
-  // Whether p, on triangle t, lies on one of t's sharp edges (to rounding).
-  bool on_sharp_edge(const Vec3& p, Index t) const {
-    if (t < 0 || sharp_.empty()) return false;
-    const Tri& tri = surface_.triangles[t];
-    for (int e = 0; e < 3; ++e) {
-      const Index a = tri[e], b = tri[(e + 1) % 3];
-      if (!sharp_.count(key(a, b))) continue;
-      const Vec3 &pa = surface_.points[a], &pb = surface_.points[b];
-      const Vec3 ab = pb - pa;
-      const double t01 = std::clamp((p - pa).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      if ((pa + t01 * ab - p).norm() <= 1e-9 * ab.norm()) return true;
-    }
-    return false;
-  }
-
-  Vec3 normal(Index t) const { return constraint_.triangle_normal(t); }
-
-  static constexpr double kCos45 = 0.70710678118654752;
-
- private:
-  static std::uint64_t key(Index a, Index b) {
-    if (a > b) std::swap(a, b);
-    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
-  }
-  const SurfaceConstraint& constraint_;
-  const TriangleSurface& surface_;
-  std::unordered_set<std::uint64_t> sharp_;
-};
 
 }  // namespace
 
@@ -198,12 +147,15 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   // every surface neighbour, and two tangent axes), each trial put back on
   // the surface by its closest point: with options.surface_search, and only
   // where every hex around the node is proven valid (the folds of the comment
-  // above were next to invalid hexes).
+  // above were next to invalid hexes). A node on a sharp edge searches along
+  // the edge only, and one where sharp edges meet stays (sharp_edges.hpp).
   std::optional<SharpEdges> sharp;
   if (surface != nullptr) sharp.emplace(*surface);
   auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
     const auto at = surface->index.closest(x0);
-    if (sharp->on_sharp_edge(at.point, at.triangle)) return false;
+    const SharpEdges::Location where = sharp->locate(at.point, at.triangle);
+    if (where.place == SharpEdges::Place::pinned) return false;
+    const bool on_edge = where.place == SharpEdges::Place::on_edge;
     const Vec3 normal = sharp->normal(at.triangle);
     std::array<Vec3, 40> dirs;
     int num_dirs = 0;
@@ -220,16 +172,25 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       const Vec3 e = mesh.nodes[m] - x0;
       length += e.norm();
       ++count;
-      add(e);
-      add(-e);
+      if (!on_edge) add(e), add(-e);
     }
     if (count == 0 || normal.isZero()) return false;
-    const Vec3 t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
-    add(t1), add(-t1), add(t2), add(-t2);
+    if (on_edge) {
+      dirs[num_dirs++] = where.direction;
+      dirs[num_dirs++] = -where.direction;
+    } else {
+      const Vec3 t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
+      add(t1), add(-t1), add(t2), add(-t2);
+    }
     // A trial that lands on a triangle turned more than 45 degrees from the
-    // node's has crossed a crease: it stays where it was.
+    // node's has crossed a crease, and one from an edge that leaves it has
+    // cut its corner: either stays where it was.
     auto place = [&](const Vec3& x) {
       const auto hit = surface->index.closest(x, at.triangle);
+      if (on_edge) {
+        return sharp->locate(hit.point, hit.triangle).place == SharpEdges::Place::off ? x0
+                                                                                      : hit.point;
+      }
       return sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45 ? x0 : hit.point;
     };
     return pattern_search(n, x0, before, dirs, num_dirs, length / count, place, allowed);
@@ -279,21 +240,27 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     Vec3 move = mean / count - x0;
     ClosestPointIndex::Hit at{};
     Vec3 normal = Vec3::Zero();
+    bool on_edge = false;
     if (slide) {
-      // As in the search: a node on a sharp edge stays, and a move that
-      // lands past a crease does not count (a box meshed at 3 x 3 x 6 lost
-      // 0.06 % of its volume to an edge node that slid one quarter of an
-      // element onto a face, and CalculiX's compression reaction as much).
+      // As in the search: a node on a sharp edge moves along it only (and
+      // must stay on one), one where sharp edges meet stays, and a move that
+      // lands past a crease does not count (sharp_edges.hpp).
       at = surface->index.closest(x0);
-      if (sharp->on_sharp_edge(at.point, at.triangle)) return 0;
+      const SharpEdges::Location where = sharp->locate(at.point, at.triangle);
+      if (where.place == SharpEdges::Place::pinned) return 0;
+      on_edge = where.place == SharpEdges::Place::on_edge;
       normal = sharp->normal(at.triangle);
-      move -= move.dot(normal) * normal;
+      move = on_edge ? Vec3(move.dot(where.direction) * where.direction)
+                     : Vec3(move - move.dot(normal) * normal);
     }
     for (double t : {1.0, 0.5, 0.25}) {
       Vec3 trial = x0 + t * move;
       if (slide) {
         const auto hit = surface->index.closest(trial, at.triangle);
-        if (sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45) continue;
+        const bool left =
+            on_edge ? sharp->locate(hit.point, hit.triangle).place == SharpEdges::Place::off
+                    : sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45;
+        if (left) continue;
         trial = hit.point;
       }
       mesh.nodes[n] = trial;

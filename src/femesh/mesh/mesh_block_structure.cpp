@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <functional>
 
+#include "femesh/blocks/edge_chains.hpp"
+#include "femesh/core/error.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
@@ -178,6 +180,20 @@ MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstra
 MeshingResult mesh_block_structure(const BlockStructure& structure,
                                    const SurfaceConstraint* surface, const MeshingOptions& options,
                                    PhaseLog& log) {
+  // Before any memory is spent: the blocks' hexes and, with a surface, the
+  // layer's one per boundary quad (an O-grid or a layer adds what the
+  // seeds' I*J*K did not count).
+  const std::int64_t blocks = num_hexes(structure);
+  const std::int64_t layer =
+      surface != nullptr && options.boundary_layer ? num_boundary_quads(structure) : 0;
+  if (blocks + layer > options.max_hexes) {
+    throw InputError("seeds",
+                     fmt::format("the mesh would have {} hexes ({} in the blocks, {} in the "
+                                 "boundary layer), over the limit of {} (about {:.1f} GB of "
+                                 "memory); use --max-elements to raise it, or coarsen the seeds",
+                                 blocks + layer, blocks, layer, options.max_hexes,
+                                 static_cast<double>(blocks + layer) * 250e-9));
+  }
   MeshingResult r = mesh_attempt(structure, surface, options, log);
   // Hexes left invalid stand, as a rule, on surface quads that projection
   // and smoothing left almost flat-angled (where three blocks' faces meet, or

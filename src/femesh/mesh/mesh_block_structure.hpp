@@ -102,6 +102,10 @@ struct MeshingOptions {
   // pipeline once more with the surface quads' worst angles opened first
   // (improve_surface_quads.hpp), kept if it leaves none. Off with sweeps = 0.
   SurfaceQuadOptions fallback_surface_quads{};
+  // Refuse structures whose mesh would have more hexes than this, the
+  // boundary layer's included (SeedOptions::max_hexes: about 250 bytes per
+  // hex through the pipeline, 2e7 hexes about 5 GB).
+  std::int64_t max_hexes = 20'000'000;
 };
 
 // The second pass of MeshingOptions::fallback_surface_quads, if it ran.

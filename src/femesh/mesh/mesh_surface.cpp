@@ -31,8 +31,9 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
   const SurfaceConstraint constraint{surface, index};
   BlockStructure structure = one_block_structure(r.block, r.divisions);
   if (options.ogrid) structure = apply(structure, *options.ogrid);
-  static_cast<MeshingResult&>(r) =
-      mesh_block_structure(structure, &constraint, options.meshing, log);
+  MeshingOptions meshing = options.meshing;
+  meshing.max_hexes = options.seeds.max_hexes;
+  static_cast<MeshingResult&>(r) = mesh_block_structure(structure, &constraint, meshing, log);
   r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
   r.fit = surface_fit(r.mesh, r.quality, index, r.diagnosis);
   return r;

@@ -201,36 +201,40 @@ Index part_named(const ProjectFile& p, const std::string& name) {
   return i;
 }
 
-ApiResponse get_history(EditorSession& s, const ApiRequest& r, const json&) {
+// A GET of one part's state (query: part): `describe` gives the reply from
+// the part, its index and the project's revision, under the session's lock.
+template <class Describe>
+ApiResponse get_part(EditorSession& s, const ApiRequest& r, Describe describe) {
   check_query(r, {"part"});
   const std::string name = query_string(r, "part");
   json j;
   s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t revision) {
-    const Index i = part_named(p, name);
-    const History& h = p.part(i).history;
-    j = {{"part", p.part(i).name},          {"revision", revision},     {"cursor", h.cursor()},
-         {"num_states", h.states().size()}, {"can_undo", h.can_undo()}, {"can_redo", h.can_redo()},
-         {"steps", to_json(h)["steps"]}};
+    j = describe(p, part_named(p, name), revision);
   });
   return json_response(j);
 }
 
+ApiResponse get_history(EditorSession& s, const ApiRequest& r, const json&) {
+  return get_part(s, r, [](const ProjectFile& p, Index i, std::uint64_t revision) {
+    const History& h = p.part(i).history;
+    return json{{"part", p.part(i).name},      {"revision", revision},
+                {"cursor", h.cursor()},        {"num_states", h.states().size()},
+                {"can_undo", h.can_undo()},    {"can_redo", h.can_redo()},
+                {"steps", to_json(h)["steps"]}};
+  });
+}
+
 ApiResponse get_blocks(EditorSession& s, const ApiRequest& r, const json&) {
-  check_query(r, {"part"});
-  const std::string name = query_string(r, "part");
-  json j;
-  s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t revision) {
-    const Index i = part_named(p, name);
+  return get_part(s, r, [](const ProjectFile& p, Index i, std::uint64_t revision) {
     const BlockStructure& blocks = p.part(i).blocks();
     const std::vector<Diagnostic> diagnostics = check_block_structure(blocks);
-    j = {{"part", p.part(i).name},
-         {"revision", revision},
-         {"parts", p.part_names()},
-         {"valid", is_valid(diagnostics)},
-         {"diagnostics", to_json(diagnostics)},
-         {"blocks", describe_block_structure(blocks)}};
+    return json{{"part", p.part(i).name},
+                {"revision", revision},
+                {"parts", p.part_names()},
+                {"valid", is_valid(diagnostics)},
+                {"diagnostics", to_json(diagnostics)},
+                {"blocks", describe_block_structure(blocks)}};
   });
-  return json_response(j);
 }
 
 ApiResponse get_model(EditorSession& s, const ApiRequest& r, const json&) {
