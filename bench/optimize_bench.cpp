@@ -36,6 +36,10 @@ void optimize_phalanx(benchmark::State& state) {
   MeshSurfaceOptions options;
   options.block.alignment = oriented ? BlockAlignment::principal : BlockAlignment::axes;
   options.seeds.element_size = oriented ? 0.38 : 0.45;
+  // The mesh as the node-wise untangling leaves it: the pipeline's own
+  // optimization and boundary layer would leave this one nothing to do.
+  options.meshing.optimize = false;
+  options.meshing.boundary_layer = false;
   PhaseLog log;
   const MeshSurfaceResult meshed = mesh_surface(loaded.surface, options, log);
   const ClosestPointIndex index(loaded.surface);
