@@ -150,6 +150,14 @@ class GoodInput(unittest.TestCase):
             self.assertEqual(m["boundary_layer"]["hexes"], layer)
             self.assertEqual(m["mesh"]["hexes"], 720 + layer)
             self.assertEqual(m["block"]["divisions"], [6, 6, 20])
+            self.assertIn(m["block"]["alignment"], ("axes", "principal"))
+            self.assertGreater(m["smoothing"]["elliptic_iterations"], 0)  # the default interior
+            # The limit counts the boundary layer: one hex under the total is refused.
+            over = femesh("mesh", stl, "--divisions", "6,6,20", "--max-elements",
+                          str(720 + layer - 1), "-o", os.path.join(d, "x.vtu"))
+            self.assertNotEqual(over.returncode, 0)
+            self.assertIn("boundary layer", over.stderr)
+            self.assertFalse(os.path.exists(os.path.join(d, "x.vtu")))
             self.assertIn("project", m["phases"])
             self.assertIn("boundary layer", m["phases"])
             self.assertLessEqual(m["fit"]["relative_surface_distance"], 1e-6)
