@@ -123,4 +123,14 @@ std::string fallback_line(const FallbackReport& f) {
       f.invalid_first, f.invalid_after, f.kept ? "kept" : "not kept: the first is the result");
 }
 
+std::string interior_fallback_line(const InteriorFallbackReport& f) {
+  if (!f.ran) return "";
+  return fmt::format(
+      "{} invalid, worst scaled Jacobian {:.3f}: meshed again with the {} interior: {} invalid, "
+      "worst {:.3f} ({})\n",
+      f.invalid_first, f.min_first,
+      f.interior == InteriorMethod::elliptic ? "elliptic" : "harmonic", f.invalid_after,
+      f.min_after, f.kept ? "kept" : "not kept: the first is the result");
+}
+
 }  // namespace femesh::cli

@@ -58,5 +58,7 @@ std::string optimize_line(const OptimizeSummary& o);
 std::string boundary_layer_line(const BoundaryLayerReport& r);
 // "N invalid: meshed again ..." if MeshingOptions::fallback_surface_quads ran, else "".
 std::string fallback_line(const FallbackReport& f);
+// "meshed again with the harmonic interior: ..." if MeshingOptions::fallback_interior ran, else "".
+std::string interior_fallback_line(const InteriorFallbackReport& f);
 
 }  // namespace femesh::cli

@@ -85,7 +85,10 @@ void run_mesh(const MeshArgs& a) {
   if (!a.untangle) options.meshing.untangle.max_sweeps = 0;
   options.meshing.optimize = a.optimize;
   options.meshing.restore_validity = a.restore_validity;
-  if (!a.fallback) options.meshing.fallback_surface_quads.sweeps = 0;
+  if (!a.fallback) {
+    options.meshing.fallback_surface_quads.sweeps = 0;
+    options.meshing.fallback_interior = false;
+  }
   options.meshing.boundary_layer = a.boundary_layer;
   if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
   options.meshing.guarded.sweeps = a.guarded;
@@ -133,6 +136,7 @@ void run_mesh(const MeshArgs& a) {
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", fallback_line(r.fallback));
+    fmt::print("{}", interior_fallback_line(r.interior_fallback));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }
@@ -196,8 +200,10 @@ void register_mesh(CLI::App& app) {
                 "little as makes them valid (default off; a warning says how far)");
   cmd->add_flag("--fallback,!--no-fallback", args->fallback,
                 "If hexes are still invalid, mesh once more with the surface quads' worst angles "
-                "opened first, and keep that if every hex is valid (default on; it costs one more "
-                "build, only where the first leaves invalid hexes)");
+                "opened first, and keep that if every hex is valid; then, if hexes are still "
+                "invalid or the worst is below scaled Jacobian 0.1, once more with the other "
+                "interior (harmonic / elliptic), kept if better (default on; each costs one more "
+                "build, only where it runs)");
   CLI::Option* ogrid = cmd->add_flag(
       "--ogrid", args->ogrid,
       "Mesh an O-grid of the block: a core and a layer of 6 blocks, so no block edge lies on "

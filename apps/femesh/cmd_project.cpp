@@ -467,6 +467,7 @@ void run_build(const BuildArgs& a) {
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", fallback_line(r.fallback));
+    fmt::print("{}", interior_fallback_line(r.interior_fallback));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }

@@ -40,6 +40,7 @@ struct Case {
   // The defaults until 2026-12-15 (the axis-aligned box, the harmonic
   // interior), where their first build fails and the fallback mends it.
   bool old_defaults = false;
+  bool by_interior_fallback = false;  // the other interior's build is the result
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -76,6 +77,17 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   if (c.by_fallback) EXPECT_GT(r.fallback.invalid_first, 0);
   if (r.fallback.ran && !r.fallback.kept) EXPECT_EQ(invalid, r.fallback.invalid_first);
   if (!r.fallback.ran) EXPECT_EQ(r.fallback.invalid_first, 0);
+  // The other interior runs only where the result is invalid or poor, and
+  // is kept only if better; either way the result is the better of the two.
+  EXPECT_EQ(r.interior_fallback.kept, c.by_interior_fallback);
+  if (r.interior_fallback.ran) {
+    EXPECT_TRUE(r.interior_fallback.invalid_first > 0 || r.interior_fallback.min_first < 0.1);
+    const auto& f = r.interior_fallback;
+    EXPECT_EQ(r.summary.num_invalid, f.kept ? f.invalid_after : f.invalid_first);
+    // (Verdict's also looks at the centre: at most the corners' minimum.)
+    EXPECT_LE(r.summary[HexMetric::scaled_jacobian].min,
+              (f.kept ? f.min_after : f.min_first) + 1e-12);
+  }
   if (c.max_invalid == 0) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, 0.0);
   EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
 
@@ -123,7 +135,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"femur_ogrid", "femur_r.vtp", 1000, true, 0, true, 0.0},
         Case{"ct_femur", "ct_femur_right.stl", 1, false, 0, true, 0.11},
         Case{"ct_femur_ogrid", "ct_femur_right.stl", 1, true, 0, true, 0.34},
-        Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.01},
+        // Through the harmonic interior (the elliptic one's worst hex: 0.015).
+        Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.096, false,
+             false, true},
         Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false, 0.067}),
     [](const auto& info) { return info.param.name; });
 

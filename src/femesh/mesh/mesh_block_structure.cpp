@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
@@ -90,6 +91,20 @@ Index count_invalid_hexes(const HexMesh& mesh) {
         return n;
       },
       std::plus<>());
+}
+
+// Verdict's scaled Jacobian of the worst hex, in parallel (index order of
+// the reduction does not matter for a minimum).
+double min_scaled_jacobian(const HexMesh& mesh) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
+      std::numeric_limits<double>::infinity(),
+      [&](const tbb::blocked_range<size_t>& r, double m) {
+        for (size_t h = r.begin(); h != r.end(); ++h)
+          m = std::min(m, hex_scaled_jacobian(mesh.nodes, mesh.hexes[h]));
+        return m;
+      },
+      [](double a, double b) { return std::min(a, b); });
 }
 
 // One pass of the pipeline up to (not including) restoring validity and the
@@ -217,6 +232,31 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
       fallback.kept = fallback.invalid_after == 0;
       if (fallback.kept) r = std::move(second);
       r.fallback = fallback;
+    }
+  }
+  if (surface != nullptr && options.optimize && options.fallback_interior &&
+      options.mesh.interior_method != InteriorMethod::transfinite) {
+    const Index invalid = count_invalid_hexes(r.mesh);
+    const double worst = min_scaled_jacobian(r.mesh);
+    if (invalid > 0 || worst < options.fallback_below) {
+      MeshingOptions again = options;
+      again.mesh.interior_method = options.mesh.interior_method == InteriorMethod::elliptic
+                                       ? InteriorMethod::harmonic
+                                       : InteriorMethod::elliptic;
+      MeshingResult other = mesh_attempt(structure, surface, again, log);
+      InteriorFallbackReport f{.ran = true,
+                               .interior = again.mesh.interior_method,
+                               .invalid_first = invalid,
+                               .min_first = worst,
+                               .invalid_after = count_invalid_hexes(other.mesh),
+                               .min_after = min_scaled_jacobian(other.mesh)};
+      f.kept = f.invalid_after < invalid || (f.invalid_after == invalid && f.min_after > worst);
+      if (f.kept) {
+        const FallbackReport first_fallback = r.fallback;
+        r = std::move(other);
+        r.fallback = first_fallback;
+      }
+      r.interior_fallback = f;
     }
   }
   if (surface != nullptr && options.restore_validity) {

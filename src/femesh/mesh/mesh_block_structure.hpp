@@ -102,6 +102,15 @@ struct MeshingOptions {
   // pipeline once more with the surface quads' worst angles opened first
   // (improve_surface_quads.hpp), kept if it leaves none. Off with sweeps = 0.
   SurfaceQuadOptions fallback_surface_quads{};
+  // If the result is still left with invalid hexes, or its worst hex's
+  // scaled Jacobian is below fallback_below, the whole pipeline once more
+  // with the other interior (harmonic for elliptic, elliptic otherwise),
+  // kept if it is better: fewer invalid hexes, or as many and a higher
+  // minimum. Neither interior is best everywhere: the elliptic one is valid
+  // where the harmonic one folds (the CT femur) but pulls the thin wall of
+  // the IA-FEMesh tube to 0.015 where the harmonic one gives 0.140.
+  bool fallback_interior = true;
+  double fallback_below = 0.1;
   // Refuse structures whose mesh would have more hexes than this, the
   // boundary layer's included (SeedOptions::max_hexes: about 250 bytes per
   // hex through the pipeline, 2e7 hexes about 5 GB).
@@ -114,6 +123,17 @@ struct FallbackReport {
   Index invalid_first = 0;  // invalid hexes the first pass left
   Index invalid_after = 0;  // ... and the second
   bool kept = false;        // the second is the result (it left none)
+};
+
+// The pass of MeshingOptions::fallback_interior, if it ran.
+struct InteriorFallbackReport {
+  bool ran = false;
+  InteriorMethod interior = InteriorMethod::harmonic;  // the one it tried
+  Index invalid_first = 0;  // the result before it: invalid hexes, minimum
+  double min_first = 0;
+  Index invalid_after = 0;  // ... and its own
+  double min_after = 0;
+  bool kept = false;  // it is the result (better)
 };
 
 struct OptimizeSummary {
@@ -154,6 +174,7 @@ struct MeshingResult : MultiblockMesh {
   GuardedSmoothReport guarded;
   OptimizeSummary optimize;
   FallbackReport fallback;
+  InteriorFallbackReport interior_fallback;
   RestoreValidityReport restore;
   HexQuality quality;
   QualitySummary summary;

@@ -131,6 +131,18 @@ nlohmann::json to_json(const FallbackReport& f) {
           {"kept", f.kept}};
 }
 
+nlohmann::json to_json(const InteriorFallbackReport& f) {
+  return {{"ran", f.ran},
+          {"interior", f.interior == InteriorMethod::elliptic   ? "elliptic"
+                       : f.interior == InteriorMethod::harmonic ? "harmonic"
+                                                                : "transfinite"},
+          {"invalid_first", f.invalid_first},
+          {"min_scaled_jacobian_first", f.min_first},
+          {"invalid_after", f.invalid_after},
+          {"min_scaled_jacobian_after", f.min_after},
+          {"kept", f.kept}};
+}
+
 nlohmann::json meshing_json(const MeshingResult& r) {
   return {{"smoothing", smoothing_json(r)},
           {"untangle", to_json(r.untangle)},
@@ -138,6 +150,7 @@ nlohmann::json meshing_json(const MeshingResult& r) {
           {"optimize", to_json(r.optimize)},
           {"boundary_layer", to_json(r.layer)},
           {"fallback", to_json(r.fallback)},
+          {"interior_fallback", to_json(r.interior_fallback)},
           {"restore_validity", to_json(r.restore)},
           {"quality", to_json(r.summary)},
           {"warnings", r.warnings}};
