@@ -93,8 +93,8 @@ Index count_invalid_hexes(const HexMesh& mesh) {
       std::plus<>());
 }
 
-// Verdict's scaled Jacobian of the worst hex, in parallel (index order of
-// the reduction does not matter for a minimum).
+// The worst hex's scaled Jacobian at its corners (hex_scaled_jacobian), in
+// parallel (a minimum does not depend on the reduction's order).
 double min_scaled_jacobian(const HexMesh& mesh) {
   return tbb::parallel_reduce(
       tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
@@ -234,6 +234,8 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
       r.fallback = fallback;
     }
   }
+  // The other interior where the result is still invalid or poor
+  // (MeshingOptions::fallback_interior): the better of the two stands.
   if (surface != nullptr && options.optimize && options.fallback_interior &&
       options.mesh.interior_method != InteriorMethod::transfinite) {
     const Index invalid = count_invalid_hexes(r.mesh);

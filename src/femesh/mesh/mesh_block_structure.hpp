@@ -11,8 +11,9 @@
 // it cannot change) -> the worst hexes' nodes searched, surface nodes sliding
 // where their hexes are valid, then with the surface fixed -> if hexes are
 // left invalid, all of it once more from surface quads whose worst angles
-// were opened, kept if it leaves none (fallback_surface_quads) -> Verdict
-// quality. The repair stages need a surface: without one the blocks are
+// were opened, kept if it leaves none (fallback_surface_quads) -> if hexes
+// are still invalid or the worst is poor, all of it once more with the other
+// interior, kept if better (fallback_interior) -> Verdict quality. The repair stages need a surface: without one the blocks are
 // meshed as they stand. Validity is det J > 0 in the whole element (the 27
 // Bernstein coefficients); what is left invalid becomes a warning, not an
 // error.
