@@ -30,14 +30,6 @@ double hex_scaled_jacobian(const std::vector<Vec3>& x, const Hex& h) {
   return m;
 }
 
-namespace {
-
-bool proven_valid(const std::vector<Vec3>& x, const Hex& h) {
-  HexCorners c;
-  for (int k = 0; k < 8; ++k) c[k] = x[h[k]];
-  return min_jacobian_bound(c) > 0;
-}
-
 double mesh_min_scaled_jacobian(const HexMesh& mesh) {
   return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
@@ -48,6 +40,14 @@ double mesh_min_scaled_jacobian(const HexMesh& mesh) {
         return m;
       },
       [](double a, double b) { return std::min(a, b); });
+}
+
+namespace {
+
+bool proven_valid(const std::vector<Vec3>& x, const Hex& h) {
+  HexCorners c;
+  for (int k = 0; k < 8; ++k) c[k] = x[h[k]];
+  return min_jacobian_bound(c) > 0;
 }
 
 }  // namespace

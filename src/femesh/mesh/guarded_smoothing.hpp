@@ -62,5 +62,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
 // Verdict's hex scaled Jacobian of one hex (the minimum corner value, -1 for
 // a collapsed corner).
 double hex_scaled_jacobian(const std::vector<Vec3>& nodes, const Hex& h);
+// Its minimum over the mesh's hexes (in parallel; +inf for no hexes).
+double mesh_min_scaled_jacobian(const HexMesh& mesh);
 
 }  // namespace femesh

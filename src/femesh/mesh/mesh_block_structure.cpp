@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <limits>
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
@@ -91,20 +90,6 @@ Index count_invalid_hexes(const HexMesh& mesh) {
         return n;
       },
       std::plus<>());
-}
-
-// The worst hex's scaled Jacobian at its corners (hex_scaled_jacobian), in
-// parallel (a minimum does not depend on the reduction's order).
-double min_scaled_jacobian(const HexMesh& mesh) {
-  return tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
-      std::numeric_limits<double>::infinity(),
-      [&](const tbb::blocked_range<size_t>& r, double m) {
-        for (size_t h = r.begin(); h != r.end(); ++h)
-          m = std::min(m, hex_scaled_jacobian(mesh.nodes, mesh.hexes[h]));
-        return m;
-      },
-      [](double a, double b) { return std::min(a, b); });
 }
 
 // One pass of the pipeline up to (not including) restoring validity and the
@@ -239,7 +224,7 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   if (surface != nullptr && options.optimize && options.fallback_interior &&
       options.mesh.interior_method != InteriorMethod::transfinite) {
     const Index invalid = count_invalid_hexes(r.mesh);
-    const double worst = min_scaled_jacobian(r.mesh);
+    const double worst = mesh_min_scaled_jacobian(r.mesh);
     if (invalid > 0 || worst < options.fallback_below) {
       MeshingOptions again = options;
       again.mesh.interior_method = options.mesh.interior_method == InteriorMethod::elliptic
@@ -251,7 +236,7 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
                                .invalid_first = invalid,
                                .min_first = worst,
                                .invalid_after = count_invalid_hexes(other.mesh),
-                               .min_after = min_scaled_jacobian(other.mesh)};
+                               .min_after = mesh_min_scaled_jacobian(other.mesh)};
       f.kept = f.invalid_after < invalid || (f.invalid_after == invalid && f.min_after > worst);
       if (f.kept) {
         const FallbackReport first_fallback = r.fallback;
