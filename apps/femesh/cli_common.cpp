@@ -128,9 +128,8 @@ std::string interior_fallback_line(const InteriorFallbackReport& f) {
   return fmt::format(
       "{} invalid, worst scaled Jacobian {:.3f}: meshed again with the {} interior: {} invalid, "
       "worst {:.3f} ({})\n",
-      f.invalid_first, f.min_first,
-      f.interior == InteriorMethod::elliptic ? "elliptic" : "harmonic", f.invalid_after,
-      f.min_after, f.kept ? "kept" : "not kept: the first is the result");
+      f.invalid_first, f.min_first, interior_method_name(f.interior), f.invalid_after, f.min_after,
+      f.kept ? "kept" : "not kept: the first is the result");
 }
 
 }  // namespace femesh::cli

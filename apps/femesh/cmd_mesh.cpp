@@ -36,7 +36,7 @@ struct MeshArgs {
   std::string element_type = "C3D8";
   std::vector<std::string> skins;
   bool skin_triangles = false;
-  std::string interior = "elliptic";
+  std::string interior = interior_method_name(MultiblockMeshOptions{}.interior_method);
   std::string projection = "closest";
   int guarded = 0;
   bool ogrid = false;
@@ -64,16 +64,12 @@ void run_mesh(const MeshArgs& a) {
   if (a.element_size != 0) options.seeds.element_size = a.element_size;
   options.meshing.mesh.smooth.iterations = a.smooth;
   options.meshing.mesh.interior.max_iterations = a.interior_smooth;
-  if (a.interior == "harmonic") {
-    options.meshing.mesh.interior_method = InteriorMethod::harmonic;
-  } else if (a.interior == "elliptic") {
-    options.meshing.mesh.interior_method = InteriorMethod::elliptic;
-  } else if (a.interior == "transfinite") {
-    options.meshing.mesh.interior_method = InteriorMethod::transfinite;
-  } else {
+  const std::optional<InteriorMethod> interior = interior_method_from_name(a.interior);
+  if (!interior) {
     throw InputError("--interior", "unknown method \"" + a.interior +
                                        "\"; valid: harmonic, elliptic, transfinite");
   }
+  options.meshing.mesh.interior_method = *interior;
   if (a.projection == "lines") {
     options.meshing.mesh.projection = Projection::along_grid_lines;
   } else if (a.projection == "closest") {

@@ -34,17 +34,12 @@ MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std:
     } else if (key == "guarded_smooth") {
       o.guarded.sweeps = non_negative_int(key, v);
     } else if (key == "interior") {
-      const std::string m = v.is_string() ? v.get<std::string>() : "";
-      if (m == "harmonic") {
-        o.mesh.interior_method = InteriorMethod::harmonic;
-      } else if (m == "elliptic") {
-        o.mesh.interior_method = InteriorMethod::elliptic;
-      } else if (m == "transfinite") {
-        o.mesh.interior_method = InteriorMethod::transfinite;
-      } else {
+      const auto m = interior_method_from_name(v.is_string() ? v.get<std::string>() : "");
+      if (!m) {
         throw InputError(where + "#/meshing/interior",
                          "expected \"harmonic\", \"elliptic\" or \"transfinite\"");
       }
+      o.mesh.interior_method = *m;
     } else if (key == "untangle") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/untangle", "expected true or false");
       if (!v.get<bool>()) o.untangle.max_sweeps = 0;

@@ -214,6 +214,25 @@ void fill_coons(std::vector<Vec3>& x, const std::vector<double>& pu,
 
 }  // namespace
 
+const char* interior_method_name(InteriorMethod m) {
+  switch (m) {
+    case InteriorMethod::transfinite:
+      return "transfinite";
+    case InteriorMethod::harmonic:
+      return "harmonic";
+    case InteriorMethod::elliptic:
+      return "elliptic";
+  }
+  return "?";
+}
+
+std::optional<InteriorMethod> interior_method_from_name(std::string_view name) {
+  for (InteriorMethod m :
+       {InteriorMethod::transfinite, InteriorMethod::harmonic, InteriorMethod::elliptic})
+    if (name == interior_method_name(m)) return m;
+  return std::nullopt;
+}
+
 MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceConstraint* surface,
                                         const MultiblockMeshOptions& options, PhaseLog& log) {
   if (s.num_blocks() == 0) throw InputError("block structure", "has no blocks");

@@ -24,6 +24,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "femesh/blocks/block_structure.hpp"
@@ -47,6 +49,9 @@ enum class InteriorMethod {
   harmonic,     // discrete harmonic positions (converged Laplacian)
   elliptic,     // harmonic, then Winslow's elliptic equations (winslow_nodes.hpp)
 };
+// "transfinite", "harmonic", "elliptic" (the CLI's and the project file's names).
+const char* interior_method_name(InteriorMethod m);
+std::optional<InteriorMethod> interior_method_from_name(std::string_view name);
 
 // How exterior nodes first reach the surface (project_nodes.hpp).
 enum class Projection {

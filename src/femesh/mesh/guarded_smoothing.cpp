@@ -151,6 +151,13 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   // the edge only, and one where sharp edges meet stays (sharp_edges.hpp).
   std::optional<SharpEdges> sharp;
   if (surface != nullptr) sharp.emplace(*surface);
+  // Whether a trial's closest point `hit` has left the node's place: off the
+  // sharp edge it was on, or (off one) past a crease, onto a triangle turned
+  // more than 45 degrees from the node's (normal).
+  auto left_place = [&](const ClosestPointIndex::Hit& hit, bool on_edge, const Vec3& normal) {
+    return on_edge ? sharp->locate(hit.point, hit.triangle).place == SharpEdges::Place::off
+                   : sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45;
+  };
   auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
     const auto at = surface->index.closest(x0);
     const SharpEdges::Location where = sharp->locate(at.point, at.triangle);
@@ -182,16 +189,11 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       const Vec3 t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
       add(t1), add(-t1), add(t2), add(-t2);
     }
-    // A trial that lands on a triangle turned more than 45 degrees from the
-    // node's has crossed a crease, and one from an edge that leaves it has
-    // cut its corner: either stays where it was.
+    // A trial that has crossed a crease, or left the edge it was on (cutting
+    // its corner), stays where it was.
     auto place = [&](const Vec3& x) {
       const auto hit = surface->index.closest(x, at.triangle);
-      if (on_edge) {
-        return sharp->locate(hit.point, hit.triangle).place == SharpEdges::Place::off ? x0
-                                                                                      : hit.point;
-      }
-      return sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45 ? x0 : hit.point;
+      return left_place(hit, on_edge, normal) ? x0 : hit.point;
     };
     return pattern_search(n, x0, before, dirs, num_dirs, length / count, place, allowed);
   };
@@ -257,10 +259,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       Vec3 trial = x0 + t * move;
       if (slide) {
         const auto hit = surface->index.closest(trial, at.triangle);
-        const bool left =
-            on_edge ? sharp->locate(hit.point, hit.triangle).place == SharpEdges::Place::off
-                    : sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45;
-        if (left) continue;
+        if (left_place(hit, on_edge, normal)) continue;
         trial = hit.point;
       }
       mesh.nodes[n] = trial;

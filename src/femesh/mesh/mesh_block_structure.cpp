@@ -206,24 +206,27 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   const bool can_fall_back =
       surface != nullptr && options.optimize && options.fallback_surface_quads.sweeps > 0 &&
       options.mesh.surface_quads.sweeps == 0 && options.mesh.smooth.iterations > 0;
-  if (can_fall_back) {
-    const Index invalid = count_invalid_hexes(r.mesh);
-    if (invalid > 0) {
-      MeshingOptions again = options;
-      again.mesh.surface_quads = options.fallback_surface_quads;
-      MeshingResult second = mesh_attempt(structure, surface, again, log);
-      FallbackReport fallback{.ran = true, .invalid_first = invalid};
-      fallback.invalid_after = count_invalid_hexes(second.mesh);
-      fallback.kept = fallback.invalid_after == 0;
-      if (fallback.kept) r = std::move(second);
-      r.fallback = fallback;
-    }
-  }
-  // The other interior where the result is still invalid or poor
+  // Then the other interior where the result is still invalid or poor
   // (MeshingOptions::fallback_interior): the better of the two stands.
-  if (surface != nullptr && options.optimize && options.fallback_interior &&
-      options.mesh.interior_method != InteriorMethod::transfinite) {
-    const Index invalid = count_invalid_hexes(r.mesh);
+  const bool can_try_interior = surface != nullptr && options.optimize &&
+                                options.fallback_interior &&
+                                options.mesh.interior_method != InteriorMethod::transfinite;
+  // The result's invalid hexes, counted once for both.
+  Index invalid = can_fall_back || can_try_interior ? count_invalid_hexes(r.mesh) : 0;
+  if (can_fall_back && invalid > 0) {
+    MeshingOptions again = options;
+    again.mesh.surface_quads = options.fallback_surface_quads;
+    MeshingResult second = mesh_attempt(structure, surface, again, log);
+    FallbackReport fallback{.ran = true, .invalid_first = invalid};
+    fallback.invalid_after = count_invalid_hexes(second.mesh);
+    fallback.kept = fallback.invalid_after == 0;
+    if (fallback.kept) {
+      r = std::move(second);
+      invalid = 0;
+    }
+    r.fallback = fallback;
+  }
+  if (can_try_interior) {
     const double worst = mesh_min_scaled_jacobian(r.mesh);
     if (invalid > 0 || worst < options.fallback_below) {
       MeshingOptions again = options;

@@ -133,9 +133,7 @@ nlohmann::json to_json(const FallbackReport& f) {
 
 nlohmann::json to_json(const InteriorFallbackReport& f) {
   return {{"ran", f.ran},
-          {"interior", f.interior == InteriorMethod::elliptic   ? "elliptic"
-                       : f.interior == InteriorMethod::harmonic ? "harmonic"
-                                                                : "transfinite"},
+          {"interior", interior_method_name(f.interior)},
           {"invalid_first", f.invalid_first},
           {"min_scaled_jacobian_first", f.min_first},
           {"invalid_after", f.invalid_after},
