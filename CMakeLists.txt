@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, where installed, makes rebuilds and the builds of other work trees cheap.
+find_program(FEMESH_CCACHE ccache)
+if(FEMESH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FEMESH_CCACHE})
+endif()
+
 option(FEMESH_BUILD_TESTS "Build the test suite" ON)
 option(FEMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 

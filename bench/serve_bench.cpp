@@ -14,9 +14,9 @@
 #include <random>
 #include <stdexcept>
 
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/io/write_surface_stl.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/build_project.hpp"
 #include "femesh/server/api.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
 

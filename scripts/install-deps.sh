@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # build
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format ccache
   # libraries
   libvtk9-dev libeigen3-dev libtbb-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libcgal-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -7,7 +7,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/surface/closest_point_index.hpp"

@@ -18,8 +18,8 @@
 #include "cli_common.hpp"
 #include "ct_material_options.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/project_json.hpp"
-#include "femesh/model/build_project_model.hpp"
+#include "femesh/project/project_json.hpp"
+#include "femesh/project/build_project_model.hpp"
 
 namespace femesh::cli {
 namespace {

@@ -19,7 +19,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/build_project.hpp"
 #include "femesh/server/http_server.hpp"
 #include "femesh/server/safe_path.hpp"
 #include "femesh/surface/read_surface.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 #include "femesh/model/fe_model.hpp"
 #include "femesh/quality/hex_quality.hpp"

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "support/structured_hex_grid.hpp"
 
 namespace femesh::test {

@@ -1,6 +1,6 @@
 // The project description (`project show --json`, the editor's view of a
 // project): ids, faces with their neighbours, chains, validity.
-#include "femesh/io/project_description.hpp"
+#include "femesh/project/project_description.hpp"
 
 #include <gtest/gtest.h>
 

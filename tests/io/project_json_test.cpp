@@ -1,4 +1,4 @@
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 
 #include <gtest/gtest.h>
 

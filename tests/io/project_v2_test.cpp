@@ -5,8 +5,8 @@
 
 #include "../blocks/block_test_support.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/project_description.hpp"
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_description.hpp"
+#include "femesh/project/project_json.hpp"
 #include "io_test_support.hpp"
 
 namespace femesh {

@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "femesh/core/error.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/build_project.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/sample_phalanx.hpp"

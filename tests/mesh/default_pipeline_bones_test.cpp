@@ -16,7 +16,7 @@
 #include <filesystem>
 
 #include "femesh/mesh/mesh_surface.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "femesh/mesh/block_grid.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 

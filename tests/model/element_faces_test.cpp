@@ -1,5 +1,5 @@
 // Tests of the Abaqus face table and of boundary_element_faces.
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 #include <gtest/gtest.h>
 

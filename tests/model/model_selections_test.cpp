@@ -11,7 +11,7 @@
 #include "femesh/core/error.hpp"
 #include "femesh/model/add_part.hpp"
 #include "femesh/model/distribute_force.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 #include "femesh/model/part_topology.hpp"
 #include "femesh/model/select_elements.hpp"
 #include "femesh/model/select_faces.hpp"

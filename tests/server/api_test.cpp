@@ -8,7 +8,7 @@
 
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/project_description.hpp"
+#include "femesh/project/project_description.hpp"
 #include "femesh/server/quality_arrays.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "server_test_support.hpp"

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "femesh/core/error.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 #include "support/structured_hex_grid.hpp"
 
 namespace femesh {

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "blocks/block_test_support.hpp"
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/io/write_surface_stl.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/build_project.hpp"
 #include "femesh/server/api.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
 

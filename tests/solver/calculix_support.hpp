@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "femesh/model/add_part.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 #include "femesh/model/fe_model.hpp"
 
 namespace femesh::test {

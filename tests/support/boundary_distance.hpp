@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/triangle_surface.hpp"
 

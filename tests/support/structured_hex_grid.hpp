@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 
 namespace femesh::test {
 

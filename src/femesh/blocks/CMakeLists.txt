@@ -1,16 +1,17 @@
-target_sources(femesh_lib PRIVATE
-  fit_block.cpp
+# blocks: block structures, fitting, edits and their history.
+femesh_layer(blocks
+  apply_edit.cpp
   block_divisions.cpp
   block_structure.cpp
   block_topology.cpp
-  edge_chains.cpp
+  blocks_json.cpp
   check_block_structure.cpp
-  move_edits.cpp
-  split_block.cpp
+  edge_chains.cpp
   extrude_face.cpp
+  fit_block.cpp
+  history.cpp
   mirror_blocks.cpp
+  move_edits.cpp
   ogrid.cpp
   set_chain_seeds.cpp
-  apply_edit.cpp
-  history.cpp
-  blocks_json.cpp)
+  split_block.cpp)

@@ -1,3 +1,6 @@
-target_sources(femesh_lib PRIVATE
+# core: types, errors, the hex mesh and its conventions, element faces, atomic writes.
+femesh_layer(core
   atomic_write.cpp
-  vtk_messages.cpp)
+  element_faces.cpp
+  vtk_messages.cpp
+  PRIVATE_LIBS ${VTK_LIBRARIES})

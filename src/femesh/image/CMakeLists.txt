@@ -1,7 +1,6 @@
-# sources of femesh/image: CT images and per-element bone materials
-target_sources(femesh_lib PRIVATE
+# image: CT images (NIfTI, MetaImage, NRRD, DICOM through GDCM) and per-element bone materials.
+femesh_layer(image
   ct_image.cpp
-  ct_material_sections.cpp
   ct_materials.cpp
   ct_materials_json.cpp
   density_modulus.cpp
@@ -13,9 +12,7 @@ target_sources(femesh_lib PRIVATE
   read_metaimage.cpp
   read_nifti.cpp
   read_nrrd.cpp
-  sample_elements.cpp)
+  sample_elements.cpp
+  PRIVATE_LIBS ${VTK_LIBRARIES} gdcmMSFF VTK::zlib)
 # DICOM through GDCM's own reader (every transfer syntax it decodes).
-target_include_directories(femesh_lib PRIVATE ${GDCM_INCLUDE_DIRS})
-target_link_libraries(femesh_lib PRIVATE gdcmMSFF)
-# NRRD's gzip encoding through the zlib VTK is built with.
-target_link_libraries(femesh_lib PRIVATE VTK::zlib)
+target_include_directories(femesh_image PRIVATE ${GDCM_INCLUDE_DIRS})

@@ -46,7 +46,7 @@
 #include "femesh/image/ct_image.hpp"
 #include "femesh/image/density_modulus.hpp"
 #include "femesh/image/image_frame.hpp"
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 
 namespace femesh {
 

@@ -21,7 +21,7 @@
 
 #include <filesystem>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 
 namespace femesh {
 

@@ -11,7 +11,7 @@
 #include "femesh/core/error.hpp"
 #include "femesh/io/text_chunks.hpp"
 #include "femesh/model/check_fe_model.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 namespace {

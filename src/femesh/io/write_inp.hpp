@@ -22,7 +22,7 @@
 #include <filesystem>
 #include <string>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 
 namespace femesh {
 

@@ -12,7 +12,7 @@
 
 #include "femesh/io/text_chunks.hpp"
 #include "femesh/model/check_fe_model.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 namespace {

@@ -19,7 +19,7 @@
 #include "femesh/io/write_surface_stl.hpp"
 #include "femesh/model/add_part.hpp"
 #include "femesh/model/check_fe_model.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 namespace {

@@ -37,7 +37,7 @@
 #include <variant>
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/quality/hex_quality.hpp"
 
 class vtkUnstructuredGrid;

@@ -31,7 +31,7 @@
 #include "femesh/blocks/block_structure.hpp"
 #include "femesh/core/phase_log.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/improve_surface_quads.hpp"
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"

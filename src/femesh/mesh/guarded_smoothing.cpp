@@ -9,7 +9,7 @@
 #include <limits>
 #include <optional>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/node_hex_incidence.hpp"

@@ -28,7 +28,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 
 namespace femesh {

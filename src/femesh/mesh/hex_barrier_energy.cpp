@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 
 namespace femesh {
 namespace {

@@ -7,7 +7,7 @@
 #include <atomic>
 #include <cmath>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 
 namespace femesh {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 

@@ -35,7 +35,7 @@
 
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 
 namespace femesh {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 
 namespace femesh {
 

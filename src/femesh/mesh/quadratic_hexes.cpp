@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 namespace {

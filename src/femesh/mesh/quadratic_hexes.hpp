@@ -27,7 +27,7 @@
 #include <array>
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 
 namespace femesh {

@@ -24,7 +24,7 @@
 // O(pull_sweeps * bisections * released * 8) hex evaluations.
 #pragma once
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 

@@ -9,7 +9,7 @@
 // not close). Cost: one closest-point query per surface node, O(#H).
 #pragma once
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/diagnose_surface.hpp"

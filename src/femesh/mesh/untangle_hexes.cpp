@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/mesh/node_hex_incidence.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 

@@ -27,7 +27,7 @@
 // only the hexes around moved nodes re-examined; nothing when already valid.
 #pragma once
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 
 namespace femesh {

@@ -1,15 +1,13 @@
-# sources of femesh/model
-target_sources(femesh_lib PRIVATE
+# model: the FE model (parts, sets, surfaces, materials, BCs, steps) and its definition by rules.
+femesh_layer(model
   add_part.cpp
-  build_project_model.cpp
-  ct_cell_arrays.cpp
+  check_fe_model.cpp
   check_model_definition.cpp
+  ct_material_sections.cpp
   distribute_force.cpp
   evaluate_model.cpp
   model_json.cpp
   part_topology.cpp
   select_elements.cpp
   select_faces.cpp
-  select_nodes.cpp
-  check_fe_model.cpp
-  element_faces.cpp)
+  select_nodes.cpp)

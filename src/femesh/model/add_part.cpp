@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "femesh/core/error.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 namespace {

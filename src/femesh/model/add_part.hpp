@@ -22,7 +22,7 @@
 
 #include <string>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/quadratic_hexes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 #include "femesh/model/fe_model.hpp"

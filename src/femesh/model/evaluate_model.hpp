@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "femesh/mesh/generate_multiblock_mesh.hpp"
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 #include "femesh/model/fe_model.hpp"
 #include "femesh/model/model_definition.hpp"

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "femesh/core/element_faces.hpp"
 #include "femesh/core/types.hpp"
 
 namespace femesh {
@@ -68,12 +69,6 @@ struct NodeSet {
 struct ElementSet {
   std::string name;
   std::vector<Index> elements;  // model element indices, sorted, unique, non-empty
-};
-
-struct ElementFace {
-  Index element = 0;      // model element index
-  std::uint8_t face = 0;  // 0..5 = S1..S6
-  bool operator==(const ElementFace&) const = default;
 };
 
 // Element faces on the boundary, for pressure and contact.

@@ -1,7 +1,7 @@
 // See part_topology.hpp.
 #include "femesh/model/part_topology.hpp"
 
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 

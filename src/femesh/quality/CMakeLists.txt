@@ -1,5 +1,7 @@
-# sources of femesh/quality
-target_sources(femesh_lib PRIVATE
+# quality: the hex metrics, validity, topology checks and quality reports.
+# Verdict itself (verdict_api.hpp) is linked only by the tests and benchmarks
+# that compare with it: the library evaluates the metrics itself.
+femesh_layer(quality
   check_hex_topology.cpp
   hex_element_quality.cpp
   hex_quality.cpp
@@ -9,5 +11,3 @@ target_sources(femesh_lib PRIVATE
   quality_report.cpp
   quality_report_html.cpp
   worst_elements.cpp)
-# Verdict itself (verdict_api.hpp) is linked only by the tests and benchmarks
-# that compare with it: the library evaluates the metrics itself.

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/error.hpp"
 
 namespace femesh {

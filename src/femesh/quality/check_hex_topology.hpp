@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "femesh/core/types.hpp"
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 
 namespace femesh {
 

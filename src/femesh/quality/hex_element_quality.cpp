@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 
 namespace femesh {
 namespace {

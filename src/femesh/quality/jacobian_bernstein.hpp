@@ -22,7 +22,7 @@
 
 #include <array>
 
-#include "femesh/blocks/hex_convention.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/types.hpp"
 
 namespace femesh {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "femesh/quality/quality_histogram.hpp"

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "femesh/core/types.hpp"
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/quality/hex_quality.hpp"
 
 namespace femesh {

@@ -1,10 +1,8 @@
-# sources of femesh/server: the editor's session and JSON API (plain library
-# code, no HTTP) ...
-target_sources(femesh_lib PRIVATE
+# server: the editor's session and JSON API (plain library code, no HTTP) ...
+femesh_layer(server
   api.cpp
   editor_session.cpp
   evaluated_sets.cpp
-  export_project.cpp
   mesh_buffers.cpp
   quality_arrays.cpp
   safe_path.cpp
@@ -13,4 +11,4 @@ target_sources(femesh_lib PRIVATE
 # the server's tests link cpp-httplib.
 add_library(femesh_http STATIC http_server.cpp)
 target_compile_options(femesh_http PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(femesh_http PUBLIC femesh_lib PRIVATE httplib::httplib)
+target_link_libraries(femesh_http PUBLIC femesh_server PRIVATE httplib::httplib)

@@ -13,7 +13,7 @@
 
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/project_description.hpp"
+#include "femesh/project/project_description.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/model/model_json.hpp"
 #include "femesh/server/evaluated_sets.hpp"

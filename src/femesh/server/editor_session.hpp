@@ -54,9 +54,9 @@
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edits.hpp"
 #include "femesh/image/ct_materials.hpp"
-#include "femesh/io/project_json.hpp"
-#include "femesh/mesh/build_project.hpp"
-#include "femesh/server/export_project.hpp"
+#include "femesh/project/project_json.hpp"
+#include "femesh/project/build_project.hpp"
+#include "femesh/project/export_project.hpp"
 #include "femesh/server/mesh_buffers.hpp"
 
 namespace femesh {

@@ -2,7 +2,7 @@
 #include "femesh/server/evaluated_sets.hpp"
 
 #include "femesh/model/check_model_definition.hpp"
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 #include "femesh/model/evaluate_model.hpp"
 #include "femesh/model/model_json.hpp"
 

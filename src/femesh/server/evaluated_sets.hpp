@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "femesh/io/project_json.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/project_json.hpp"
+#include "femesh/project/build_project.hpp"
 
 namespace femesh {
 

@@ -36,7 +36,7 @@
 #include <vector>
 
 #include "femesh/core/types.hpp"
-#include "femesh/mesh/hex_mesh.hpp"
+#include "femesh/core/hex_mesh.hpp"
 #include "femesh/surface/triangle_surface.hpp"
 
 namespace femesh {

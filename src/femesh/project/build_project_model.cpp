@@ -1,5 +1,5 @@
 // See build_project_model.hpp.
-#include "femesh/model/build_project_model.hpp"
+#include "femesh/project/build_project_model.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "femesh/core/error.hpp"
-#include "femesh/image/ct_material_sections.hpp"
+#include "femesh/model/ct_material_sections.hpp"
 #include "femesh/model/check_model_definition.hpp"
 #include "femesh/model/evaluate_model.hpp"
 #include "femesh/surface/closest_point_index.hpp"

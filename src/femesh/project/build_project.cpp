@@ -1,5 +1,5 @@
 // See build_project.hpp.
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/build_project.hpp"
 
 #include <fmt/format.h>
 

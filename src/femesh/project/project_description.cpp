@@ -1,4 +1,4 @@
-#include "femesh/io/project_description.hpp"
+#include "femesh/project/project_description.hpp"
 
 #include "femesh/blocks/block_topology.hpp"
 #include "femesh/blocks/edge_chains.hpp"

@@ -38,7 +38,7 @@
 #include "femesh/blocks/block_divisions.hpp"
 #include "femesh/blocks/fit_block.hpp"
 #include "femesh/core/phase_log.hpp"
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/mesh/mesh_block_structure.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/diagnose_surface.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "femesh/io/write_vtu.hpp"
-#include "femesh/model/build_project_model.hpp"
+#include "femesh/project/build_project_model.hpp"
 
 namespace femesh {
 

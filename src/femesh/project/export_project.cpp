@@ -1,5 +1,5 @@
 // See export_project.hpp.
-#include "femesh/server/export_project.hpp"
+#include "femesh/project/export_project.hpp"
 
 #include <stdlib.h>
 
@@ -15,8 +15,8 @@
 #include "femesh/io/write_model_vtu.hpp"
 #include "femesh/io/write_msh.hpp"
 #include "femesh/io/write_vtu.hpp"
-#include "femesh/model/build_project_model.hpp"
-#include "femesh/model/ct_cell_arrays.hpp"
+#include "femesh/project/build_project_model.hpp"
+#include "femesh/project/ct_cell_arrays.hpp"
 
 namespace femesh {
 

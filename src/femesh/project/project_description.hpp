@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "femesh/blocks/check_block_structure.hpp"
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 
 namespace femesh {
 

@@ -1,5 +1,5 @@
 // CT material bins into an FE model; see ct_material_sections.hpp.
-#include "femesh/image/ct_material_sections.hpp"
+#include "femesh/model/ct_material_sections.hpp"
 
 #include <algorithm>
 #include <set>

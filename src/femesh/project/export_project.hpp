@@ -14,8 +14,8 @@
 #include <functional>
 #include <string>
 
-#include "femesh/io/project_json.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/project_json.hpp"
+#include "femesh/project/build_project.hpp"
 
 namespace femesh {
 

@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "femesh/image/ct_materials.hpp"
-#include "femesh/mesh/build_project.hpp"
+#include "femesh/project/build_project.hpp"
 #include "femesh/model/fe_model.hpp"
 
 namespace femesh {

@@ -1,5 +1,5 @@
 // See ct_cell_arrays.hpp.
-#include "femesh/model/ct_cell_arrays.hpp"
+#include "femesh/project/ct_cell_arrays.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,9 +14,16 @@
 #include <vector>
 
 #include "femesh/core/types.hpp"
-#include "femesh/model/fe_model.hpp"
 
 namespace femesh {
+
+// One face of a hex element: the element and its face label.
+struct ElementFace {
+  Index element = 0;      // model element index
+  std::uint8_t face = 0;  // 0..5 = S1..S6
+  bool operator==(const ElementFace&) const = default;
+};
+
 
 inline constexpr std::array<std::array<int, 4>, 6> kFaceCorners = {{
     {0, 3, 2, 1},  // S1: bottom (w = 0)

@@ -1,5 +1,5 @@
 // Boundary faces by Abaqus label; see element_faces.hpp.
-#include "femesh/model/element_faces.hpp"
+#include "femesh/core/element_faces.hpp"
 
 #include <tbb/parallel_sort.h>
 

@@ -1,5 +1,5 @@
 // See project_json.hpp.
-#include "femesh/io/project_json.hpp"
+#include "femesh/project/project_json.hpp"
 
 #include <algorithm>
 #include <cmath>
