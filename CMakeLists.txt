@@ -17,6 +17,8 @@ endif()
 
 option(FEMESH_BUILD_TESTS "Build the test suite" ON)
 option(FEMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# `import femesh`: the pybind11 module in python/, for Debian's /usr/bin/python3.
+option(FEMESH_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -41,6 +43,9 @@ endif()
 
 add_subdirectory(src/femesh)
 add_subdirectory(apps/femesh)
+if(FEMESH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(FEMESH_BUILD_TESTS)
   enable_testing()

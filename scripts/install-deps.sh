@@ -13,6 +13,8 @@ packages=(
   libgdcm-dev libvtkgdcm-dev libgdcm-tools  # the tools: GDCM's CMake targets name them
   # `femesh serve`: the editor's HTTP server (cpp-httplib; Debian ships it compiled, found by pkg-config)
   libcpp-httplib-dev
+  # the Python module (python/, `import femesh`): pybind11 for Debian's Python 3.11
+  pybind11-dev python3-pybind11 python3-dev
   # real tools used by the tests and benchmarks
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
   # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)

@@ -14,7 +14,7 @@ function(femesh_add_test_exe name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(area core surface blocks mesh quality image model io server integration solver cli)
+foreach(area core surface blocks mesh quality image model io server integration solver cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -26,6 +26,14 @@ function(femesh_layer name)
     PUBLIC ${femesh_layer_below} Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
            ${L_PUBLIC_LIBS}
     PRIVATE ${L_PRIVATE_LIBS})
+  # The Python module (python/) is a shared object that links these static
+  # libraries: their code must be position independent. Without semantic
+  # interposition the code is what -fPIE gives the CLI (calls within the
+  # library stay direct and inlinable).
+  if(FEMESH_BUILD_PYTHON)
+    set_target_properties(femesh_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(femesh_${name} PRIVATE -fno-semantic-interposition)
+  endif()
 endfunction()
 
 foreach(layer core surface blocks quality mesh image model io project server)
