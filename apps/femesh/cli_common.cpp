@@ -14,17 +14,6 @@ void add_common_flags(CLI::App& app, CommonFlags& flags) {
   app.add_flag("-q,--quiet", flags.quiet, "No progress messages on stderr");
 }
 
-std::pair<CLI::Option*, CLI::Option*> add_alignment_flags(CLI::App& app, AlignmentFlags& flags) {
-  CLI::Option* oriented = app.add_flag(
-      "--oriented", flags.oriented,
-      "Align the block with the surface's principal axes (default: whichever of that box and "
-      "the axis-aligned one is tighter)");
-  CLI::Option* aligned = app.add_flag("--axis-aligned", flags.axis_aligned,
-                                      "Align the block with x, y, z (the bounding box)");
-  oriented->excludes(aligned);
-  return {oriented, aligned};
-}
-
 PhaseLog make_phase_log(const CommonFlags& flags) {
   if (flags.quiet || ::isatty(STDERR_FILENO) == 0) return PhaseLog();
   return PhaseLog([](const std::string& message) { fmt::print(stderr, "femesh: {}\n", message); });

@@ -22,21 +22,6 @@ struct CommonFlags {
 };
 void add_common_flags(CLI::App& app, CommonFlags& flags);
 
-// --oriented / --axis-aligned: which box the automatic block is (neither: the
-// tighter of the two, fit_block.hpp).
-struct AlignmentFlags {
-  bool oriented = false;
-  bool axis_aligned = false;
-  BlockAlignment value() const {
-    return oriented       ? BlockAlignment::principal
-           : axis_aligned ? BlockAlignment::axes
-                          : BlockAlignment::tighter;
-  }
-};
-// Adds both flags (exclusive of each other) and returns them, so that a
-// command can make them exclude its own options.
-std::pair<CLI::Option*, CLI::Option*> add_alignment_flags(CLI::App& app, AlignmentFlags& flags);
-
 // A PhaseLog that prints progress on stderr when it is a terminal and not quiet.
 PhaseLog make_phase_log(const CommonFlags& flags);
 

@@ -21,16 +21,15 @@
 #include "ct_material_options.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/model/ct_material_sections.hpp"
 #include "femesh/image/ct_materials.hpp"
 #include "femesh/image/ct_materials_json.hpp"
 #include "femesh/image/read_image.hpp"
 #include "femesh/io/read_hex_mesh.hpp"
-#include "femesh/io/write_feb.hpp"
-#include "femesh/io/write_inp_model.hpp"
+#include "femesh/io/write_by_extension.hpp"
 #include "femesh/io/write_vtu.hpp"
-#include "femesh/project/build_project.hpp"
 #include "femesh/model/add_part.hpp"
+#include "femesh/model/ct_material_sections.hpp"
+#include "femesh/project/build_project.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/quality_report_html.hpp"
 #include "option_values.hpp"
@@ -71,8 +70,9 @@ CtMaterialSettings settings_of(const MaterialsArgs& a) {
 void run_materials(const MaterialsArgs& a) {
   for (const std::string& o : a.outputs) {
     const std::string ext = extension_of(o);
-    if (ext != ".inp" && ext != ".feb" && ext != ".vtu" && ext != ".json" && ext != ".html") {
-      throw InputError(o, "unknown output extension (valid: .inp, .feb, .vtu, .json, .html)");
+    if (ext != ".inp" && ext != ".feb" && ext != ".msh" && ext != ".vtu" && ext != ".json" &&
+        ext != ".html") {
+      throw InputError(o, "unknown output extension (valid: .inp, .feb, .msh, .vtu, .json, .html)");
     }
     check_writable(o);
   }
@@ -129,12 +129,9 @@ void run_materials(const MaterialsArgs& a) {
         QualityReport r = make_quality_report(a.input, mesh, q, check_hex_topology(mesh));
         r.materials = report_materials(ct, s, a.part_name);
         write_quality_report_html(o, r);
-      } else if (ext == ".inp") {
+      } else {  // .inp, .feb, .msh: the model
         ensure_model();
-        write_inp_model(o, model);
-      } else {
-        ensure_model();
-        write_feb(o, model);
+        write_model_by_extension(o, model);
       }
     }
   });

@@ -18,12 +18,13 @@
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/project/project_description.hpp"
-#include "femesh/project/build_project.hpp"
 #include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/result_json.hpp"
+#include "femesh/project/build_project.hpp"
+#include "femesh/project/project_description.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
+#include "meshing_flags.hpp"
 #include "option_values.hpp"
 
 namespace femesh::cli {
@@ -38,11 +39,7 @@ struct NewArgs {
   std::string blocks;
   std::string output;
   double scale = 1.0;
-  AlignmentFlags alignment;
-  double padding = 0;
-  std::string divisions;
-  double element_size = 0;
-  std::int64_t max_elements = SeedOptions{}.max_hexes;
+  MeshingFlags meshing;  // the options table's rows but the O-grid's
   bool force = false;
   CommonFlags flags;
 };
@@ -51,6 +48,18 @@ void run_new(const NewArgs& a) {
   if (!a.force && fs::exists(a.output)) {
     throw InputError(a.output, "exists; use --force to overwrite it");
   }
+  // Block rows shape the new block; meshing rows are stored in the project.
+  const MeshSurfaceOptions options = a.meshing.options();
+  const nlohmann::json meshing_values = a.meshing.given(OptionScope::meshing);
+  if (!a.blocks.empty()) {
+    const nlohmann::json block_values = a.meshing.given(OptionScope::block);
+    for (const auto& [key, v] : block_values.items()) {
+      if (key != "max_elements") {
+        throw InputError(meshing_option_flag(*find_meshing_option(key)),
+                         "shapes a fitted block; --blocks brings its own");
+      }
+    }
+  }
   ProjectFile p;
   if (!a.blocks.empty()) {
     std::optional<fs::path> surface;
@@ -58,13 +67,9 @@ void run_new(const NewArgs& a) {
     p = new_project_from_blocks(a.blocks, surface, a.scale);
   } else {
     if (a.surface.empty()) throw InputError("project new", "give a SURFACE or --blocks FILE.vtk");
-    SeedOptions seeds;
-    seeds.max_hexes = a.max_elements;
-    if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
-    if (a.element_size != 0) seeds.element_size = a.element_size;
-    p = new_project_from_surface(a.surface, a.scale,
-                                 {.alignment = a.alignment.value(), .padding = a.padding}, seeds);
+    p = new_project_from_surface(a.surface, a.scale, options.block, options.seeds);
   }
+  if (!meshing_values.empty()) p.meshing = meshing_values;
   if (p.surface) {
     p.name = part_name_for_surface(*p.surface);
     p.surface = path_for_project(*p.surface, a.output);
@@ -485,21 +490,9 @@ void register_project(CLI::App& app) {
       "new", "Create a project: one block around a surface, or IA-FEMesh blocks (--blocks)");
   cmd->add_option("SURFACE", na->surface, "Surface file: .stl .obj .ply .vtk .vtp");
   cmd->add_option("-o,--output", na->output, "Project file to write, NAME.femesh.json")->required();
-  CLI::Option* blocks =
-      cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");
+  cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");
   cmd->add_option("--scale", na->scale, "Multiply surface coordinates by S (1000: m to mm)");
-  const auto [oriented, axis_aligned] = add_alignment_flags(*cmd, na->alignment);
-  oriented->excludes(blocks);
-  axis_aligned->excludes(blocks);
-  cmd->add_option("--padding", na->padding, "Grow the block by P on every side")->excludes(blocks);
-  CLI::Option* div =
-      cmd->add_option("--divisions", na->divisions, "Elements per block axis: N or I,J,K")
-          ->excludes(blocks);
-  cmd->add_option("--element-size", na->element_size, "Target element size H")
-      ->excludes(div)
-      ->excludes(blocks);
-  cmd->add_option("--max-elements", na->max_elements, "Refuse more hexes than this")
-      ->capture_default_str();
+  add_new_block_flags(*cmd, na->meshing);
   cmd->add_flag("--force", na->force, "Overwrite an existing project file");
   add_common_flags(*cmd, na->flags);
   cmd->footer(
@@ -526,8 +519,8 @@ void register_project(CLI::App& app) {
       ->required();
   add_common_flags(*cmd, ba->flags);
   cmd->footer(
-      "Meshing options come from the project's \"meshing\" object: smooth, interior_smooth, "
-      "untangle.");
+      "Meshing options come from the project's \"meshing\" object, whose keys are the "
+      "meshing options of `femesh options` (docs/options.md).");
   cmd->callback([ba] { run_build(*ba); });
 
   register_project_model(*project);

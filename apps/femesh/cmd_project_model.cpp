@@ -22,18 +22,16 @@
 #include "femesh/blocks/block_divisions.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/project/project_json.hpp"
-#include "femesh/io/write_feb.hpp"
-#include "femesh/io/write_inp_model.hpp"
-#include "femesh/io/write_model_vtu.hpp"
-#include "femesh/io/write_msh.hpp"
-#include "femesh/project/build_project.hpp"
+#include "femesh/io/write_by_extension.hpp"
 #include "femesh/mesh/result_json.hpp"
-#include "femesh/project/build_project_model.hpp"
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
-#include "femesh/project/ct_cell_arrays.hpp"
 #include "femesh/model/model_json.hpp"
+#include "femesh/project/build_project.hpp"
+#include "femesh/project/build_project_model.hpp"
+#include "femesh/project/ct_cell_arrays.hpp"
+#include "femesh/project/project_json.hpp"
+#include "meshing_flags.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -137,9 +135,9 @@ struct ModelArgs {
   double period = 1, increment = 0, min_increment = 0;
   int max_increments = 100;
   // parts
-  std::string surface_file, divisions, element_type;
-  double scale = 1, padding = 0, element_size = 0;
-  AlignmentFlags alignment;
+  std::string surface_file, element_type;
+  double scale = 1;
+  MeshingFlags meshing;  // part add: the options table's rows but the O-grid's
 };
 
 // What a verb did, for the summary and the mesh check.
@@ -272,13 +270,11 @@ void register_part(CLI::App& project) {
       "Example: femesh project part add p.femesh.json --name lunate --surface lunate.vtp --scale "
       "1000 --element-size 1",
       [](ProjectFile& p, const ModelArgs& a) {
-        SeedOptions seeds;
-        if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
-        if (a.element_size != 0) seeds.element_size = a.element_size;
-        ProjectFile q = new_project_from_surface(
-            a.surface_file, a.scale, {.alignment = a.alignment.value(), .padding = a.padding},
-            seeds);
+        const MeshSurfaceOptions options = a.meshing.options();
+        ProjectFile q =
+            new_project_from_surface(a.surface_file, a.scale, options.block, options.seeds);
         ProjectPart part = static_cast<const ProjectPart&>(q);
+        if (const json m = a.meshing.given(OptionScope::meshing); !m.empty()) part.meshing = m;
         part.name = a.name.empty() ? part_name_for_surface(a.surface_file) : a.name;
         part.surface = path_for_project(a.surface_file, a.project);
         if (!a.element_type.empty()) {
@@ -303,10 +299,7 @@ void register_part(CLI::App& project) {
   v.app->add_option("--surface", v.args->surface_file, "Surface file: .stl .obj .ply .vtk .vtp")
       ->required();
   v.app->add_option("--scale", v.args->scale, "Multiply surface coordinates by S (1000: m to mm)");
-  add_alignment_flags(*v.app, v.args->alignment);
-  v.app->add_option("--padding", v.args->padding, "Grow the block by P on every side");
-  v.app->add_option("--divisions", v.args->divisions, "Elements per block axis: N or I,J,K");
-  v.app->add_option("--element-size", v.args->element_size, "Target element size H");
+  add_new_block_flags(*v.app, v.args->meshing);
   v.app->add_option("--element-type", v.args->element_type,
                     "C3D8 (default), C3D8R, C3D8I, C3D20 or C3D20R");
 
@@ -545,13 +538,6 @@ void register_loads(CLI::App& project) {
   v.app->add_flag("--strains", v.args->strains, "Element strain output too");
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 }  // namespace
 
 void register_project_model(CLI::App& project) {
@@ -563,8 +549,8 @@ void register_project_model(CLI::App& project) {
 
 bool build_as_model(const std::string& project, const std::vector<std::string>& outputs) {
   for (const std::string& o : outputs) {
-    const std::string ext = lower_extension(o);
-    if (ext == ".feb" || ext == ".msh") return true;
+    const OutputFormat f = output_format_of_path(o);
+    if (f == OutputFormat::feb || f == OutputFormat::msh) return true;
   }
   const ProjectFile p = read_project(project);
   for (Index i = 0; i < p.num_parts(); ++i)
@@ -576,13 +562,8 @@ void run_model_build(const std::string& project, const std::vector<std::string>&
                      const CommonFlags& flags) {
   bool solver_deck = false;
   for (const std::string& o : outputs) {
-    const std::string ext = lower_extension(o);
-    if (ext != ".inp" && ext != ".feb" && ext != ".msh" && ext != ".vtu") {
-      throw InputError(o, fmt::format("unknown output extension '{}' (choose from .inp, .feb, "
-                                      ".msh, .vtu)",
-                                      ext));
-    }
-    solver_deck = solver_deck || ext == ".inp" || ext == ".feb";
+    const OutputFormat f = output_format_of_path(o);
+    solver_deck = solver_deck || f == OutputFormat::inp || f == OutputFormat::feb;
     check_writable(o);
   }
   PhaseLog log = make_phase_log(flags);
@@ -597,18 +578,7 @@ void run_model_build(const std::string& project, const std::vector<std::string>&
   const FeModel& m = b.model;
   const CtCellArrays ct_arrays = ct_cell_arrays(b);
   log.run("write", [&] {
-    for (const std::string& o : outputs) {
-      const std::string ext = lower_extension(o);
-      if (ext == ".inp") {
-        write_inp_model(o, m);
-      } else if (ext == ".feb") {
-        write_feb(o, m);
-      } else if (ext == ".msh") {
-        write_msh(o, m);
-      } else {
-        write_model_vtu(o, m, ct_arrays.options());
-      }
-    }
+    for (const std::string& o : outputs) write_model_by_extension(o, m, ct_arrays.options());
   });
   if (flags.json) {
     json j = {{"command", "project build"}, {"project", project}};

@@ -23,6 +23,7 @@
 #include "femesh/server/http_server.hpp"
 #include "femesh/server/safe_path.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "meshing_flags.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -38,8 +39,7 @@ struct ServeArgs {
   double max_body_mib = 16;
   // A new project from a surface:
   double scale = 1.0;
-  AlignmentFlags alignment;
-  double element_size = 0;
+  MeshingFlags meshing;  // the options table's rows but the O-grid's
   CommonFlags flags;
 };
 
@@ -56,10 +56,9 @@ fs::path create_project_for_surface(const ServeArgs& a) {
     throw InputError(project.string(),
                      "exists; serve it (femesh serve " + project.string() + ") or remove it");
   }
-  SeedOptions seeds;
-  if (a.element_size > 0) seeds.element_size = a.element_size;
-  ProjectFile p =
-      new_project_from_surface(surface, a.scale, {.alignment = a.alignment.value()}, seeds);
+  const MeshSurfaceOptions options = a.meshing.options();
+  ProjectFile p = new_project_from_surface(surface, a.scale, options.block, options.seeds);
+  if (const nlohmann::json m = a.meshing.given(OptionScope::meshing); !m.empty()) p.meshing = m;
   p.name = part_name_for_surface(*p.surface);
   p.surface = path_for_project(*p.surface, project);
   write_project(project, p);
@@ -164,8 +163,7 @@ void register_serve(CLI::App& app) {
   cmd->add_option("--max-body", args->max_body_mib, "Largest request body, in MiB")
       ->capture_default_str();
   cmd->add_option("--scale", args->scale, "With a surface: multiply its coordinates by S");
-  add_alignment_flags(*cmd, args->alignment);
-  cmd->add_option("--element-size", args->element_size, "With a surface: target element size H");
+  add_new_block_flags(*cmd, args->meshing);  // with a surface: the new project's
   add_common_flags(*cmd, args->flags);
   cmd->footer(
       "Prints the URL to open, then serves until Ctrl-C. Every edit is saved at once.\n"

@@ -11,6 +11,7 @@ void register_quality(CLI::App& app);    // femesh quality MESH
 void register_demo(CLI::App& app);       // femesh demo [-o DIR]
 void register_project(CLI::App& app);    // femesh project new|edit|show|build
 void register_materials(CLI::App& app);  // femesh materials MESH --image CT -o OUT...
-void register_serve(CLI::App& app);      // femesh serve [PROJECT | SURFACE]
+void register_serve(CLI::App& app);    // femesh serve [PROJECT | SURFACE]
+void register_options(CLI::App& app);  // femesh options [--json | --markdown]
 
 }  // namespace femesh::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   femesh::cli::register_project(app);
   femesh::cli::register_materials(app);
   femesh::cli::register_serve(app);
+  femesh::cli::register_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,14 +8,8 @@
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/io/write_feb.hpp"
-#include "femesh/io/write_inp.hpp"
-#include "femesh/io/write_inp_model.hpp"
-#include "femesh/io/write_model_vtu.hpp"
-#include "femesh/io/write_msh.hpp"
+#include "femesh/io/write_by_extension.hpp"
 #include "femesh/io/write_surface_mesh.hpp"
-#include "femesh/io/write_vtu.hpp"
-#include "femesh/model/add_part.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -47,42 +41,23 @@ void check_extensions(const std::vector<std::string>& paths,
 
 void check_mesh_outputs(const std::vector<std::string>& paths,
                         const std::vector<std::string>& skins) {
-  check_extensions(paths, kMeshOutputExtensions);
+  for (const std::string& p : paths) {
+    output_format_of_path(p);
+    check_writable(p);
+  }
   check_extensions(skins, kSkinOutputExtensions);
 }
 
 void write_mesh_outputs(const std::vector<std::string>& paths, const HexMesh& mesh,
                         const HexQuality& quality, const MeshOutputOptions& options) {
-  // The one-part model, built once for every output that needs it.
-  std::optional<FeModel> model;
-  auto one_part_model = [&]() -> const FeModel& {
-    if (!model) {
-      model.emplace();
-      model->heading = options.heading;
-      add_part(*model, mesh,
-               {.name = "part", .element_type = options.element_type, .surface = options.surface});
-    }
-    return *model;
-  };
-  for (const std::string& p : paths) {
-    const std::string ext = lower_extension(p);
-    if (ext == ".inp" && options.element_type == ElementType::C3D8) {
-      write_inp(p, mesh, InpWriteOptions{.heading = options.heading});
-    } else if (ext == ".inp") {
-      write_inp_model(p, one_part_model());
-    } else if (ext == ".vtu" && options.element_type == ElementType::C3D8) {
-      write_vtu(p, mesh, &quality);
-    } else if (ext == ".vtu") {
-      write_model_vtu(p, one_part_model());
-    } else if (ext == ".feb") {
-      write_feb(p, one_part_model());
-    } else if (ext == ".msh") {
-      write_msh(p, one_part_model());
-    }
-  }
+  const MeshWriteOptions write{
+      .heading = options.heading, .element_type = options.element_type, .surface = options.surface};
+  std::optional<FeModel> model;  // built once for every output that needs it
+  for (const std::string& p : paths) write_mesh_by_extension(p, mesh, quality, write, model);
   for (const std::string& p : options.skins) {
+    if (!model) model = one_part_model(mesh, write);
     write_surface_mesh(
-        p, one_part_model(), 0,
+        p, *model, 0,
         options.skin_triangles ? SurfaceElementShape::triangles : SurfaceElementShape::quads);
   }
 }

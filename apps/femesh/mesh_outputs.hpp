@@ -12,10 +12,7 @@
 
 namespace femesh::cli {
 
-// .inp and .vtu: the mesh (io/write_inp.hpp, io/write_vtu.hpp); .feb and .msh,
-// and .inp of another element type than C3D8: a one-part model "part" with
-// the whole-part sets of model/add_part.hpp (io/write_inp_model.hpp).
-inline const std::vector<std::string> kMeshOutputExtensions = {".inp", ".vtu", ".feb", ".msh"};
+// Mesh outputs are chosen by extension in io/write_by_extension.hpp.
 // The exterior as a surface mesh (io/write_surface_mesh.hpp): S4 or S3 shells
 // in .inp, triangles in .stl, quads or triangles in .vtp.
 inline const std::vector<std::string> kSkinOutputExtensions = {".inp", ".stl", ".vtp"};

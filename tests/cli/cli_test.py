@@ -187,7 +187,7 @@ class GoodInput(unittest.TestCase):
             self.assertEqual(m["guarded_smoothing"]["sweeps"], 2)
             self.assertGreaterEqual(m["guarded_smoothing"]["min_scaled_jacobian_after"],
                                     m["guarded_smoothing"]["min_scaled_jacobian_before"])
-            for bad, where in ((["--ogrid-core", "1.5"], "ogrid core"), (["--ogrid-axis", "q"], "--ogrid-axis")):
+            for bad, where in ((["--ogrid-core", "1.5"], "--ogrid-core"), (["--ogrid-axis", "q"], "--ogrid-axis")):
                 p = femesh("mesh", stl, "--ogrid", *bad, "-o", out)
                 self.assertNotEqual(p.returncode, 0)
                 self.assertIn(where, p.stderr)

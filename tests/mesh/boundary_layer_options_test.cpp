@@ -7,8 +7,9 @@
 #include <algorithm>
 
 #include "femesh/core/error.hpp"
-#include "femesh/project/build_project.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/project/build_project.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/sample_phalanx.hpp"
 

@@ -24,7 +24,6 @@ struct ElementFace {
   bool operator==(const ElementFace&) const = default;
 };
 
-
 inline constexpr std::array<std::array<int, 4>, 6> kFaceCorners = {{
     {0, 3, 2, 1},  // S1: bottom (w = 0)
     {4, 5, 6, 7},  // S2: top (w = 1)

@@ -15,4 +15,5 @@ femesh_layer(io
   write_surface_mesh.cpp
   write_surface_stl.cpp
   write_vtu.cpp
+  write_by_extension.cpp
   PRIVATE_LIBS ${VTK_LIBRARIES})

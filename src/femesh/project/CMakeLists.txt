@@ -4,5 +4,6 @@ femesh_layer(project
   build_project_model.cpp
   ct_cell_arrays.cpp
   export_project.cpp
+  meshing_option_table.cpp
   project_description.cpp
   project_json.cpp)

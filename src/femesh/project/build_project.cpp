@@ -9,56 +9,13 @@
 #include "femesh/core/error.hpp"
 #include "femesh/io/iafemesh_blocks.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/read_surface.hpp"
 
 namespace femesh {
 
 namespace fs = std::filesystem;
-
-MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std::string& where) {
-  MeshingOptions o;
-  if (meshing.is_null()) return o;
-  if (!meshing.is_object()) throw InputError(where + "#/meshing", "expected an object");
-  auto non_negative_int = [&](const std::string& key, const nlohmann::json& v) {
-    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > 1000000) {
-      throw InputError(where + "#/meshing/" + key, "expected an integer in 0..1000000");
-    }
-    return static_cast<int>(v.get<std::int64_t>());
-  };
-  for (const auto& [key, v] : meshing.items()) {
-    if (key == "smooth") {
-      o.mesh.smooth.iterations = non_negative_int(key, v);
-    } else if (key == "interior_smooth") {
-      o.mesh.interior.max_iterations = non_negative_int(key, v);
-    } else if (key == "guarded_smooth") {
-      o.guarded.sweeps = non_negative_int(key, v);
-    } else if (key == "interior") {
-      const auto m = interior_method_from_name(v.is_string() ? v.get<std::string>() : "");
-      if (!m) {
-        throw InputError(where + "#/meshing/interior",
-                         "expected \"harmonic\", \"elliptic\" or \"transfinite\"");
-      }
-      o.mesh.interior_method = *m;
-    } else if (key == "untangle") {
-      if (!v.is_boolean()) throw InputError(where + "#/meshing/untangle", "expected true or false");
-      if (!v.get<bool>()) o.untangle.max_sweeps = 0;
-    } else if (key == "boundary_layer") {
-      if (!v.is_boolean()) {
-        throw InputError(where + "#/meshing/boundary_layer", "expected true or false");
-      }
-      o.boundary_layer = v.get<bool>();
-    } else if (key == "optimize") {
-      if (!v.is_boolean()) throw InputError(where + "#/meshing/optimize", "expected true or false");
-      o.optimize = v.get<bool>();
-    } else {
-      throw InputError(where + "#/meshing/" + key,
-                       "unknown meshing option; valid: smooth, interior, interior_smooth, "
-                       "untangle, guarded_smooth, optimize, boundary_layer");
-    }
-  }
-  return o;
-}
 
 std::optional<fs::path> project_surface_path(const ProjectFile& p, const fs::path& project_path) {
   if (!p.surface) return std::nullopt;

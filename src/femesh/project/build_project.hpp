@@ -38,18 +38,13 @@
 #include "femesh/blocks/block_divisions.hpp"
 #include "femesh/blocks/fit_block.hpp"
 #include "femesh/core/phase_log.hpp"
-#include "femesh/project/project_json.hpp"
 #include "femesh/mesh/mesh_block_structure.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 #include "femesh/surface/triangle_surface.hpp"
 
 namespace femesh {
-
-// Reads the project's "meshing" object; `where` prefixes the JSON pointer in
-// errors (the project file's path).
-MeshingOptions project_meshing_options(const nlohmann::json& meshing,
-                                       const std::string& where = "");
 
 struct ProjectBuildResult : MeshingResult {
   std::optional<SurfaceDiagnosis> diagnosis;  // none without a surface

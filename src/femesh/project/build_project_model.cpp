@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "femesh/core/error.hpp"
-#include "femesh/model/ct_material_sections.hpp"
 #include "femesh/model/check_model_definition.hpp"
+#include "femesh/model/ct_material_sections.hpp"
 #include "femesh/model/evaluate_model.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/read_surface.hpp"

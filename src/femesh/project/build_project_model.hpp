@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "femesh/image/ct_materials.hpp"
-#include "femesh/project/build_project.hpp"
 #include "femesh/model/fe_model.hpp"
+#include "femesh/project/build_project.hpp"
 
 namespace femesh {
 

@@ -23,36 +23,14 @@ namespace femesh {
 namespace fs = std::filesystem;
 
 ExportFormat export_format_from_name(const std::string& name, const std::string& where) {
-  if (name == "inp") return ExportFormat::inp;
-  if (name == "vtu") return ExportFormat::vtu;
-  if (name == "feb") return ExportFormat::feb;
-  if (name == "msh") return ExportFormat::msh;
-  throw InputError(where, "unknown format \"" + name + "\"; valid: inp, vtu, feb, msh");
+  const std::optional<OutputFormat> f = output_format_from_name(name);
+  if (!f) throw InputError(where, "unknown format \"" + name + "\"; valid: inp, vtu, feb, msh");
+  return *f;
 }
 
-ExportFormat export_format_of_path(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext.size() < 2) {
-    throw InputError(path.string(), "has no extension; give .inp, .vtu, .feb or .msh");
-  }
-  return export_format_from_name(ext.substr(1), path.string());
-}
+ExportFormat export_format_of_path(const fs::path& path) { return output_format_of_path(path); }
 
-std::string export_format_name(ExportFormat f) {
-  switch (f) {
-    case ExportFormat::inp:
-      return "inp";
-    case ExportFormat::vtu:
-      return "vtu";
-    case ExportFormat::feb:
-      return "feb";
-    case ExportFormat::msh:
-      return "msh";
-  }
-  return "inp";
-}
+std::string export_format_name(ExportFormat f) { return output_format_name(f); }
 
 std::string export_content_type(ExportFormat f) {
   return f == ExportFormat::vtu || f == ExportFormat::feb ? "application/xml"
@@ -81,20 +59,7 @@ void write_project_export(const fs::path& out, ExportFormat f, const ProjectFile
   const bool for_solving = f == ExportFormat::inp || f == ExportFormat::feb;
   const ProjectModelBuild b =
       build_project_model(p, project_path, log, {.parts = {}, .for_solving = for_solving});
-  switch (f) {
-    case ExportFormat::inp:
-      write_inp_model(out, b.model);
-      break;
-    case ExportFormat::vtu:
-      write_model_vtu(out, b.model, ct_cell_arrays(b).options());
-      break;
-    case ExportFormat::feb:
-      write_feb(out, b.model);
-      break;
-    case ExportFormat::msh:
-      write_msh(out, b.model);
-      break;
-  }
+  write_model_as(out, f, b.model, ct_cell_arrays(b).options());
 }
 
 namespace {

@@ -14,12 +14,14 @@
 #include <functional>
 #include <string>
 
-#include "femesh/project/project_json.hpp"
+#include "femesh/io/write_by_extension.hpp"
 #include "femesh/project/build_project.hpp"
+#include "femesh/project/project_json.hpp"
 
 namespace femesh {
 
-enum class ExportFormat { inp, vtu, feb, msh };
+// The formats of io/write_by_extension.hpp, the one place that knows them.
+using ExportFormat = OutputFormat;
 
 // "inp", "vtu", "feb", "msh"; throws InputError(where, "unknown format ...; valid: ...").
 ExportFormat export_format_from_name(const std::string& name, const std::string& where = "format");

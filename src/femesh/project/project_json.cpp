@@ -13,6 +13,7 @@
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
 #include "femesh/model/model_json.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 
 namespace femesh {
 
@@ -53,6 +54,9 @@ ProjectPart part_from_json(const json& j, const std::string& pointer) {
   }
   if (const auto m = j.find("meshing"); m != j.end()) {
     if (!m->is_object()) fail("/meshing", "expected an object of meshing options");
+    // Checked now against the options table (errors name the pointer).
+    MeshSurfaceOptions checked;
+    apply_meshing_options(*m, checked, kMeshingScope, "#" + pointer + "/meshing");
     p.meshing = *m;
   }
   if (const auto m = j.find("materials"); m != j.end() && !m->is_null()) {

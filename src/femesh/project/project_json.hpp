@@ -13,7 +13,8 @@
 // "femesh_project_version". write_project writes atomically (a failed write
 // leaves the old file untouched). The surface path is stored as given
 // (resolving it, e.g. relative to the project file, is the caller's job);
-// `meshing` is passed through unread.
+// `meshing` is checked against the options table (meshing_option_table.hpp)
+// and kept as written.
 #pragma once
 
 #include <filesystem>

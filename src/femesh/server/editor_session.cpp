@@ -11,6 +11,7 @@
 #include "femesh/core/error.hpp"
 #include "femesh/model/check_model_definition.hpp"
 #include "femesh/model/model_json.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 #include "femesh/server/safe_path.hpp"
 
 namespace femesh {
