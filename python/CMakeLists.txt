@@ -25,11 +25,7 @@ pybind11_add_module(_femesh MODULE NO_EXTRAS
   src/surface_bindings.cpp
   src/mesh_bindings.cpp
   src/project_bindings.cpp
-  src/materials_bindings.cpp
-  # Writing a mesh by extension, as `femesh mesh -o` does: the CLI's code
-  # (until it moves into the library).
-  ${PROJECT_SOURCE_DIR}/apps/femesh/mesh_outputs.cpp)
-target_include_directories(_femesh PRIVATE ${PROJECT_SOURCE_DIR}/apps/femesh)
+  src/materials_bindings.cpp)
 target_link_libraries(_femesh PRIVATE femesh_project)
 target_compile_options(_femesh PRIVATE -Wall -Wextra)
 set_target_properties(_femesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FEMESH_PYTHON_DIR})

@@ -52,6 +52,17 @@ def _is_path(value):
     return isinstance(value, (str, bytes)) or hasattr(value, "__fspath__")
 
 
+def _gather(element_size, divisions, options):
+    """The keywords of the options table: divisions as its text ("N" or "I,J,K")."""
+    values = dict(options)
+    if element_size is not None:
+        values["element_size"] = element_size
+    if divisions is not None:
+        values["divisions"] = (str(divisions) if isinstance(divisions, (int, str))
+                               else ",".join(str(int(d)) for d in divisions))
+    return values
+
+
 def mesh(
     surface_or_path,
     element_size=None,
@@ -59,11 +70,6 @@ def mesh(
     method="auto",
     *,
     scale=1.0,
-    alignment="tighter",
-    padding=0.0,
-    max_elements=None,
-    ogrid_core=None,
-    ogrid_axis=None,
     progress=None,
     threads=None,
     **options,
@@ -75,16 +81,17 @@ def mesh(
     element_size: target element size (``--element-size``); or
     divisions: elements per block axis, N or (I, J, K) (``--divisions``).
         With neither, the size that gives about 8000 hexes.
-    method: "auto" or "block" (one block fitted around the surface), "ogrid"
-        (``--ogrid``: a core and a layer of blocks; ``ogrid_core`` and
-        ``ogrid_axis`` as ``--ogrid-core`` and ``--ogrid-axis``).
-    alignment: the block's box: "tighter" (default), "principal"
-        (``--oriented``) or "axes" (``--axis-aligned``); padding: ``--padding``.
-    max_elements: refuse meshes with more hexes (``--max-elements``).
-    **options: the project file's ``meshing`` keys (docs/project_file.md):
-        smooth, interior_smooth, interior, untangle, guarded_smooth, optimize,
-        boundary_layer. A wrong name or value raises :class:`Error` naming it
-        and listing the valid names.
+    method: "auto" or "block" (one block fitted around the surface), or
+        "ogrid" (``--ogrid``: a core and a layer of blocks).
+    **options: any option of the options table, by its key (docs/options.md,
+        ``femesh options``): the block's (alignment="tighter" | "principal" |
+        "axes", padding, max_elements, ogrid_core, ogrid_axis) and the
+        pipeline's, which are the project file's ``meshing`` keys (smooth,
+        interior, interior_smooth, projection, untangle, optimize,
+        boundary_layer, guarded_smooth, restore_validity, fallback). A wrong
+        name or value raises :class:`Error` naming it and listing the valid
+        names: the CLI's flags and the project file's keys come from the
+        same table.
     progress: None, or a callable given one message (str) per phase start
         and end. threads: None (every core) or the most threads to use.
 
@@ -105,35 +112,21 @@ def mesh(
         raise TypeError("mesh() takes a femesh.Surface or a surface file path")
     heading = "femesh mesh of " + path if path else "femesh mesh"
     return _femesh._mesh(
-        surface,
-        element_size,
-        divisions,
-        method,
-        options,
-        alignment,
-        padding,
-        max_elements,
-        ogrid_core,
-        ogrid_axis or "",
-        heading,
-        progress,
-        threads,
+        surface, _gather(element_size, divisions, options), method, heading, progress, threads
     )
 
 
-def _write(self, path, element_type="C3D8", skin=None, skin_triangles=False):
+def _write(self, path, element_type="C3D8"):
     """Write the mesh to a file chosen by its extension, as ``femesh mesh -o``.
 
     .inp (Abaqus / CalculiX: nodes, elements in EALL, node sets NALL and
     NSURF), .vtu (with every quality metric per element), .feb (FEBio) or
     .msh (Gmsh). element_type: C3D8 (default), C3D8R, C3D8I, C3D20, C3D20R
     (the 20-node ones need the surface: meshes made by :func:`mesh`).
-    skin: also write the exterior as a surface mesh (.inp, .stl, .vtp; a path
-    or a list of paths), as triangles with skin_triangles. Written to a
-    temporary file and renamed: a failure leaves no partial file.
+    Written to a temporary file and renamed: a failure leaves no partial
+    file. The exterior as a surface mesh: :meth:`write_skin`.
     """
-    skins = [] if skin is None else [skin] if _is_path(skin) else list(skin)
-    self._write(_os.fspath(path), element_type, [_os.fspath(s) for s in skins], skin_triangles)
+    self._write(_os.fspath(path), element_type)
 
 
 def _to_meshio(self):
@@ -195,23 +188,16 @@ _AXES = {"u": 0, "v": 1, "w": 2, "i": 0, "j": 1, "k": 2}
 
 
 def _project_new(
-    surface,
-    path=None,
-    *,
-    scale=None,
-    element_size=None,
-    divisions=None,
-    alignment="tighter",
-    padding=0.0,
-    max_elements=None,
+    surface, path=None, *, scale=None, element_size=None, divisions=None, **options
 ):
     """A new project of one block around a surface, as ``femesh project new``.
 
     surface: a surface file, or a :class:`Surface` read from one (its file and
     scale are taken). path: the project file it will be saved to (the surface
     is stored relative to it); without one, save(path) later. scale,
-    element_size, divisions, alignment, padding, max_elements: as
-    :func:`mesh`. Nothing is written until :meth:`Project.save`.
+    element_size, divisions and **options as :func:`mesh`: the block's options
+    shape the block, the pipeline's are kept in the project's ``meshing``.
+    Nothing is written until :meth:`Project.save`.
     """
     if isinstance(surface, Surface):
         if not surface.path:
@@ -222,11 +208,7 @@ def _project_new(
         _os.fspath(surface),
         None if path is None else _os.fspath(path),
         1.0 if scale is None else scale,
-        element_size,
-        divisions,
-        alignment,
-        padding,
-        max_elements,
+        _gather(element_size, divisions, options),
     )
 
 

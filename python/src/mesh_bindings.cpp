@@ -6,15 +6,17 @@
 
 #include "bindings.hpp"
 #include "call_context.hpp"
+#include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/io/read_hex_mesh.hpp"
+#include "femesh/io/write_by_extension.hpp"
+#include "femesh/io/write_surface_mesh.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/project/meshing_keywords.hpp"
 #include "femesh/project/project_json.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "json_bridge.hpp"
-#include "mesh_outputs.hpp"
 
 namespace femesh::python {
 
@@ -60,96 +62,73 @@ MeshPtr mesh_from_arrays(
   return make_mesh_data(std::move(mesh), std::move(q), s, {}, nullptr, "femesh mesh", nullptr);
 }
 
-BlockAlignment alignment_from_name(const std::string& name) {
-  for (BlockAlignment a :
-       {BlockAlignment::tighter, BlockAlignment::axes, BlockAlignment::principal}) {
-    if (name == alignment_name(a)) return a;
-  }
-  throw InputError("alignment",
-                   "unknown alignment \"" + name + "\"; valid: tighter, axes, principal");
-}
-
-int axis_from_name(const std::string& name, const std::string& where) {
-  if (name == "u" || name == "0") return 0;
-  if (name == "v" || name == "1") return 1;
-  if (name == "w" || name == "2") return 2;
-  throw InputError(where, "unknown axis \"" + name + "\"; valid: u, v, w");
-}
-
-// femesh.mesh's compiled half: the surface is already read (__init__.py).
-MeshPtr mesh_surface_py(std::shared_ptr<SurfaceData> surface, py::object element_size,
-                        py::object divisions, const std::string& method, const py::dict& options,
-                        const std::string& alignment, double padding,
-                        std::optional<std::int64_t> max_elements, std::optional<double> ogrid_core,
-                        const std::string& ogrid_axis, const std::string& heading,
-                        py::object progress, py::object threads) {
-  MeshSurfaceOptions o;
-  o.block = {.alignment = alignment_from_name(alignment), .padding = padding};
-  if (max_elements) o.seeds.max_hexes = *max_elements;
-  if (!element_size.is_none() && !divisions.is_none()) {
-    throw InputError("element_size", "give element_size or divisions, not both");
-  }
-  if (!element_size.is_none()) o.seeds.element_size = element_size.cast<double>();
-  if (!divisions.is_none()) {
-    // "N" or "I,J,K", read by the parser of the CLI's --divisions.
-    std::string text;
-    if (py::isinstance<py::int_>(divisions)) {
-      text = std::to_string(divisions.cast<std::int64_t>());
-    } else {
-      for (const auto& d : divisions) {
-        if (!text.empty()) text += ",";
-        text += std::to_string(d.cast<std::int64_t>());
-      }
-    }
-    o.seeds.divisions = parse_divisions(text);
-  }
-  o.meshing = meshing_options_from_keywords(to_json_value(options, "options"));
-  if (method != "auto" && method != "block" && method != "ogrid") {
+// femesh.mesh's compiled half: the surface is already read and the keywords
+// gathered (__init__.py). `options` holds any row of the options table
+// (meshing_option_table.hpp): element_size, divisions, smooth, ...
+MeshPtr mesh_surface_py(std::shared_ptr<SurfaceData> surface, const py::dict& options,
+                        const std::string& method, const std::string& heading, py::object progress,
+                        py::object threads) {
+  nlohmann::json values = to_json_value(options, "options");
+  if (find_meshing_option("method") != nullptr) {
+    values["method"] = method;  // the table chooses the mesher
+  } else if (method == "ogrid") {
+    values["ogrid"] = true;
+  } else if (method != "auto" && method != "block") {
     throw InputError("method", "unknown method \"" + method + "\"; valid: auto, block, ogrid");
   }
-  if (method == "ogrid") {
-    OGrid g;
-    if (ogrid_core) g.core = *ogrid_core;
-    if (!ogrid_axis.empty()) g.axis = axis_from_name(ogrid_axis, "ogrid_axis");
-    o.ogrid = g;
-  } else if (ogrid_core || !ogrid_axis.empty()) {
-    throw InputError(ogrid_core ? "ogrid_core" : "ogrid_axis", "needs method=\"ogrid\"");
-  }
+  MeshSurfaceOptions o;
+  apply_meshing_keywords(values, o);
   CallContext call(std::move(progress), std::move(threads));
   MeshSurfaceResult r = call.run([&] { return mesh_surface(surface->surface, o, call.log()); });
   nlohmann::json report = result_json(r);
   report["command"] = "mesh";
+  report["options"] = meshing_options_json(o, kAllScopes);
   report["phases"] = phases_json(call.log());
   return make_mesh_data(std::move(r.mesh), std::move(r.quality), r.summary, std::move(r.warnings),
                         std::move(report), heading, std::move(surface));
 }
 
-void write_mesh_py(const MeshData& m, const py::object& path, const std::string& element_type,
-                   const std::vector<std::string>& skins, bool skin_triangles) {
-  const std::string out = path_string(path);
-  const std::optional<ElementType> type = element_type_from_name(element_type);
+ElementType element_type_of(const std::string& name) {
+  const std::optional<ElementType> type = element_type_from_name(name);
   if (!type) {
-    throw InputError("element_type", "unknown type \"" + element_type +
-                                         "\"; valid: C3D8, C3D8R, C3D8I, C3D20, C3D20R");
+    throw InputError("element_type",
+                     "unknown type \"" + name + "\"; valid: C3D8, C3D8R, C3D8I, C3D20, C3D20R");
   }
-  cli::check_mesh_outputs({out}, skins);
+  return *type;
+}
+
+// Writes `path` by its extension, as `femesh mesh -o` does (io/write_by_extension.hpp).
+void write_mesh_py(const MeshData& m, const py::object& path, const std::string& element_type) {
+  const std::string out = path_string(path);
+  const ElementType type = element_type_of(element_type);
+  output_format_of_path(out);  // a bad extension fails before anything is done
+  check_writable(out);
   py::gil_scoped_release release;
   // Quadratic elements put their boundary mid-edge nodes on the surface.
   std::optional<ClosestPointIndex> index;
   std::optional<SurfaceConstraint> constraint;
-  if (nodes_per_element(*type) == 20) {
+  if (nodes_per_element(type) == 20) {
     if (!m.surface) {
       throw InputError(element_type, "needs the surface the mesh was made from (mesh() gives it)");
     }
     index.emplace(m.surface->surface);
     constraint.emplace(SurfaceConstraint{m.surface->surface, *index});
   }
-  cli::write_mesh_outputs({out}, m.mesh, m.quality,
-                          {.heading = m.heading,
-                           .element_type = *type,
-                           .surface = constraint ? &*constraint : nullptr,
-                           .skins = skins,
-                           .skin_triangles = skin_triangles});
+  std::optional<FeModel> model;
+  write_mesh_by_extension(
+      out, m.mesh, m.quality,
+      {.heading = m.heading, .element_type = type, .surface = constraint ? &*constraint : nullptr},
+      model);
+}
+
+// The exterior as a surface mesh (.inp S4/S3 shells, .stl, .vtp), as `--skin`.
+void write_skin_py(const MeshData& m, const py::object& path, bool triangles) {
+  const std::string out = path_string(path);
+  check_writable(out);
+  py::gil_scoped_release release;
+  const FeModel model = one_part_model(m.mesh, {.heading = m.heading});
+  write_surface_mesh(out, model, 0,
+                     triangles ? SurfaceElementShape::triangles : SurfaceElementShape::quads);
 }
 
 py::dict quality_dict(py::object self) {
@@ -217,12 +196,12 @@ void bind_mesh(py::module_& m) {
           "heading", [](const MeshData& d) { return d.heading; },
           [](MeshData& d, std::string h) { d.heading = std::move(h); })
       .def("quality", &quality_dict)
-      .def("_write", &write_mesh_py, py::arg("path"), py::arg("element_type") = "C3D8",
-           py::arg("skins") = std::vector<std::string>{}, py::arg("skin_triangles") = false);
+      .def("_write", &write_mesh_py, py::arg("path"), py::arg("element_type") = "C3D8")
+      .def("write_skin", &write_skin_py, py::arg("path"), py::arg("triangles") = false,
+           "Write the mesh's exterior as a surface mesh, as `femesh mesh --skin`: .inp (S4 "
+           "shells, S3 with triangles), .stl (triangles) or .vtp.");
 
-  m.def("_mesh", &mesh_surface_py, py::arg("surface"), py::arg("element_size"),
-        py::arg("divisions"), py::arg("method"), py::arg("options"), py::arg("alignment"),
-        py::arg("padding"), py::arg("max_elements"), py::arg("ogrid_core"), py::arg("ogrid_axis"),
+  m.def("_mesh", &mesh_surface_py, py::arg("surface"), py::arg("options"), py::arg("method"),
         py::arg("heading"), py::arg("progress"), py::arg("threads"));
 
   m.def(

@@ -12,6 +12,7 @@
 #include "femesh/model/model_json.hpp"
 #include "femesh/project/build_project.hpp"
 #include "femesh/project/export_project.hpp"
+#include "femesh/project/meshing_keywords.hpp"
 #include "femesh/project/project_description.hpp"
 #include "femesh/project/project_json.hpp"
 #include "json_bridge.hpp"
@@ -39,42 +40,31 @@ ProjectPart& part_of(ProjectData& p, const std::optional<std::string>& part) {
   return p.file.part(i);
 }
 
+// As `femesh project new SURFACE -o PATH [options]`: block rows of the options
+// table shape the new block, meshing rows are stored in the project's
+// "meshing"; the O-grid rows are refused (a project makes one with the
+// "ogrid" edit).
 ProjectPtr new_project(const py::object& surface, const py::object& path, double scale,
-                       py::object element_size, py::object divisions, const std::string& alignment,
-                       double padding, std::optional<std::int64_t> max_elements) {
+                       const py::dict& options) {
   auto p = std::make_shared<ProjectData>();
   const std::string surface_path = path_string(surface);
   if (!path.is_none()) p->path = path_string(path);
-  SeedOptions seeds;
-  if (max_elements) seeds.max_hexes = *max_elements;
-  if (!element_size.is_none() && !divisions.is_none()) {
-    throw InputError("element_size", "give element_size or divisions, not both");
-  }
-  if (!element_size.is_none()) seeds.element_size = element_size.cast<double>();
-  if (!divisions.is_none()) {
-    std::string text;
-    if (py::isinstance<py::int_>(divisions)) {
-      text = std::to_string(divisions.cast<std::int64_t>());
-    } else {
-      for (const auto& d : divisions)
-        text += (text.empty() ? "" : ",") + std::to_string(d.cast<std::int64_t>());
+  const nlohmann::json values = to_json_value(options, "options");
+  nlohmann::json meshing = nlohmann::json::object();
+  for (const auto& [key, v] : values.items()) {
+    if (key.rfind("ogrid", 0) == 0) {
+      throw InputError(key, "a project makes its O-grid by an edit: edit(\"ogrid\", ...)");
     }
-    seeds.divisions = parse_divisions(text);
+    const MeshingOption* row = find_meshing_option(key);
+    if (row != nullptr && row->scope == OptionScope::meshing) meshing[key] = v;
   }
-  FitBlockOptions block{.padding = padding};
-  bool known = false;
-  for (BlockAlignment a :
-       {BlockAlignment::tighter, BlockAlignment::axes, BlockAlignment::principal}) {
-    if (alignment == alignment_name(a)) block.alignment = a, known = true;
-  }
-  if (!known) {
-    throw InputError("alignment",
-                     "unknown alignment \"" + alignment + "\"; valid: tighter, axes, principal");
-  }
+  MeshSurfaceOptions o;
+  apply_meshing_keywords(values, o);
   {
     py::gil_scoped_release release;
-    p->file = new_project_from_surface(surface_path, scale, block, seeds);
+    p->file = new_project_from_surface(surface_path, scale, o.block, o.seeds);
   }
+  if (!meshing.empty()) p->file.meshing = meshing;
   p->file.name = part_name_for_surface(surface_path);
   // As `project new -o PATH` stores it: relative to the project file; absolute
   // while the project has no file yet.
@@ -145,8 +135,7 @@ void export_project(const ProjectData& p, const py::object& out, py::object prog
 void bind_project(py::module_& m) {
   py::class_<ProjectData, ProjectPtr>(m, "Project")
       .def_static("_new", &new_project, py::arg("surface"), py::arg("path"), py::arg("scale"),
-                  py::arg("element_size"), py::arg("divisions"), py::arg("alignment"),
-                  py::arg("padding"), py::arg("max_elements"))
+                  py::arg("options"))
       .def_static("load", &load_project, py::arg("path"))
       .def_property_readonly("path",
                              [](const ProjectData& p) -> py::object {

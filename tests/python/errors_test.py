@@ -15,6 +15,12 @@ import python_support
 from python_support import cli_error, femesh as run_cli
 
 
+def cli_reason(*args):
+    """The reason of a CLI error, without its place: the CLI names a flag
+    ("--divisions") where Python names the keyword ("divisions")."""
+    return cli_error(*args).split(": ", 1)[1]
+
+
 def read_text(path):
     with open(path) as f:
         return f.read()
@@ -89,15 +95,19 @@ class Errors(python_support.TempDirCase):
     def test_sizes(self):
         stl = self.sample()
         self.raises(femesh.mesh, stl, element_size=1, divisions=4, where="element_size")
-        msg = self.raises(femesh.mesh, stl, divisions=0, where="--divisions")
-        self.assertEqual(msg, cli_error("mesh", stl, "--divisions", "0", "-o", "x.vtu"))
-        msg = self.raises(femesh.mesh, stl, divisions=(4, 4), where="--divisions")
-        self.assertEqual(msg, cli_error("mesh", stl, "--divisions", "4,4", "-o", "x.vtu"))
-        msg = self.raises(femesh.mesh, stl, element_size=-2)
-        self.assertEqual(msg, cli_error("mesh", stl, "--element-size", "-2", "-o", "x.vtu"))
-        msg = self.raises(femesh.mesh, stl, element_size=0.01, max_elements=1000)
-        self.assertEqual(msg, cli_error("mesh", stl, "--element-size", "0.01", "--max-elements",
-                                        "1000", "-o", "x.vtu"))
+        e = self.raises(femesh.mesh, stl, divisions=0, where="divisions")
+        self.assertEqual(e.split(": ", 1)[1],
+                         cli_reason("mesh", stl, "--divisions", "0", "-o", "x.vtu"))
+        e = self.raises(femesh.mesh, stl, divisions=(4, 4), where="divisions")
+        self.assertEqual(e.split(": ", 1)[1],
+                         cli_reason("mesh", stl, "--divisions", "4,4", "-o", "x.vtu"))
+        e = self.raises(femesh.mesh, stl, element_size=-2, where="element_size")
+        self.assertEqual(e.split(": ", 1)[1],
+                         cli_reason("mesh", stl, "--element-size", "-2", "-o", "x.vtu"))
+        e = self.raises(femesh.mesh, stl, element_size=0.01, max_elements=1000)
+        self.assertEqual(e.split(": ", 1)[1],
+                         cli_reason("mesh", stl, "--element-size", "0.01", "--max-elements",
+                                    "1000", "-o", "x.vtu"))
 
     def test_method_alignment_ogrid(self):
         s = femesh.sample_phalanx()
@@ -116,6 +126,7 @@ class Errors(python_support.TempDirCase):
         m = femesh.mesh(femesh.sample_phalanx(), element_size=4)
         msg = self.raises(m.write, "mesh.obj", where="mesh.obj", contains=(".inp", ".vtu"))
         self.raises(m.write, "mesh.inp", element_type="C3D4", where="element_type")
+        self.raises(m.write_skin, "skin.obj", where="skin.obj")
         self.raises(m.write, os.path.join("no", "such", "dir", "m.inp"))
         self.assertFalse(os.path.exists("mesh.obj"))
         # A mesh from arrays has no surface for mid-edge nodes.
@@ -153,6 +164,9 @@ class Errors(python_support.TempDirCase):
         self.raises(p.write, "p.obj")
         p.save()
         self.assertEqual(read_text("p.femesh.json"), before, "failed edits changed the file")
+        self.raises(femesh.Project.new, stl, "q.femesh.json", smoth=1, where="smoth",
+                    contains=("valid",))
+        self.raises(femesh.Project.new, stl, "q.femesh.json", ogrid_core=0.3, where="ogrid_core")
         fresh = femesh.Project.new(stl, element_size=4)
         self.raises(fresh.save, where="save")
         self.raises(fresh.build, where="build")

@@ -43,10 +43,16 @@ class SameAsCli(python_support.TempDirCase):
 
     def test_sample_phalanx_default_options(self):
         stl = sample_stl()
-        run_cli("mesh", stl, "--element-size", "2", "-o", "cli.vtu", "-o", "cli.inp")
+        run_cli("mesh", stl, "--element-size", "2", "-o", "cli.vtu", "-o", "cli.inp",
+                "--skin", "cli_skin.stl", "--skin", "cli_skin.inp")
         m = femesh.mesh(stl, element_size=2)
         self.assertGreater(len(m.hexes), 500)
         self.assert_same(m, "cli.vtu", "cli.inp", "py.inp")
+        m.write_skin("py_skin.stl")
+        m.write_skin("py_skin.inp")
+        with open("py_skin.stl", "rb") as a, open("cli_skin.stl", "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        self.assertEqual(read_text("py_skin.inp"), read_text("cli_skin.inp"))
         self.assertEqual(m.quality()["summary"]["num_invalid"], 0)
 
     def test_sample_phalanx_options_and_divisions(self):
@@ -74,6 +80,7 @@ class SameAsCli(python_support.TempDirCase):
             run_cli("mesh", stl, "--element-size", "3", "-o", "c.vtu", "--json").stdout)
         m = femesh.mesh(stl, element_size=3)
         self.assertEqual(m.report["mesh"], cli["mesh"])
+        self.assertEqual(m.report["options"], cli["options"])  # the same table's echo
         self.assertEqual(m.report["quality"], cli["quality"])
         self.assertEqual(m.quality()["summary"], cli["quality"])
 

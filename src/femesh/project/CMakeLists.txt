@@ -5,5 +5,6 @@ femesh_layer(project
   ct_cell_arrays.cpp
   export_project.cpp
   meshing_keywords.cpp
+  meshing_option_table.cpp
   project_description.cpp
   project_json.cpp)

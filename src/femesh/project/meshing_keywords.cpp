@@ -4,19 +4,19 @@
 #include <string>
 
 #include "femesh/core/error.hpp"
-#include "femesh/project/build_project.hpp"
 
 namespace femesh {
 
-MeshingOptions meshing_options_from_keywords(const nlohmann::json& keywords) {
+void apply_meshing_keywords(const nlohmann::json& keywords, MeshSurfaceOptions& options,
+                            std::span<const OptionScope> scopes) {
+  // The table names "<where>/KEY" for a non-empty where: the keyword is KEY.
+  static const std::string where = "#";
   try {
-    return project_meshing_options(keywords, "");
+    apply_meshing_options(keywords, options, scopes, where);
   } catch (const InputError& e) {
-    // project_meshing_options names "#/meshing/KEY": the keyword is KEY.
-    static const std::string prefix = "#/meshing/";
-    std::string where = e.where();
-    if (where.rfind(prefix, 0) == 0) where = where.substr(prefix.size());
-    throw InputError(where.empty() ? "options" : where, e.reason());
+    std::string name = e.where();
+    if (name.rfind(where + "/", 0) == 0) name = name.substr(where.size() + 1);
+    throw InputError(name == where ? "options" : name, e.reason());
   }
 }
 

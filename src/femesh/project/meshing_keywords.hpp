@@ -1,20 +1,22 @@
-// The project file's meshing options given as keywords: femesh.mesh(**options)
-// in Python, which takes the same keys as a project's "meshing" object.
+// The options table's rows given as keywords: femesh.mesh(**options) and
+// femesh.Project.new(**options) in Python.
 //
-// meshing_options_from_keywords reads {"smooth": 50, "boundary_layer": false,
-// ...} by the one parser of those keys (project_meshing_options,
-// build_project.hpp), so a wrong name or value is refused with the same
-// reason and the list of valid keys; only the place is named as a keyword:
-// InputError("smoth", "unknown meshing option; valid: smooth, ...") rather
-// than "#/meshing/smoth".
+// apply_meshing_keywords applies {"smooth": 50, "element_size": 1.5, ...} by
+// the one options table (meshing_option_table.hpp), so a wrong name or value
+// is refused with the table's reason and its list of valid keys; only the
+// place is named as a keyword: InputError("smoth", "unknown meshing option;
+// valid: divisions, element_size, ...") rather than "--smoth" or
+// "#/meshing/smoth".
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <span>
 
-#include "femesh/mesh/mesh_block_structure.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 
 namespace femesh {
 
-MeshingOptions meshing_options_from_keywords(const nlohmann::json& keywords);
+void apply_meshing_keywords(const nlohmann::json& keywords, MeshSurfaceOptions& options,
+                            std::span<const OptionScope> scopes = kAllScopes);
 
 }  // namespace femesh
