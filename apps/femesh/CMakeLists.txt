@@ -5,6 +5,7 @@ add_executable(femesh
   option_values.cpp
   cmd_mesh.cpp
   cmd_info.cpp
+  label_map_cli.cpp
   cmd_quality.cpp
   cmd_demo.cpp
   ct_material_options.cpp

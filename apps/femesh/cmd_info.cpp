@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/image/read_image.hpp"
+#include "label_map_cli.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 #include "femesh/surface/read_surface.hpp"
 
@@ -16,6 +18,7 @@ namespace {
 struct InfoArgs {
   std::string surface;
   double scale = 1.0;
+  bool labels = false;  // list an image's labels even if it does not look like a label map
   CommonFlags flags;
 };
 
@@ -49,6 +52,15 @@ void run_image_info(const InfoArgs& a) {
                    {"hu_range", {*lo, *hi}},
                    {"lps", geometry(Frame::lps)},
                    {"ras", geometry(Frame::ras)}};
+  std::optional<LabelMapSummary> labels;  // a label map: label_map_cli.hpp
+  if (a.labels) check_label_values(im, a.surface);
+  if (a.labels || looks_like_label_map(im)) {
+    labels = label_statistics(im);
+    j["label_map"] = true;
+    j["labels"] = labels_json(*labels);
+    j["background_voxels"] = labels->background_voxels;
+    j["voxel_volume"] = labels->voxel_volume;
+  }
   if (a.flags.json) {
     std::cout << j.dump(2) << "\n";
     return;
@@ -57,7 +69,7 @@ void run_image_info(const InfoArgs& a) {
              frame_name(r.file_frame));
   fmt::print("voxels       {} x {} x {}\nspacing      {:.6g} x {:.6g} x {:.6g} mm\n", im.dims[0],
              im.dims[1], im.dims[2], im.spacing[0], im.spacing[1], im.spacing[2]);
-  fmt::print("values       {:.6g} .. {:.6g} HU\n", *lo, *hi);
+  fmt::print("values       {:.6g} .. {:.6g}{}\n", *lo, *hi, labels ? " (labels)" : " HU");
   for (Frame f : {Frame::lps, Frame::ras}) {
     const nlohmann::json g = geometry(f);
     const auto& o = g["origin"];
@@ -73,6 +85,7 @@ void run_image_info(const InfoArgs& a) {
                b[0][0].get<double>(), b[0][1].get<double>(), b[0][2].get<double>(),
                b[1][0].get<double>(), b[1][1].get<double>(), b[1][2].get<double>());
   }
+  if (labels) fmt::print("{}", label_table(*labels));
 }
 
 void run_info(const InfoArgs& a) {
@@ -130,9 +143,14 @@ void register_info(CLI::App& app) {
       app.add_subcommand("info", "Describe a triangle surface: size, closedness, defects");
   cmd->add_option("SURFACE", args->surface,
                   "Surface file: .stl .obj .ply .vtk .vtp; or a CT image (.nii .nii.gz .mha .mhd "
-                  ".nrrd .nhdr, a DICOM folder): its geometry in LPS and RAS")
+                  ".nrrd .nhdr, a DICOM folder): its geometry in LPS and RAS, and of a label map its "
+                  "labels")
       ->required();
   cmd->add_option("--scale", args->scale, "Multiply coordinates by S (1000: metres to mm)");
+  cmd->add_flag("--labels", args->labels,
+                "Of an image: list its labels (voxels, volume, bounds) even if it does not look "
+                "like a label map (non-negative integers, at most 1000 of them); refuses "
+                "non-integer values");
   add_common_flags(*cmd, args->flags);
   cmd->callback([args] { run_info(*args); });
 }

@@ -7,11 +7,13 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/image/read_image.hpp"
 #include "femesh/project/project_json.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "label_map_cli.hpp"
 #include "mesh_outputs.hpp"
 #include "option_values.hpp"
 
@@ -43,6 +45,8 @@ struct MeshArgs {
   double ogrid_core = OGrid{}.core;
   std::string ogrid_axis;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
+  std::vector<std::int32_t> labels;  // of a label map
+  int label_smooth = LabelSurfaceOptions{}.smoothing_iterations;
   CommonFlags flags;
 };
 
@@ -54,9 +58,6 @@ void run_mesh(const MeshArgs& a) {
                                            "\"; valid: C3D8, C3D8R, C3D8I, C3D20, C3D20R");
   }
   PhaseLog log = make_phase_log(a.flags);
-  const LoadedSurface loaded =
-      log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
-
   MeshSurfaceOptions options;
   options.block = {.alignment = a.alignment.value(), .padding = a.padding};
   options.seeds.max_hexes = a.max_elements;
@@ -95,6 +96,21 @@ void run_mesh(const MeshArgs& a) {
     options.ogrid = o;
   }
 
+  if (is_image_path(a.surface)) {  // a label map: label_map_cli.hpp
+    if (a.scale != 1.0) throw InputError("--scale", "a label map is in mm by its geometry");
+    LabelMeshJob job{.file = a.surface,
+                     .labels = a.labels,
+                     .outputs = a.outputs,
+                     .skins = a.skins,
+                     .skin_triangles = a.skin_triangles,
+                     .element_type = *element_type};
+    job.surface.smoothing_iterations = a.label_smooth;
+    run_label_mesh(job, options, log, a.flags);
+    return;
+  }
+  if (!a.labels.empty()) throw InputError("--label", "needs a label map (.nii, .nii.gz, .mha, .mhd, .nrrd)");
+  const LoadedSurface loaded =
+      log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);
   print_warnings(r.warnings);
   log.run("write", [&] {
@@ -143,7 +159,18 @@ void run_mesh(const MeshArgs& a) {
 void register_mesh(CLI::App& app) {
   auto args = std::make_shared<MeshArgs>();
   CLI::App* cmd = app.add_subcommand("mesh", "Mesh a closed triangle surface with hexahedra");
-  cmd->add_option("SURFACE", args->surface, "Surface file: .stl .obj .ply .vtk .vtp")->required();
+  cmd->add_option("SURFACE", args->surface,
+                  "Surface file: .stl .obj .ply .vtk .vtp; or a label map (.nii .nii.gz .mha "
+                  ".mhd .nrrd .nhdr) with --label")
+      ->required();
+  cmd->add_option("--label", args->labels,
+                  "Of a label map: mesh the surface of this label (repeatable: one part per "
+                  "label; `femesh info LABELS` lists them)")
+      ->type_name("N");
+  cmd->add_option("--label-smooth", args->label_smooth,
+                  "Of a label map: windowed-sinc smoothing iterations of the label's voxel "
+                  "surface (0: the voxel staircase)")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->outputs,
                   "Output mesh, by extension: .inp (Abaqus) or .vtu; repeatable")
       ->required();

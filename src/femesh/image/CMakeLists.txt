@@ -1,4 +1,5 @@
-# image: CT images (NIfTI, MetaImage, NRRD, DICOM through GDCM) and per-element bone materials.
+# image: CT images (NIfTI, MetaImage, NRRD, DICOM through GDCM), per-element bone materials,
+# label maps and the surfaces of their labels.
 femesh_layer(image
   ct_image.cpp
   ct_materials.cpp
@@ -6,6 +7,9 @@ femesh_layer(image
   density_modulus.cpp
   image_frame.cpp
   image_header_fields.cpp
+  label_map.cpp
+  label_mask.cpp
+  label_surface.cpp
   material_bins.cpp
   read_dicom_series.cpp
   read_image.cpp
