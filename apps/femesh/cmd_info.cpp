@@ -8,9 +8,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/image/read_image.hpp"
-#include "label_map_cli.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "label_map_cli.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -141,10 +141,11 @@ void register_info(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd =
       app.add_subcommand("info", "Describe a triangle surface: size, closedness, defects");
-  cmd->add_option("SURFACE", args->surface,
-                  "Surface file: .stl .obj .ply .vtk .vtp; or a CT image (.nii .nii.gz .mha .mhd "
-                  ".nrrd .nhdr, a DICOM folder): its geometry in LPS and RAS, and of a label map its "
-                  "labels")
+  cmd->add_option(
+         "SURFACE", args->surface,
+         "Surface file: .stl .obj .ply .vtk .vtp; or a CT image (.nii .nii.gz .mha .mhd "
+         ".nrrd .nhdr, a DICOM folder): its geometry in LPS and RAS, and of a label map its "
+         "labels")
       ->required();
   cmd->add_option("--scale", args->scale, "Multiply coordinates by S (1000: metres to mm)");
   cmd->add_flag("--labels", args->labels,

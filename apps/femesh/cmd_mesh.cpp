@@ -108,7 +108,8 @@ void run_mesh(const MeshArgs& a) {
     run_label_mesh(job, options, log, a.flags);
     return;
   }
-  if (!a.labels.empty()) throw InputError("--label", "needs a label map (.nii, .nii.gz, .mha, .mhd, .nrrd)");
+  if (!a.labels.empty())
+    throw InputError("--label", "needs a label map (.nii, .nii.gz, .mha, .mhd, .nrrd)");
   const LoadedSurface loaded =
       log.run("read surface", [&] { return read_surface(a.surface, {.scale = a.scale}); });
   const MeshSurfaceResult r = mesh_surface(loaded.surface, options, log);

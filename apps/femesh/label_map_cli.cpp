@@ -119,9 +119,10 @@ std::string label_table(const LabelMapSummary& summary) {
   out += fmt::format("  {:>8} {:>12} {:>14}  {}\n", "label", "voxels", "volume mm3",
                      "LPS bounds mm (min .. max)");
   for (const LabelStatistics& l : summary.labels) {
-    out += fmt::format("  {:>8} {:>12} {:>14.6g}  [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n",
-                       l.label, l.num_voxels, l.volume, l.bounds.min[0], l.bounds.min[1],
-                       l.bounds.min[2], l.bounds.max[0], l.bounds.max[1], l.bounds.max[2]);
+    out += fmt::format(
+        "  {:>8} {:>12} {:>14.6g}  [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n", l.label,
+        l.num_voxels, l.volume, l.bounds.min[0], l.bounds.min[1], l.bounds.min[2], l.bounds.max[0],
+        l.bounds.max[1], l.bounds.max[2]);
   }
   return out;
 }
@@ -129,8 +130,10 @@ std::string label_table(const LabelMapSummary& summary) {
 void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, PhaseLog& log,
                     const CommonFlags& flags) {
   if (job.labels.empty()) {
-    throw InputError(job.file, "a label map needs --label N (the label to mesh; repeatable); "
-                               "`femesh info " + job.file + "` lists its labels");
+    throw InputError(job.file,
+                     "a label map needs --label N (the label to mesh; repeatable); "
+                     "`femesh info " +
+                         job.file + "` lists its labels");
   }
   if (job.labels.size() > 1 && !job.skins.empty()) {
     throw InputError("--skin", "writes the exterior of one label; give one --label");
@@ -152,7 +155,8 @@ void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, 
     print_warnings(extraction_warnings(m.extracted.report));
     m.result = mesh_surface(m.extracted.surface, options, log);
     std::vector<std::string> warnings;
-    for (const std::string& w : m.result.warnings) warnings.push_back(fmt::format("label {}: {}", label, w));
+    for (const std::string& w : m.result.warnings)
+      warnings.push_back(fmt::format("label {}: {}", label, w));
     print_warnings(warnings);
     if (quadratic) {
       m.index.emplace(m.extracted.surface);
@@ -163,13 +167,13 @@ void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, 
   log.run("write", [&] {
     if (meshed.size() == 1) {
       const MeshedLabel& m = meshed.front();
-      write_mesh_outputs(job.outputs, m.result.mesh, m.result.quality,
-                         {.heading = fmt::format("femesh mesh of {} label {}", job.file,
-                                                 job.labels.front()),
-                          .element_type = job.element_type,
-                          .surface = m.constraint ? &*m.constraint : nullptr,
-                          .skins = job.skins,
-                          .skin_triangles = job.skin_triangles});
+      write_mesh_outputs(
+          job.outputs, m.result.mesh, m.result.quality,
+          {.heading = fmt::format("femesh mesh of {} label {}", job.file, job.labels.front()),
+           .element_type = job.element_type,
+           .surface = m.constraint ? &*m.constraint : nullptr,
+           .skins = job.skins,
+           .skin_triangles = job.skin_triangles});
     } else {
       write_label_model(job, meshed);
     }
@@ -204,10 +208,11 @@ void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, 
     fmt::print("{} label {}: {} voxels ({:.6g} mm3) -> surface of {} triangles ({:.6g} mm3)\n",
                job.file, e.label, e.mask_voxels, e.mask_volume,
                meshed[l].extracted.surface.num_triangles(), e.surface_volume);
-    fmt::print("  part label_{}: {} nodes, {} hexes ({}x{}x{}), mesh volume {:.6g} mm3 ({:.4f} of "
-               "the surface's)\n",
-               e.label, r.mesh.num_nodes(), r.mesh.num_hexes(), r.divisions[0], r.divisions[1],
-               r.divisions[2], r.fit.volume, r.fit.volume_ratio);
+    fmt::print(
+        "  part label_{}: {} nodes, {} hexes ({}x{}x{}), mesh volume {:.6g} mm3 ({:.4f} of "
+        "the surface's)\n",
+        e.label, r.mesh.num_nodes(), r.mesh.num_hexes(), r.divisions[0], r.divisions[1],
+        r.divisions[2], r.fit.volume, r.fit.volume_ratio);
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", quality_table(r.summary));

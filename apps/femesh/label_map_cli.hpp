@@ -26,7 +26,7 @@ nlohmann::json labels_json(const LabelMapSummary& summary);
 std::string label_table(const LabelMapSummary& summary);
 
 struct LabelMeshJob {
-  std::string file;                 // the label map
+  std::string file;                  // the label map
   std::vector<std::int32_t> labels;  // one part each, in this order
   LabelSurfaceOptions surface{};
   std::vector<std::string> outputs;

@@ -1,6 +1,8 @@
 // Label maps: reading (NIfTI, MetaImage, NRRD), per-label statistics, the
 // label's surface (closed, manifold, outward, genus, volume, physical frame),
 // and meshing it.
+#include "femesh/image/label_map.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,10 +11,10 @@
 #include <set>
 
 #include "femesh/core/error.hpp"
-#include "femesh/image/label_map.hpp"
-#include "femesh/image/read_image.hpp"
 #include "femesh/image/label_surface.hpp"
+#include "femesh/image/read_image.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/mesh/ray_surface_index.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 #include "femesh/surface/read_surface.hpp"
@@ -57,9 +59,8 @@ LabelStatistics brute_force(const CtImage& im, int label) {
         if (im.at(i, j, k) != label) continue;
         ++s.num_voxels;
         for (int c = 0; c < 8; ++c) {
-          s.bounds.add(im.index_to_physical(
-              Vec3(i + ((c & 1) ? 0.5 : -0.5), j + ((c & 2) ? 0.5 : -0.5),
-                   k + ((c & 4) ? 0.5 : -0.5))));
+          s.bounds.add(im.index_to_physical(Vec3(
+              i + ((c & 1) ? 0.5 : -0.5), j + ((c & 2) ? 0.5 : -0.5), k + ((c & 4) ? 0.5 : -0.5))));
         }
       }
   s.volume = static_cast<double>(s.num_voxels) * im.spacing.prod();
@@ -167,8 +168,8 @@ TEST(LabelSurface, BallIsAClosedSphereInThePhysicalFrame) {
   const double radius_mm = 10.0;
   const Vec3 spacing(0.6, 0.7, 0.95);
   const CtImage im =
-      test::make_label_image({33, 31, 24}, spacing, Vec3(-80, 35, 210), rotation(Vec3(3, -1, 2), 40),
-                             [&](Index i, Index j, Index k) {
+      test::make_label_image({33, 31, 24}, spacing, Vec3(-80, 35, 210),
+                             rotation(Vec3(3, -1, 2), 40), [&](Index i, Index j, Index k) {
                                const Vec3 d = (Vec3(i, j, k) - centre_ijk).cwiseProduct(spacing);
                                return d.norm() <= radius_mm ? 3 : 0;
                              });
@@ -184,13 +185,15 @@ TEST(LabelSurface, BallIsAClosedSphereInThePhysicalFrame) {
   expect_closed_manifold(smooth.surface, 2);
   EXPECT_NEAR(smooth.report.surface_volume / smooth.report.mask_volume, 1.0, 0.03);
   double worst = 0;
-  for (const Vec3& p : smooth.surface.points) worst = std::max(worst, std::abs((p - centre).norm() - radius_mm));
+  for (const Vec3& p : smooth.surface.points)
+    worst = std::max(worst, std::abs((p - centre).norm() - radius_mm));
   EXPECT_LT(worst, 0.5) << "largest distance from the sphere of the ball, mm";
 }
 
 TEST(LabelSurface, TorusHasGenusOne) {
-  const CtImage im = test::make_label_image({44, 44, 20}, Vec3(0.5, 0.5, 0.5), Vec3(1, 2, 3),
-                                            Mat3::Identity(), test::torus(Vec3(21.5, 21.5, 9.5), 13, 6, 2));
+  const CtImage im =
+      test::make_label_image({44, 44, 20}, Vec3(0.5, 0.5, 0.5), Vec3(1, 2, 3), Mat3::Identity(),
+                             test::torus(Vec3(21.5, 21.5, 9.5), 13, 6, 2));
   for (int iterations : {0, 20}) {
     SCOPED_TRACE(iterations);
     const LabelSurface s = extract_label_surface(im, 2, {.smoothing_iterations = iterations});
@@ -214,11 +217,10 @@ TEST(LabelSurface, VoxelsTouchingByAnEdgeOrACornerGiveAManifold) {
   // corner contact (2,2,1)-(1,1,0): 6-connected through the top.
   const std::set<std::array<Index, 3>> on = {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {1, 1, 1},
                                              {1, 1, 0}, {2, 1, 1}, {2, 2, 1}, {2, 2, 2}};
-  const CtImage im =
-      test::make_label_image({5, 5, 5}, Vec3(1, 1, 1), Vec3::Zero(), Mat3::Identity(),
-                             [&](Index i, Index j, Index k) {
-                               return i >= 1 && j >= 1 && k >= 1 && on.count({i - 1, j - 1, k - 1}) ? 1 : 0;
-                             });
+  const CtImage im = test::make_label_image(
+      {5, 5, 5}, Vec3(1, 1, 1), Vec3::Zero(), Mat3::Identity(), [&](Index i, Index j, Index k) {
+        return i >= 1 && j >= 1 && k >= 1 && on.count({i - 1, j - 1, k - 1}) ? 1 : 0;
+      });
   const LabelSurface s = extract_label_surface(im, 1, {.smoothing_iterations = 0});
   EXPECT_GT(s.report.split_vertices, 0);
   const SurfaceDiagnosis d = diagnose_surface(s.surface);
@@ -234,9 +236,9 @@ TEST(LabelSurface, RandomVoxelSetsAlwaysGiveClosedManifolds) {
   std::bernoulli_distribution coin(0.45);
   for (int trial = 0; trial < 20; ++trial) {
     SCOPED_TRACE(trial);
-    const CtImage im = test::make_label_image({9, 8, 7}, Vec3(1, 1.5, 0.5), Vec3(1, 2, 3),
-                                              rotation(Vec3(1, 1, 0), 10.0 * trial),
-                                              [&](Index, Index, Index) { return coin(random) ? 5 : 0; });
+    const CtImage im = test::make_label_image(
+        {9, 8, 7}, Vec3(1, 1.5, 0.5), Vec3(1, 2, 3), rotation(Vec3(1, 1, 0), 10.0 * trial),
+        [&](Index, Index, Index) { return coin(random) ? 5 : 0; });
     for (int iterations : {0, 10}) {
       const LabelSurface s = extract_label_surface(im, 5, {.smoothing_iterations = iterations});
       const SurfaceDiagnosis d = diagnose_surface(s.surface);
@@ -311,35 +313,51 @@ TEST(LabelMesh, BallLabelMeshesValidWithItsVolume) {
 namespace femesh {
 namespace {
 
-// The shared CT thresholded into a label map of the right proximal femur (HU
-// above 200 inside the box of ct_femur_right.stl, which was segmented from the
-// same CT and overlays it in LPS): from the NIfTI (RAS) and the MetaImage (LPS)
-// copies the surface must be the same, and lie on the reference femur.
-TEST(LabelSurface, ThresholdedSharedCtLiesOnTheReferenceFemur) {
+// The right proximal femur of the shared CT as a label map: the voxels of
+// the CT (its real, RAS or LPS, geometry) whose centres lie inside
+// ct_femur_right.stl, which was segmented from that CT and overlays it in LPS.
+// From the NIfTI (RAS) and the MetaImage (LPS) copies the label and its
+// surface must be the same, and lie on the reference femur.
+bool inside_by_parity(const RaySurfaceIndex& rays, const Vec3& p, double reach) {
+  const Vec3 dir = Vec3(1, 0.31, 0.17).normalized();
+  Vec3 from = p;
+  int crossings = 0;
+  while (const auto hit = rays.first_hit(from, p + reach * dir)) {
+    ++crossings;
+    from = hit->point + 1e-6 * dir;
+  }
+  return crossings % 2 == 1;
+}
+
+TEST(LabelSurface, SharedCtFemurLabelLiesOnTheReferenceFemur) {
   const fs::path data = FEMESH_SHARED_DATA;
   const fs::path nii = data / "ct/example_ct.nii.gz", mha = data / "ct/example_ct_LPS.mha",
                  stl = data / "surfaces/ct_femur_right.stl";
   if (!fs::exists(nii) || !fs::exists(mha) || !fs::exists(stl))
     GTEST_SKIP() << "shared CT or femur not found in " << data;
   const TriangleSurface femur = read_surface(stl).surface;
+  const RaySurfaceIndex rays(femur);
   const Bounds box = femur.bounds();
-  auto threshold = [&](CtImage im) {
+  auto label_femur = [&](CtImage im) {
     for (Index k = 0; k < im.dims[2]; ++k)
       for (Index j = 0; j < im.dims[1]; ++j)
         for (Index i = 0; i < im.dims[0]; ++i) {
-          float& v = im.values[im.linear_index(i, j, k)];
           const Vec3 p = im.index_to_physical(Vec3(i, j, k));
-          const bool in_box = (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
-          v = in_box && v > 200 ? 1.0f : 0.0f;
+          const bool in_box =
+              (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+          im.values[im.linear_index(i, j, k)] =
+              in_box && inside_by_parity(rays, p, 2 * box.diagonal()) ? 8.0f : 0.0f;
         }
     return im;
   };
-  const CtImage from_nii = threshold(read_image(nii));
-  const CtImage from_mha = threshold(read_image(mha));
-  const LabelSurface a = extract_label_surface(from_nii, 1);
-  const LabelSurface b = extract_label_surface(from_mha, 1);
-  expect_closed_manifold(a.surface, diagnose_surface(a.surface).euler_characteristic);
+  const CtImage from_nii = label_femur(read_image(nii));
+  const CtImage from_mha = label_femur(read_image(mha));
+  const LabelSurface a = extract_label_surface(from_nii, 8);
+  const LabelSurface b = extract_label_surface(from_mha, 8);
+  expect_closed_manifold(a.surface, 2);
   EXPECT_EQ(a.report.mask_voxels, b.report.mask_voxels);
+  EXPECT_EQ(label_statistics(from_nii).labels.at(0).num_voxels,
+            label_statistics(from_mha).labels.at(0).num_voxels);
   const Bounds ba = a.surface.bounds(), bb = b.surface.bounds();
   EXPECT_LT((ba.min - bb.min).norm(), 1e-3);
   EXPECT_LT((ba.max - bb.max).norm(), 1e-3);
@@ -349,15 +367,13 @@ TEST(LabelSurface, ThresholdedSharedCtLiesOnTheReferenceFemur) {
   for (const Vec3& p : a.surface.points) sum += std::sqrt(index.closest(p).distance_squared);
   const double mean = sum / static_cast<double>(a.surface.num_points());
   const double voxel = from_nii.spacing.maxCoeff();
-  EXPECT_LT(mean, voxel) << "mean distance to the reference femur, mm";
+  EXPECT_LT(mean, 0.5 * voxel) << "mean distance to the reference femur, mm";
   const double reference = diagnose_surface(femur).enclosed_volume;
-  EXPECT_NEAR(a.report.surface_volume / reference, 1.0, 0.15)
+  EXPECT_NEAR(a.report.surface_volume / reference, 1.0, 0.05)
       << a.report.surface_volume << " vs " << reference << " mm3";
-  std::cout << "thresholded femur: " << a.report.mask_voxels << " voxels, "
-            << a.report.dropped_voxels << " dropped, " << a.report.filled_voxels
-            << " filled, volume " << a.report.surface_volume << " mm3 (reference " << reference
-            << "), mean distance " << mean << " mm, Euler "
-            << diagnose_surface(a.surface).euler_characteristic << "\n";
+  std::cout << "femur label: " << a.report.mask_voxels << " voxels, volume "
+            << a.report.surface_volume << " mm3 (voxels " << a.report.mask_volume << ", reference "
+            << reference << "), mean distance " << mean << " mm\n";
 }
 
 }  // namespace

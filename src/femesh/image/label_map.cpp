@@ -26,8 +26,7 @@ void check_label_values(const CtImage& image, const std::string& where) {
   }
 }
 
-ImageReadResult read_label_map(const std::filesystem::path& path,
-                               const ImageReadOptions& options) {
+ImageReadResult read_label_map(const std::filesystem::path& path, const ImageReadOptions& options) {
   ImageReadResult r = read_image_with_report(path, options);
   check_label_values(r.image, path.string());
   return r;

@@ -30,14 +30,14 @@ struct LabelMaskOptions {
 };
 
 struct LabelMask {
-  std::array<Index, 3> dims{0, 0, 0};     // of the box, grown by one voxel a side
-  std::array<Index, 3> first{0, 0, 0};    // image index of the box's voxel (0, 0, 0)
-  std::vector<std::uint8_t> inside;       // 1: label, i fastest
-  std::int64_t label_voxels = 0;          // of the label in the image
-  std::int64_t num_components = 0;        // 6-connected components of the label
-  std::int64_t dropped_voxels = 0;        // in the components not kept
-  std::int64_t filled_voxels = 0;         // enclosed background made label
-  std::int64_t inside_voxels = 0;         // in the final mask
+  std::array<Index, 3> dims{0, 0, 0};   // of the box, grown by one voxel a side
+  std::array<Index, 3> first{0, 0, 0};  // image index of the box's voxel (0, 0, 0)
+  std::vector<std::uint8_t> inside;     // 1: label, i fastest
+  std::int64_t label_voxels = 0;        // of the label in the image
+  std::int64_t num_components = 0;      // 6-connected components of the label
+  std::int64_t dropped_voxels = 0;      // in the components not kept
+  std::int64_t filled_voxels = 0;       // enclosed background made label
+  std::int64_t inside_voxels = 0;       // in the final mask
 
   std::int64_t linear_index(Index i, Index j, Index k) const {
     return i + std::int64_t{dims[0]} * (j + std::int64_t{dims[1]} * k);

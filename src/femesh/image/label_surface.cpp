@@ -276,7 +276,8 @@ void smooth_points(std::vector<Vec3>& points, const Staircase& stairs,
       out->GetNumberOfPoints() != static_cast<vtkIdType>(points.size())) {
     throw InputError("label surface", "VTK's smoothing failed: " + messages.error_summary());
   }
-  for (size_t p = 0; p < points.size(); ++p) out->GetPoint(static_cast<vtkIdType>(p), points[p].data());
+  for (size_t p = 0; p < points.size(); ++p)
+    out->GetPoint(static_cast<vtkIdType>(p), points[p].data());
 }
 
 }  // namespace
@@ -328,7 +329,8 @@ LabelSurface extract_label_surface(const CtImage& image, std::int32_t label,
       for (Index p : polygon) centre += s.points[p];
       const auto c = static_cast<Index>(s.points.size());
       s.points.push_back(centre / static_cast<double>(polygon.size()));
-      for (size_t k = 0; k < polygon.size(); ++k) add({c, polygon[k], polygon[(k + 1) % polygon.size()]});
+      for (size_t k = 0; k < polygon.size(); ++k)
+        add({c, polygon[k], polygon[(k + 1) % polygon.size()]});
       continue;
     }
     const bool diagonal02 = (s.points[q[0]] - s.points[q[2]]).squaredNorm() <=
