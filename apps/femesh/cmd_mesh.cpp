@@ -105,7 +105,8 @@ void run_mesh(const MeshArgs& a) {
                      .skin_triangles = a.skin_triangles,
                      .element_type = *element_type};
     job.surface.smoothing_iterations = a.label_smooth;
-    run_label_mesh(job, options, log, a.flags);
+    // The invalid count: for the exit status once `femesh mesh` has one of its own.
+    [[maybe_unused]] const Index num_invalid = run_label_mesh(job, options, log, a.flags);
     return;
   }
   if (!a.labels.empty())

@@ -95,9 +95,12 @@ void write_label_model(const LabelMeshJob& job, const std::vector<MeshedLabel>& 
 
 bool looks_like_label_map(const CtImage& image) {
   std::set<float> seen;
+  float previous = -1;  // labels come in runs: look up only where the value changes
   for (float v : image.values) {
+    if (v == previous) continue;
     if (v < 0 || v != std::nearbyint(v)) return false;
     if (seen.insert(v).second && seen.size() > 1000) return false;
+    previous = v;
   }
   return true;
 }
@@ -127,13 +130,16 @@ std::string label_table(const LabelMapSummary& summary) {
   return out;
 }
 
-void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, PhaseLog& log,
-                    const CommonFlags& flags) {
+Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, PhaseLog& log,
+                     const CommonFlags& flags) {
   if (job.labels.empty()) {
     throw InputError(job.file,
                      "a label map needs --label N (the label to mesh; repeatable); "
                      "`femesh info " +
                          job.file + "` lists its labels");
+  }
+  if (job.surface.smoothing_iterations < 0) {
+    throw InputError("--label-smooth", "must be >= 0 iterations");
   }
   if (job.labels.size() > 1 && !job.skins.empty()) {
     throw InputError("--skin", "writes the exterior of one label; give one --label");
@@ -179,6 +185,8 @@ void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, 
     }
   });
 
+  Index num_invalid = 0;
+  for (const MeshedLabel& m : meshed) num_invalid += m.result.summary.num_invalid;
   if (flags.json) {
     nlohmann::json parts = nlohmann::json::array();
     for (size_t l = 0; l < meshed.size(); ++l) {
@@ -200,7 +208,7 @@ void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, 
     j["outputs"] = job.outputs;
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
-    return;
+    return num_invalid;
   }
   for (size_t l = 0; l < meshed.size(); ++l) {
     const LabelSurfaceReport& e = meshed[l].extracted.report;
@@ -219,6 +227,7 @@ void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, 
   }
   fmt::print("{:.2f} s\n", log.total_seconds());
   for (const std::string& o : job.outputs) fmt::print("wrote {}\n", o);
+  return num_invalid;
 }
 
 }  // namespace femesh::cli

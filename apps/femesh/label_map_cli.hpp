@@ -39,7 +39,9 @@ struct LabelMeshJob {
 // file and the labels present otherwise), extracts and meshes each label,
 // writes the outputs (one label: as `femesh mesh SURFACE`; several: one model
 // with a part "label_N" per label) and prints the summary or --json.
-void run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, PhaseLog& log,
-                    const CommonFlags& flags);
+// Returns the number of invalid hexes over every part (warned about on
+// stderr, as for a surface), for the caller's exit status.
+Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, PhaseLog& log,
+                     const CommonFlags& flags);
 
 }  // namespace femesh::cli
