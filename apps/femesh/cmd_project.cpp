@@ -18,11 +18,13 @@
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/image/read_image.hpp"
 #include "femesh/project/project_description.hpp"
 #include "femesh/project/build_project.hpp"
 #include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/quality/hex_quality.hpp"
+#include "label_map_cli.hpp"
 #include "mesh_outputs.hpp"
 #include "option_values.hpp"
 
@@ -44,12 +46,22 @@ struct NewArgs {
   double element_size = 0;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
   bool force = false;
+  std::vector<std::int32_t> labels;  // of a label map
+  int label_smooth = LabelSurfaceOptions{}.smoothing_iterations;
   CommonFlags flags;
 };
 
-void run_new(const NewArgs& a) {
-  if (!a.force && fs::exists(a.output)) {
-    throw InputError(a.output, "exists; use --force to overwrite it");
+void run_new(const NewArgs& args) {
+  if (!args.force && fs::exists(args.output)) {
+    throw InputError(args.output, "exists; use --force to overwrite it");
+  }
+  NewArgs a = args;
+  if (!a.surface.empty() && is_image_path(a.surface)) {  // a label map: label_map_cli.hpp
+    if (a.scale != 1.0) throw InputError("--scale", "a label map is in mm by its geometry");
+    a.surface = write_label_surface_for_project(
+        a.surface, a.labels, {.smoothing_iterations = a.label_smooth}, a.output, a.force);
+  } else if (!a.labels.empty()) {
+    throw InputError("--label", "needs a label map (.nii, .nii.gz, .mha, .mhd, .nrrd)");
   }
   ProjectFile p;
   if (!a.blocks.empty()) {
@@ -483,7 +495,14 @@ void register_project(CLI::App& app) {
   auto na = std::make_shared<NewArgs>();
   CLI::App* cmd = project->add_subcommand(
       "new", "Create a project: one block around a surface, or IA-FEMesh blocks (--blocks)");
-  cmd->add_option("SURFACE", na->surface, "Surface file: .stl .obj .ply .vtk .vtp");
+  cmd->add_option("SURFACE", na->surface,
+                  "Surface file: .stl .obj .ply .vtk .vtp; or a label map (.nii .nii.gz .mha "
+                  ".mhd .nrrd .nhdr) with --label: its surface is written beside the project as "
+                  "NAME_label_N.stl");
+  cmd->add_option("--label", na->labels, "Of a label map: the label to mesh")->type_name("N");
+  cmd->add_option("--label-smooth", na->label_smooth,
+                  "Of a label map: windowed-sinc smoothing iterations of the label's voxel surface")
+      ->capture_default_str();
   cmd->add_option("-o,--output", na->output, "Project file to write, NAME.femesh.json")->required();
   CLI::Option* blocks =
       cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");

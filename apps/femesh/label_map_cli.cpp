@@ -14,6 +14,7 @@
 #include "femesh/io/write_inp_model.hpp"
 #include "femesh/io/write_model_vtu.hpp"
 #include "femesh/io/write_msh.hpp"
+#include "femesh/io/write_surface_stl.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/model/add_part.hpp"
 #include "femesh/surface/closest_point_index.hpp"
@@ -228,6 +229,34 @@ Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options,
   fmt::print("{:.2f} s\n", log.total_seconds());
   for (const std::string& o : job.outputs) fmt::print("wrote {}\n", o);
   return num_invalid;
+}
+
+std::string write_label_surface_for_project(const std::string& label_map,
+                                            const std::vector<std::int32_t>& labels,
+                                            const LabelSurfaceOptions& options,
+                                            const std::string& project, bool force) {
+  if (labels.size() != 1) {
+    throw InputError("--label", "a new project takes one label of " + label_map +
+                                    " (add the others as parts of their own)");
+  }
+  if (options.smoothing_iterations < 0) {
+    throw InputError("--label-smooth", "must be >= 0 iterations");
+  }
+  const ImageReadResult read = read_label_map(label_map);
+  find_label(label_statistics(read.image), labels.front(), label_map);
+  const LabelSurface extracted = extract_label_surface(read.image, labels.front(), options);
+  print_warnings(extraction_warnings(extracted.report));
+  std::string stem = std::filesystem::path(label_map).filename().string();
+  stem = stem.substr(0, stem.find('.'));
+  const std::filesystem::path out = std::filesystem::path(project).parent_path() /
+                                    fmt::format("{}_label_{}.stl", stem, labels.front());
+  if (!force && std::filesystem::exists(out)) {
+    throw InputError(out.string(),
+                     "exists (the label's surface for the project); use --force "
+                     "to overwrite it");
+  }
+  write_surface_stl(out, extracted.surface);
+  return out.string();
 }
 
 }  // namespace femesh::cli

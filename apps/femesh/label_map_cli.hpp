@@ -44,4 +44,13 @@ struct LabelMeshJob {
 Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options, PhaseLog& log,
                      const CommonFlags& flags);
 
+// `femesh project new LABELS --label N`: a project stores a surface file, so
+// the label's surface is written as <the project's folder>/<label map
+// name>_label_N.stl (refused if that exists, unless `force`) and its path
+// returned. Errors as run_label_mesh.
+std::string write_label_surface_for_project(const std::string& label_map,
+                                            const std::vector<std::int32_t>& labels,
+                                            const LabelSurfaceOptions& options,
+                                            const std::string& project, bool force);
+
 }  // namespace femesh::cli

@@ -144,6 +144,24 @@ class LabelMaps(cli_support.TempDirCase):
         for name in ("label_5_elements", "label_2_elements", "label_2_boundary"):
             self.assertIn(name, deck)
 
+    def test_project_from_a_label(self):
+        project = self.path("ball.femesh.json")
+        self.run_ok("project", "new", self.seg, "--label", "5", "-o", project)
+        stl = self.path("seg_label_5.stl")
+        self.assertTrue(os.path.exists(stl))
+        with open(project) as f:
+            self.assertIn("seg_label_5.stl", f.read())
+        r = json.loads(self.run_ok("project", "build", project, "-o", self.path("p.vtu"),
+                                   "--json").stdout)
+        self.assertEqual(r["quality"]["num_invalid"], 0)
+        # The surface is not overwritten without --force; an absent label is refused.
+        p = femesh("project", "new", self.seg, "--label", "5", "-o", self.path("again.femesh.json"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("seg_label_5.stl: exists", p.stderr)
+        p = femesh("project", "new", self.seg, "--label", "3", "-o", self.path("x.femesh.json"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("labels present: 2, 5", p.stderr)
+
     def test_absent_label_is_a_one_line_error(self):
         out = self.path("none.vtu")
         p = femesh("mesh", self.seg, "--label", "7", "-o", out)
