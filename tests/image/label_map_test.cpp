@@ -190,6 +190,17 @@ TEST(LabelSurface, BallIsAClosedSphereInThePhysicalFrame) {
   EXPECT_LT(worst, 0.5) << "largest distance from the sphere of the ball, mm";
 }
 
+TEST(LabelSurface, DoubleTorusHasGenusTwo) {
+  // Two tori whose rings overlap: one body with two holes, Euler characteristic -2.
+  const auto a = test::torus(Vec3(15, 15, 8), 10, 4, 1), b = test::torus(Vec3(36, 15, 8), 10, 4, 1);
+  const CtImage im = test::make_label_image(
+      {52, 31, 17}, Vec3(0.6, 0.6, 0.6), Vec3(-7, 3, 11), rotation(Vec3(0, 0, 1), 15),
+      [&](Index i, Index j, Index k) { return std::max(a(i, j, k), b(i, j, k)); });
+  const LabelSurface s = extract_label_surface(im, 1);
+  expect_closed_manifold(s.surface, -2);
+  EXPECT_NEAR(s.report.surface_volume / s.report.mask_volume, 1.0, 0.03);
+}
+
 TEST(LabelSurface, TorusHasGenusOne) {
   const CtImage im =
       test::make_label_image({44, 44, 20}, Vec3(0.5, 0.5, 0.5), Vec3(1, 2, 3), Mat3::Identity(),
