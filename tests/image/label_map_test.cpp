@@ -19,7 +19,7 @@
 #include "femesh/surface/diagnose_surface.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "femesh/surface/signed_volume.hpp"
-#include "label_map_test_support.hpp"
+#include "support/label_maps.hpp"
 
 namespace femesh {
 namespace {

@@ -1,5 +1,6 @@
-// Label maps for the label tests: shapes made in code, written as NIfTI
+// Label maps for tests of any area: shapes made in code, written as NIfTI
 // (VTK's writer), MetaImage and NRRD (headers written here, 16-bit labels).
+// A test executable using it links VTK::IOImage and VTK::CommonDataModel.
 #pragma once
 
 #include <vtkImageData.h>
