@@ -22,6 +22,7 @@
 #include "femesh/blocks/block_divisions.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/image/read_image.hpp"
 #include "femesh/project/project_json.hpp"
 #include "femesh/io/write_feb.hpp"
 #include "femesh/io/write_inp_model.hpp"
@@ -34,6 +35,7 @@
 #include "femesh/model/check_model_definition.hpp"
 #include "femesh/project/ct_cell_arrays.hpp"
 #include "femesh/model/model_json.hpp"
+#include "label_map_cli.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -138,6 +140,8 @@ struct ModelArgs {
   int max_increments = 100;
   // parts
   std::string surface_file, divisions, element_type;
+  std::vector<std::int32_t> labels;  // of a label map (label_map_cli.hpp)
+  int label_smooth = LabelSurfaceOptions{}.smoothing_iterations;
   double scale = 1, padding = 0, element_size = 0;
   AlignmentFlags alignment;
 };
@@ -275,12 +279,25 @@ void register_part(CLI::App& project) {
         SeedOptions seeds;
         if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
         if (a.element_size != 0) seeds.element_size = a.element_size;
+        std::string surface_file = a.surface_file;
+        if (is_image_path(surface_file)) {  // a label map: its label's surface beside the project
+          if (a.scale != 1.0) throw InputError("--scale", "a label map is in mm by its geometry");
+          const std::string stl = label_surface_path_for_project(
+              surface_file, a.labels.empty() ? 0 : a.labels.front(), a.project);
+          const std::string name = a.name.empty() ? part_name_for_surface(stl) : a.name;
+          if (p.find_part(name) >= 0)
+            throw InputError(fmt::format("part '{}'", name),
+                             "duplicate name: the project has a part of this name");
+          surface_file = write_label_surface_for_project(
+              surface_file, a.labels, {.smoothing_iterations = a.label_smooth}, a.project, false);
+        } else if (!a.labels.empty()) {
+          throw InputError("--label", "needs a label map (.nii, .nii.gz, .mha, .mhd, .nrrd)");
+        }
         ProjectFile q = new_project_from_surface(
-            a.surface_file, a.scale, {.alignment = a.alignment.value(), .padding = a.padding},
-            seeds);
+            surface_file, a.scale, {.alignment = a.alignment.value(), .padding = a.padding}, seeds);
         ProjectPart part = static_cast<const ProjectPart&>(q);
-        part.name = a.name.empty() ? part_name_for_surface(a.surface_file) : a.name;
-        part.surface = path_for_project(a.surface_file, a.project);
+        part.name = a.name.empty() ? part_name_for_surface(surface_file) : a.name;
+        part.surface = path_for_project(surface_file, a.project);
         if (!a.element_type.empty()) {
           const auto t = element_type_from_name(a.element_type);
           if (!t)
@@ -300,8 +317,17 @@ void register_part(CLI::App& project) {
                           ""};
       });
   v.app->add_option("--name", v.args->name, "Part name (default: from the surface file)");
-  v.app->add_option("--surface", v.args->surface_file, "Surface file: .stl .obj .ply .vtk .vtp")
+  v.app->add_option("--surface", v.args->surface_file,
+                    "Surface file: .stl .obj .ply .vtk .vtp; or a label map (.nii .nii.gz .mha "
+                    ".mhd .nrrd .nhdr) with --label: its surface is written beside the project as "
+                    "NAME_label_N.stl")
       ->required();
+  v.app->add_option("--label", v.args->labels, "Of a label map: the label to mesh")
+      ->type_name("N");
+  v.app->add_option("--label-smooth", v.args->label_smooth,
+                    "Of a label map: windowed-sinc smoothing iterations of the label's voxel "
+                    "surface")
+      ->capture_default_str();
   v.app->add_option("--scale", v.args->scale, "Multiply surface coordinates by S (1000: m to mm)");
   add_alignment_flags(*v.app, v.args->alignment);
   v.app->add_option("--padding", v.args->padding, "Grow the block by P on every side");

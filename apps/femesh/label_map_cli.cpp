@@ -231,12 +231,21 @@ Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options,
   return num_invalid;
 }
 
+std::string label_surface_path_for_project(const std::string& label_map, std::int32_t label,
+                                           const std::string& project) {
+  std::string stem = std::filesystem::path(label_map).filename().string();
+  stem = stem.substr(0, stem.find('.'));
+  return (std::filesystem::path(project).parent_path() /
+          fmt::format("{}_label_{}.stl", stem, label))
+      .string();
+}
+
 std::string write_label_surface_for_project(const std::string& label_map,
                                             const std::vector<std::int32_t>& labels,
                                             const LabelSurfaceOptions& options,
                                             const std::string& project, bool force) {
   if (labels.size() != 1) {
-    throw InputError("--label", "a new project takes one label of " + label_map +
+    throw InputError("--label", "a project part takes one label of " + label_map +
                                     " (add the others as parts of their own)");
   }
   if (options.smoothing_iterations < 0) {
@@ -246,10 +255,8 @@ std::string write_label_surface_for_project(const std::string& label_map,
   find_label(label_statistics(read.image), labels.front(), label_map);
   const LabelSurface extracted = extract_label_surface(read.image, labels.front(), options);
   print_warnings(extraction_warnings(extracted.report));
-  std::string stem = std::filesystem::path(label_map).filename().string();
-  stem = stem.substr(0, stem.find('.'));
-  const std::filesystem::path out = std::filesystem::path(project).parent_path() /
-                                    fmt::format("{}_label_{}.stl", stem, labels.front());
+  const std::filesystem::path out =
+      label_surface_path_for_project(label_map, labels.front(), project);
   if (!force && std::filesystem::exists(out)) {
     throw InputError(out.string(),
                      "exists (the label's surface for the project); use --force "

@@ -48,6 +48,8 @@ Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options,
 // the label's surface is written as <the project's folder>/<label map
 // name>_label_N.stl (refused if that exists, unless `force`) and its path
 // returned. Errors as run_label_mesh.
+std::string label_surface_path_for_project(const std::string& label_map, std::int32_t label,
+                                           const std::string& project);
 std::string write_label_surface_for_project(const std::string& label_map,
                                             const std::vector<std::int32_t>& labels,
                                             const LabelSurfaceOptions& options,

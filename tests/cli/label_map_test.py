@@ -154,6 +154,15 @@ class LabelMaps(cli_support.TempDirCase):
         r = json.loads(self.run_ok("project", "build", project, "-o", self.path("p.vtu"),
                                    "--json").stdout)
         self.assertEqual(r["quality"]["num_invalid"], 0)
+        # The other label as a second part: one deck, two parts.
+        self.run_ok("project", "part", "add", project, "--surface", self.seg, "--label", "2")
+        self.assertTrue(os.path.exists(self.path("seg_label_2.stl")))
+        deck = self.path("both.inp")
+        self.run_ok("project", "build", project, "-o", deck)
+        with open(deck) as f:
+            text = f.read()
+        self.assertEqual(text.count("*ELEMENT"), 2)
+        self.assertIn("seg_label_2", text)
         # The surface is not overwritten without --force; an absent label is refused.
         p = femesh("project", "new", self.seg, "--label", "5", "-o", self.path("again.femesh.json"))
         self.assertNotEqual(p.returncode, 0)
