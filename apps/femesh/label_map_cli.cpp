@@ -10,13 +10,11 @@
 #include <set>
 
 #include "femesh/core/error.hpp"
-#include "femesh/io/write_feb.hpp"
-#include "femesh/io/write_inp_model.hpp"
-#include "femesh/io/write_model_vtu.hpp"
-#include "femesh/io/write_msh.hpp"
+#include "femesh/io/write_by_extension.hpp"
 #include "femesh/io/write_surface_stl.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/model/add_part.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "mesh_outputs.hpp"
 
@@ -54,13 +52,6 @@ std::vector<std::string> extraction_warnings(const LabelSurfaceReport& r) {
   return w;
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 struct MeshedLabel {
   LabelSurface extracted;
   std::optional<ClosestPointIndex> index;  // for quadratic mid-edge nodes
@@ -78,18 +69,7 @@ void write_label_model(const LabelMeshJob& job, const std::vector<MeshedLabel>& 
               .element_type = job.element_type,
               .surface = meshed[l].constraint ? &*meshed[l].constraint : nullptr});
   }
-  for (const std::string& p : job.outputs) {
-    const std::string ext = lower_extension(p);
-    if (ext == ".inp") {
-      write_inp_model(p, model);
-    } else if (ext == ".vtu") {
-      write_model_vtu(p, model);
-    } else if (ext == ".feb") {
-      write_feb(p, model);
-    } else if (ext == ".msh") {
-      write_msh(p, model);
-    }
-  }
+  for (const std::string& p : job.outputs) write_model_by_extension(p, model);
 }
 
 }  // namespace
@@ -206,6 +186,7 @@ Index run_label_mesh(const LabelMeshJob& job, const MeshSurfaceOptions& options,
                       {"spacing", vec_json(read.image.spacing)},
                       {"labels", labels_json(summary)}};
     j["parts"] = std::move(parts);
+    j["options"] = meshing_options_json(options, kAllScopes);
     j["outputs"] = job.outputs;
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
