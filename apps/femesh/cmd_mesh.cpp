@@ -7,9 +7,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/project/project_json.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/result_json.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "mesh_outputs.hpp"
@@ -40,6 +40,8 @@ struct MeshArgs {
   std::string projection = "closest";
   int guarded = 0;
   bool ogrid = false;
+  std::string method = "auto";
+  bool allow_invalid = false;
   double ogrid_core = OGrid{}.core;
   std::string ogrid_axis;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
@@ -88,7 +90,19 @@ void run_mesh(const MeshArgs& a) {
   options.meshing.boundary_layer = a.boundary_layer;
   if (a.guarded < 0) throw InputError("--guarded-smooth", "must be >= 0 sweeps");
   options.meshing.guarded.sweeps = a.guarded;
+  const std::optional<MeshMethod> method = mesh_method_from_name(a.method);
+  if (!method) {
+    throw InputError("--method",
+                     "unknown method \"" + a.method + "\"; valid: auto, block, ogrid, grid");
+  }
+  options.method = *method;
   if (a.ogrid) {
+    if (options.method != MeshMethod::automatic && options.method != MeshMethod::ogrid) {
+      throw InputError("--ogrid", "is --method ogrid; it contradicts --method " + a.method);
+    }
+    options.method = MeshMethod::ogrid;
+  }
+  if (a.ogrid || options.method == MeshMethod::ogrid) {
     OGrid o;
     o.core = a.ogrid_core;
     if (!a.ogrid_axis.empty()) o.axis = parse_axis(a.ogrid_axis, "--ogrid-axis");
@@ -124,17 +138,41 @@ void run_mesh(const MeshArgs& a) {
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
   } else {
-    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}, block along {}), {:.2f} s\n", a.surface,
+    const bool grid = r.method == MeshMethod::grid;
+    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}, {} along {}), {:.2f} s\n", a.surface,
                r.mesh.num_nodes(), r.mesh.num_hexes(), r.divisions[0], r.divisions[1],
-               r.divisions[2],
+               r.divisions[2], grid ? "overlay grid" : "block",
                r.block.alignment == BlockAlignment::principal ? "the principal axes" : "x, y, z",
                log.total_seconds());
+    fmt::print("method: {} ({})\n", mesh_method_name(r.method), r.method_reason);
+    if (r.grid) {
+      fmt::print(
+          "grid: element size {:.4g} ({}); {} cells inside, {} added for a manifold "
+          "boundary\n",
+          r.grid->element_size, r.grid->size_reason, r.grid->cells_inside, r.grid->repair.added);
+    }
+    fmt::print("topology: Euler characteristic of the surface {}, of the mesh boundary {} ({})\n",
+               r.topology.surface_euler, r.topology.boundary_euler,
+               r.topology.kept() ? "kept" : "NOT kept");
+    fmt::print(
+        "fidelity: surface to mesh max {:.4g} (mean {:.3g}), mesh to surface max {:.4g} "
+        "(mean {:.3g}); worst {:.2f} % of the diagonal; volume {:.4f} of the surface's\n",
+        r.fidelity.surface_to_mesh_max, r.fidelity.surface_to_mesh_mean,
+        r.fidelity.mesh_to_surface_max, r.fidelity.mesh_to_surface_mean,
+        100 * r.fidelity.worst_relative(), r.fit.volume_ratio);
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", fallback_line(r.fallback));
     fmt::print("{}", interior_fallback_line(r.interior_fallback));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
+  }
+  if (!r.acceptable() && !a.allow_invalid) {
+    throw UnacceptableMesh(
+        r.summary.num_invalid > 0
+            ? fmt::format("the mesh was written, but {} of its {} elements are invalid",
+                          r.summary.num_invalid, r.summary.num_hexes)
+            : "the mesh was written, but it did not keep the surface's topology");
   }
 }
 
@@ -210,12 +248,22 @@ void register_mesh(CLI::App& app) {
   cmd->add_option("--ogrid-axis", args->ogrid_axis,
                   "Leave the faces normal to block axis u, v or w open (a 5-block butterfly)")
       ->needs(ogrid);
+  cmd->add_option("--method", args->method,
+                  "Mesher: auto (the block where its mesh is valid, keeps the topology and lies "
+                  "within 1 % of the diagonal, else the overlay grid), block, ogrid, or grid "
+                  "(an overlay grid of cubes, projected and pillowed: any genus)")
+      ->capture_default_str();
+  cmd->add_flag("--allow-invalid", args->allow_invalid,
+                "Exit 0 even if elements are invalid or the topology was lost (default: exit "
+                "status 4 once the mesh is written)");
   cmd->add_option("--max-elements", args->max_elements, "Refuse meshes with more hexes than this")
       ->capture_default_str();
   add_common_flags(*cmd, args->flags);
   cmd->footer(
       "Without --divisions or --element-size, the element size gives about 8000 hexes\n"
-      "(before the boundary layer, which adds one hex per boundary quad).\n"
+      "(before the boundary layer, which adds one hex per boundary quad); the grid's\n"
+      "also gives the thinnest part and the narrowest hole 2 elements across.\n"
+      "Exit status 4: the mesh was written but has invalid elements or lost the topology.\n"
       "Example: femesh mesh bone.vtp --scale 1000 --element-size 1 -o bone.inp -o bone.vtu");
   cmd->callback([args] { run_mesh(*args); });
 }

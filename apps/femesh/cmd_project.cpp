@@ -18,10 +18,10 @@
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/project/project_description.hpp"
-#include "femesh/project/build_project.hpp"
 #include "femesh/core/hex_mesh.hpp"
 #include "femesh/mesh/result_json.hpp"
+#include "femesh/project/build_project.hpp"
+#include "femesh/project/project_description.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
 #include "option_values.hpp"
@@ -44,6 +44,7 @@ struct NewArgs {
   double element_size = 0;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
   bool force = false;
+  std::string method = "block";
   CommonFlags flags;
 };
 
@@ -64,6 +65,14 @@ void run_new(const NewArgs& a) {
     if (a.element_size != 0) seeds.element_size = a.element_size;
     p = new_project_from_surface(a.surface, a.scale,
                                  {.alignment = a.alignment.value(), .padding = a.padding}, seeds);
+    if (a.method == "grid") {
+      // No blocks to edit: the part is meshed by the overlay grid of its surface.
+      p.history = History(BlockStructure{});
+      p.meshing["method"] = "grid";
+      if (a.element_size != 0) p.meshing["element_size"] = a.element_size;
+    } else if (a.method != "block") {
+      throw InputError("--method", "unknown method \"" + a.method + "\"; valid: block, grid");
+    }
   }
   if (p.surface) {
     p.name = part_name_for_surface(*p.surface);
@@ -79,7 +88,11 @@ void run_new(const NewArgs& a) {
     j["blocks"] = s.num_blocks();
     j["vertices"] = s.num_vertices();
     j["hexes"] = num_hexes(s);
+    j["method"] = a.method;
     std::cout << j.dump(2) << "\n";
+  } else if (a.method == "grid") {
+    fmt::print("wrote {}: no blocks, the part is meshed by the overlay grid of its surface\n",
+               a.output);
   } else {
     fmt::print("wrote {}: {} blocks, {} vertices, {} hexes\n", a.output, s.num_blocks(),
                s.num_vertices(), num_hexes(s));
@@ -501,6 +514,10 @@ void register_project(CLI::App& app) {
   cmd->add_option("--max-elements", na->max_elements, "Refuse more hexes than this")
       ->capture_default_str();
   cmd->add_flag("--force", na->force, "Overwrite an existing project file");
+  cmd->add_option("--method", na->method,
+                  "block (one block to edit, the default) or grid (no blocks: the part is meshed "
+                  "by the overlay grid of its surface, any genus; docs/grid_method.md)")
+      ->capture_default_str();
   add_common_flags(*cmd, na->flags);
   cmd->footer(
       "Example: femesh project new bone.vtp --scale 1000 --element-size 1 -o "

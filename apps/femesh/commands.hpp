@@ -2,8 +2,22 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
 
 namespace femesh::cli {
+
+// Exit statuses (docs/cli.md): 0 success, 1 bad input (one line on stderr),
+// 3 internal error, kExitUnacceptableMesh when the mesh was written but has
+// invalid elements or lost the surface's topology (without --allow-invalid);
+// CLI11's own (105-113) for usage errors.
+inline constexpr int kExitUnacceptableMesh = 4;
+
+// Thrown once the outputs are written and reported, for main() to exit with
+// kExitUnacceptableMesh; what(): the one-line reason.
+struct UnacceptableMesh : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 void register_mesh(CLI::App& app);       // femesh mesh SURFACE -o OUT...
 void register_info(CLI::App& app);       // femesh info SURFACE

@@ -25,6 +25,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const femesh::cli::UnacceptableMesh& e) {
+    fmt::print(stderr, "femesh: {} (exit status {}; --allow-invalid accepts it)\n", e.what(),
+               femesh::cli::kExitUnacceptableMesh);
+    return femesh::cli::kExitUnacceptableMesh;
   } catch (const femesh::InputError& e) {
     fmt::print(stderr, "femesh: error: {}\n", e.what());
     return 1;

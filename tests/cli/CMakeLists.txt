@@ -31,3 +31,7 @@ add_test(NAME Cli.Serve
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Serve PROPERTIES TIMEOUT 300)
+add_test(NAME Cli.Grid
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grid_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Grid PROPERTIES TIMEOUT 600)

@@ -179,8 +179,11 @@ class GoodInput(unittest.TestCase):
             out = os.path.join(d, "o.vtu")
             p = femesh("mesh", stl, "--divisions", "6,6,20", "--ogrid", "--interior", "elliptic",
                        "--guarded-smooth", "2", "-o", out, "--json")
-            self.assertEqual(p.returncode, 0, p.stderr)
             m = json.loads(p.stdout)
+            # Never silently invalid: invalid elements exit 4 (the mesh written).
+            self.assertEqual(p.returncode, 4 if m["quality"]["num_invalid"] else 0, p.stderr)
+            self.assertTrue(os.path.exists(out))
+            self.assertEqual(m["method"]["name"], "ogrid")
             # 6 x 6 x 20 core plus a layer of 6 blocks: more than the box alone.
             self.assertGreater(m["mesh"]["hexes"], 720)
             self.assertGreater(m["smoothing"]["elliptic_iterations"], 0)
@@ -244,7 +247,8 @@ class GoodInput(unittest.TestCase):
         if not os.path.exists(surface):
             self.skipTest(f"shared data absent: {surface}")
         with tempfile.TemporaryDirectory() as d:
-            p = femesh("mesh", surface, "--scale", "1000", "-o", os.path.join(d, "o.vtu"))
+            p = femesh("mesh", surface, "--scale", "1000", "--method", "block", "-o",
+                       os.path.join(d, "o.vtu"))
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("warning", p.stderr)
             self.assertIn("boundary edge", p.stderr)
@@ -255,7 +259,7 @@ class GoodInput(unittest.TestCase):
             # defaults until 2026-12-15) its first build leaves hexes invalid
             # at the hole's rim; the fallback's second build leaves none, and
             # the summary says so.
-            old = ("--axis-aligned", "--interior", "harmonic")
+            old = ("--method", "block", "--axis-aligned", "--interior", "harmonic")
             p = femesh("mesh", surface, "--scale", "1000", *old, "-o", os.path.join(d, "o.vtu"))
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("block along x, y, z", p.stdout)

@@ -15,3 +15,4 @@ femesh_add_test_exe(test_mesh
   improve_surface_quads_test.cpp)
 femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)
 femesh_add_test_exe(test_default_pipeline default_pipeline_bones_test.cpp)
+femesh_add_test_exe(test_grid_method grid_method_test.cpp)

@@ -4,3 +4,7 @@ add_test(NAME Solver.CalculixCompression
 set_tests_properties(Solver.CalculixCompression PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # Models built in C++ (add_part, write_inp_model) and solved by CalculiX.
 femesh_add_test_exe(test_solver calculix_model_test.cpp)
+add_test(NAME Solver.CalculixTorusGrid
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_torus_test.py
+          --femesh $<TARGET_FILE:femesh>)
+set_tests_properties(Solver.CalculixTorusGrid PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

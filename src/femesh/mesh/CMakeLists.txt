@@ -4,6 +4,7 @@ femesh_layer(mesh
   equalize_edge_chain.cpp
   fill_transfinite.cpp
   generate_multiblock_mesh.cpp
+  grid_meshing.cpp
   guarded_smoothing.cpp
   harmonic_nodes.cpp
   hex_barrier_energy.cpp
@@ -11,7 +12,12 @@ femesh_layer(mesh
   hexes_within_rings.cpp
   improve_surface_quads.cpp
   insert_boundary_layer.cpp
+  manifold_voxels.cpp
   mesh_block_structure.cpp
+  mesh_fidelity.cpp
+  mesh_surface_grid.cpp
+  overlay_grid.cpp
+  post_mesh_stages.cpp
   mesh_surface.cpp
   minimize_lbfgs.cpp
   node_adjacency.cpp
@@ -24,6 +30,8 @@ femesh_layer(mesh
   result_json.cpp
   sharp_edges.cpp
   smooth_surface_nodes.cpp
+  thinnest_part.cpp
+  voxel_hex_mesh.cpp
   surface_fit.cpp
   untangle_hexes.cpp
   winslow_nodes.cpp)

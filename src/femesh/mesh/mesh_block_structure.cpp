@@ -1,27 +1,19 @@
 #include "femesh/mesh/mesh_block_structure.hpp"
 
 #include <fmt/format.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
-#include <functional>
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
 namespace {
 
-// The boundary layer, with the provenance that meshing keeps up to date: the
-// exterior block faces' hexes become the layer's hexes on them (their nodes,
-// the surface nodes, keep their indices) and the copies are no feature nodes.
-void insert_layer(MeshingResult& r, const MeshingOptions& options) {
-  const BoundaryLayer layer = insert_boundary_layer(r.mesh, options.layer);
-  r.layer.inserted = true;
-  r.layer.nodes = static_cast<Index>(layer.outer_nodes.size());
-  r.layer.hexes = static_cast<Index>(layer.base_hex.size());
+// The exterior block faces' hexes become the layer's hexes on them (their
+// nodes, the surface nodes, keep their indices) and the copies are no
+// feature nodes.
+void layer_provenance(MeshingResult& r, const BoundaryLayer& layer) {
   if (!r.feature_node.empty()) r.feature_node.resize(r.mesh.nodes.size(), 0);
   // The layer's hexes on each old hex, in compressed rows.
   std::vector<Index> start(layer.first_hex + 1, 0);
@@ -45,51 +37,19 @@ void insert_layer(MeshingResult& r, const MeshingOptions& options) {
   }
 }
 
-// held: the feature nodes (feature_node's flags) that stay unless hexes are
-// left invalid with them held.
-void optimize(MeshingResult& r, const SurfaceConstraint* surface, const MeshingOptions& options,
-              const std::vector<std::uint8_t>& held, OptimizeSummary& o, PhaseLog& log) {
-  o.ran = true;
-  // Feature edges and structure vertices stay (they carry the block
-  // structure's shape on the bone); the other surface nodes slide.
-  o.features_fixed =
-      log.run("optimize", [&] { return optimize_hexes(r.mesh, surface, held, options.optimizer); });
-  if (o.features_fixed.invalid_after == 0 || !options.release_features) return;
-  // What is still invalid is untangled with fewer nodes held, and without the
-  // improvement phase, so the released nodes move only near invalid hexes:
-  // first the feature edges slide, then (an O-grid has no feature edges, but
-  // its vertices sit where the box's corners projected) the vertices too.
-  OptimizeOptions untangle_only = options.optimizer;
-  untangle_only.improve_passes = 0;
-  const bool has_feature_edges =
-      std::find(held.begin(), held.end(), kFeatureEdgeNode) != held.end();
-  if (has_feature_edges) {
-    std::vector<std::uint8_t> vertices(held.size(), 0);
-    for (size_t n = 0; n < vertices.size(); ++n) {
-      vertices[n] = held[n] == kStructureVertexNode ? 1 : 0;
-    }
-    o.features_released = log.run("optimize, feature edges sliding", [&] {
-      return optimize_hexes(r.mesh, surface, vertices, untangle_only);
-    });
-    if (o.features_released->invalid_after == 0) return;
+// What each node of a freshly generated block mesh may do: exterior nodes
+// slide, feature-edge nodes slide only along their curves, structure vertices
+// stay (unless hexes cannot be valid otherwise).
+std::vector<NodeRole> block_node_roles(const MultiblockMesh& m) {
+  std::vector<NodeRole> roles(m.mesh.nodes.size(), NodeRole::free);
+  for (size_t n = 0; n < roles.size(); ++n) {
+    if (m.mesh.node_on_surface[n] == 0) continue;
+    const std::uint8_t f = m.feature_node.empty() ? 0 : m.feature_node[n];
+    roles[n] = f == kFeatureEdgeNode       ? NodeRole::on_curve
+               : f == kStructureVertexNode ? NodeRole::fixed
+                                           : NodeRole::on_surface;
   }
-  o.vertices_released = log.run("optimize, vertices sliding",
-                                [&] { return optimize_hexes(r.mesh, surface, {}, untangle_only); });
-}
-
-// Hexes not proven valid (a Bernstein coefficient of det J <= 0), in parallel.
-Index count_invalid_hexes(const HexMesh& mesh) {
-  return tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096), Index{0},
-      [&](const tbb::blocked_range<size_t>& r, Index n) {
-        for (size_t h = r.begin(); h != r.end(); ++h) {
-          HexCorners x;
-          for (int c = 0; c < 8; ++c) x[c] = mesh.nodes[mesh.hexes[h][c]];
-          n += min_jacobian_bound(x) <= 0;
-        }
-        return n;
-      },
-      std::plus<>());
+  return roles;
 }
 
 // One pass of the pipeline up to (not including) restoring validity and the
@@ -98,84 +58,37 @@ MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstra
                            const MeshingOptions& options, PhaseLog& log) {
   MeshingResult r;
   static_cast<MultiblockMesh&>(r) = generate_multiblock_mesh(structure, surface, options.mesh, log);
-  if (surface != nullptr) {
-    r.untangle =
-        log.run("untangle", [&] { return untangle_hexes(r.mesh, surface, options.untangle); });
-    if (r.untangle.skipped) {
-      r.warnings.push_back(fmt::format(
-          "untangling skipped: {} of {} hexes are inverted, too many for local repair; the "
-          "blocks do not fit this shape (try --oriented, or move or split the blocks)",
-          r.untangle.num_inverted_before, r.mesh.num_hexes()));
-    }
-  }
-  if (surface != nullptr && options.guarded.sweeps > 0) {
-    r.guarded = log.run("guarded smoothing", [&] {
-      return guarded_smooth(r.mesh, surface, r.feature_node, options.guarded);
-    });
-  }
-  if (surface != nullptr && options.optimize) {
-    optimize(r, surface, options, r.feature_node, r.optimize, log);
-  }
-  if (surface != nullptr && options.boundary_layer) {
-    // The mesh is as good as its topology allows: pillow it, then repair and
-    // improve again with every surface node sliding (the layer's hexes have
-    // one face on the surface, so the block's edges need not stay where they
-    // were for its shape).
-    log.run("boundary layer", [&] { insert_layer(r, options); });
-    r.layer.untangle = log.run("untangle, boundary layer",
-                               [&] { return untangle_hexes(r.mesh, surface, options.untangle); });
-    if (options.optimize) {
-      const std::vector<std::uint8_t> none(r.mesh.nodes.size(), 0);
-      MeshingOptions after = options;
-      after.optimizer = options.layer_optimizer;
-      optimize(r, surface, after, none, r.layer.optimize, log);
-      // The optimizer stops at its work limit with hexes it never reached
-      // below 0.3; guarded Laplacian moves reach every node, cheaply, and
-      // never lower a local minimum (nor, so, the mesh's).
-      if (options.layer_guarded.sweeps > 0) {
-        r.layer.guarded = log.run("guarded smoothing, boundary layer", [&] {
-          return guarded_smooth(r.mesh, surface, none, options.layer_guarded);
-        });
-      }
-      // Smoothing moves nodes the optimizer could not reach: what is still
-      // invalid gets one more optimization from there, kept only if it
-      // leaves fewer invalid hexes (the phalanx O-grid: 3 -> 0).
-      const Index invalid = count_invalid_hexes(r.mesh);
-      if (invalid > 0) {
-        const std::vector<Vec3> kept = r.mesh.nodes;
-        OptimizeSummary retry;
-        optimize(r, surface, after, none, retry, log);
-        r.layer.retry_kept = retry.invalid_after() < invalid;
-        if (!r.layer.retry_kept) r.mesh.nodes = kept;
-        r.layer.retry = std::move(retry);
-      }
-      if (options.interior_improvement) {
-        // No surface: optimize_hexes holds every node_on_surface node.
-        r.layer.interior = log.run("optimize, surface fixed", [&] {
-          return optimize_hexes(r.mesh, nullptr, none, options.interior_optimizer);
-        });
-      }
-      if (options.surface_search.sweeps > 0) {
-        // The worst hexes' nodes search, the surface nodes sliding where the
-        // hexes around them are all valid: the layer hexes on a poor surface
-        // quad can only gain by moving its nodes (the open phalanx 0.076 ->
-        // 0.154, the IA-FEMesh bone 0.098 -> 0.140).
-        r.layer.surface_search = log.run("search, surface nodes", [&] {
-          return guarded_smooth(r.mesh, surface, none, options.surface_search);
-        });
-      }
-      if (options.interior_search.sweeps > 0) {
-        // No surface: guarded_smooth holds every node_on_surface node.
-        r.layer.search = log.run("search, surface fixed", [&] {
-          return guarded_smooth(r.mesh, nullptr, none, options.interior_search);
-        });
-      }
-    }
-  }
+  if (surface == nullptr) return r;
+  // Surface smoothing ran on the block faces, before the interior was
+  // interpolated from them.
+  PostMeshReport post = run_post_mesh_stages(r.mesh, *surface, block_node_roles(r), {},
+                                             post_mesh_options(options), log);
+  r.untangle = post.untangle;
+  r.guarded = post.guarded;
+  r.optimize = std::move(post.optimize);
+  r.layer = std::move(post.layer);
+  if (post.inserted) layer_provenance(r, *post.inserted);
+  r.warnings.insert(r.warnings.end(), post.warnings.begin(), post.warnings.end());
   return r;
 }
 
 }  // namespace
+
+PostMeshOptions post_mesh_options(const MeshingOptions& o) {
+  return {.untangle = o.untangle,
+          .guarded = o.guarded,
+          .optimize = o.optimize,
+          .optimizer = o.optimizer,
+          .release_features = o.release_features,
+          .boundary_layer = o.boundary_layer,
+          .layer = o.layer,
+          .layer_optimizer = o.layer_optimizer,
+          .layer_guarded = o.layer_guarded,
+          .interior_improvement = o.interior_improvement,
+          .interior_optimizer = o.interior_optimizer,
+          .interior_search = o.interior_search,
+          .surface_search = o.surface_search};
+}
 
 MeshingResult mesh_block_structure(const BlockStructure& structure,
                                    const SurfaceConstraint* surface, const MeshingOptions& options,

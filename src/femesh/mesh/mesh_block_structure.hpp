@@ -1,5 +1,9 @@
 // The meshing job on a block structure: mesh, repair, improve, measure.
 //
+// generate_multiblock_mesh, then the stages every mesher shares
+// (run_post_mesh_stages, post_mesh_stages.hpp), then the block family's own
+// fallbacks (meshing again from other surface quads or another interior).
+//
 // generate_multiblock_mesh (fitted to the surface if there is one) ->
 // node-wise untangling of folded hexes (untangle_hexes: fast, local) ->
 // quality-guarded smoothing if asked -> optimization (optimize_hexes: a
@@ -13,10 +17,9 @@
 // left invalid, all of it once more from surface quads whose worst angles
 // were opened, kept if it leaves none (fallback_surface_quads) -> if hexes
 // are still invalid or the worst is poor, all of it once more with the other
-// interior, kept if better (fallback_interior) -> Verdict quality. The repair stages need a surface: without one the blocks are
-// meshed as they stand. Validity is det J > 0 in the whole element (the 27
-// Bernstein coefficients); what is left invalid becomes a warning, not an
-// error.
+// interior, kept if better (fallback_interior) -> Verdict quality. The repair stages need a
+// surface: without one the blocks are meshed as they stand. Validity is det J > 0 in the whole
+// element (the 27 Bernstein coefficients); what is left invalid becomes a warning, not an error.
 //
 // Optimization keeps the structure vertices and the feature-edge nodes where
 // they are and lets every other surface node slide on the surface. If hexes
@@ -42,6 +45,7 @@
 #include "femesh/mesh/guarded_smoothing.hpp"
 #include "femesh/mesh/insert_boundary_layer.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
+#include "femesh/mesh/post_mesh_stages.hpp"
 #include "femesh/mesh/restore_validity.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
 #include "femesh/quality/hex_quality.hpp"
@@ -137,38 +141,6 @@ struct InteriorFallbackReport {
   bool kept = false;  // it is the result (better)
 };
 
-struct OptimizeSummary {
-  bool ran = false;
-  OptimizeReport features_fixed;                    // the first optimization
-  std::optional<OptimizeReport> features_released;  // feature edges sliding, if it ran
-  std::optional<OptimizeReport> vertices_released;  // every surface node sliding, if it ran
-  // The figures of the whole stage: before the first, after the last.
-  const OptimizeReport& last() const {
-    return vertices_released ? *vertices_released
-                             : (features_released ? *features_released : features_fixed);
-  }
-  Index invalid_before() const { return features_fixed.invalid_before; }
-  Index invalid_after() const { return last().invalid_after; }
-  double seconds() const {
-    return features_fixed.seconds + (features_released ? features_released->seconds : 0) +
-           (vertices_released ? vertices_released->seconds : 0);
-  }
-};
-
-struct BoundaryLayerReport {
-  bool inserted = false;
-  Index nodes = 0;                         // the inner copies added
-  Index hexes = 0;                         // the layer's hexes (the last ones of the mesh)
-  UntangleReport untangle;                 // after it
-  OptimizeSummary optimize;                // after it, if options.optimize
-  GuardedSmoothReport guarded;             // then (sweeps 0: it did not run)
-  std::optional<OptimizeSummary> retry;    // then, if hexes were still invalid
-  bool retry_kept = false;                 // ... kept: it left fewer invalid hexes
-  std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
-  GuardedSmoothReport surface_search;      // then, surface nodes sliding (sweeps 0: did not run)
-  GuardedSmoothReport search;              // last, surface fixed (sweeps 0: it did not run)
-};
-
 struct MeshingResult : MultiblockMesh {
   BoundaryLayerReport layer;
   UntangleReport untangle;
@@ -181,6 +153,9 @@ struct MeshingResult : MultiblockMesh {
   QualitySummary summary;
   std::vector<std::string> warnings;
 };
+
+// The options of the stages after meshing (post_mesh_stages.hpp), as these set them.
+PostMeshOptions post_mesh_options(const MeshingOptions& options);
 
 MeshingResult mesh_block_structure(const BlockStructure& structure,
                                    const SurfaceConstraint* surface, const MeshingOptions& options,

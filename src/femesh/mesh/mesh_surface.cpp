@@ -1,10 +1,141 @@
 #include "femesh/mesh/mesh_surface.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 #include "femesh/blocks/apply_edit.hpp"
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/mesh/grid_meshing.hpp"
+#include "femesh/surface/cap_holes.hpp"
 
 namespace femesh {
+namespace {
+
+// The block family: one block, or its O-grid.
+void mesh_by_blocks(const TriangleSurface& surface, const SurfaceConstraint& constraint,
+                    const MeshSurfaceOptions& options, bool ogrid, MeshSurfaceResult& r,
+                    PhaseLog& log) {
+  r.block = fit_block(surface, options.block);
+  r.divisions = block_divisions(r.block.corners, options.seeds);
+  BlockStructure structure = one_block_structure(r.block, r.divisions);
+  if (ogrid) structure = apply(structure, options.ogrid.value_or(OGrid{}));
+  MeshingOptions meshing = options.meshing;
+  meshing.max_hexes = options.seeds.max_hexes;
+  static_cast<MeshingResult&>(r) = mesh_block_structure(structure, &constraint, meshing, log);
+  r.method = ogrid ? MeshMethod::ogrid : MeshMethod::block;
+}
+
+// Topology and fidelity of r's mesh.
+void measure(const TriangleSurface& surface, const ClosestPointIndex& index, MeshSurfaceResult& r,
+             PhaseLog& log) {
+  r.topology = log.run("topology", [&] { return mesh_topology(surface, r.mesh); });
+  r.fidelity = log.run("fidelity", [&] { return mesh_fidelity(surface, index, r.mesh); });
+  r.fit = surface_fit(r.mesh, r.quality, index, r.diagnosis);
+}
+
+bool faithful(const MeshSurfaceResult& r, double tolerance) {
+  return r.fidelity.worst_relative() <= tolerance;
+}
+
+// Why a result is not accepted by auto, in words ("" if it is).
+std::string shortfall(const MeshSurfaceResult& r, double tolerance) {
+  std::vector<std::string> why;
+  if (r.summary.num_invalid > 0)
+    why.push_back(fmt::format("{} invalid hexes", r.summary.num_invalid));
+  if (!r.topology.kept()) {
+    why.push_back(fmt::format("the boundary's Euler characteristic {} is not the surface's {}",
+                              r.topology.boundary_euler, r.topology.surface_euler));
+  }
+  if (!faithful(r, tolerance)) {
+    why.push_back(fmt::format("the surface and the mesh lie up to {:.2f} % of the diagonal apart",
+                              100 * r.fidelity.worst_relative()));
+  }
+  std::string s;
+  for (size_t i = 0; i < why.size(); ++i) s += (i ? ", " : "") + why[i];
+  return s;
+}
+
+// Better for auto: valid first, then the topology, then the distance.
+bool better(const MeshSurfaceResult& a, const MeshSurfaceResult& b) {
+  if ((a.summary.num_invalid == 0) != (b.summary.num_invalid == 0))
+    return a.summary.num_invalid == 0;
+  if (a.topology.kept() != b.topology.kept()) return a.topology.kept();
+  return a.fidelity.worst_relative() < b.fidelity.worst_relative();
+}
+
+// The grid method, with the meshing options' stages, measured. At the
+// default size, a mesh that is invalid or not faithful (auto_tolerance) is
+// made again with cells 0.75 times as large, up to 3 times and within the
+// element limit, while that does better.
+void mesh_by_grid(const TriangleSurface& surface, const SurfaceConstraint& constraint,
+                  const MeshSurfaceOptions& options, MeshSurfaceResult& r, PhaseLog& log) {
+  GridMeshOptions g;
+  g.element_size = options.grid_element_size;
+  if (g.element_size <= 0 && options.seeds.element_size)
+    g.element_size = *options.seeds.element_size;
+  g.alignment = options.block.alignment;
+  g.default_num_hexes = options.seeds.default_num_hexes;
+  g.max_hexes = options.seeds.max_hexes;
+  const bool refine = g.element_size <= 0;
+  // An open surface is meshed, and measured, with its holes capped.
+  TriangleSurface capped = surface;
+  const Index holes = cap_holes(capped);
+  std::optional<ClosestPointIndex> capped_index;
+  if (holes > 0) capped_index.emplace(capped);
+  const TriangleSurface& meshed = holes > 0 ? capped : surface;
+  const SurfaceConstraint on = holes > 0 ? SurfaceConstraint{capped, *capped_index} : constraint;
+  auto attempt = [&](MeshSurfaceResult& out) {
+    GridMeshReport report;
+    static_cast<MeshingResult&>(out) =
+        mesh_grid_result(meshed, on, options.meshing, g, report, log);
+    report.holes_capped = holes;
+    out.block = fit_block(surface, {.alignment = options.block.alignment});
+    out.divisions = report.grid.cells;
+    out.grid = std::move(report);
+    out.method = MeshMethod::grid;
+    measure(meshed, on.index, out, log);
+  };
+  attempt(r);
+  for (int k = 0; refine && k < 3 && !shortfall(r, options.auto_tolerance).empty(); ++k) {
+    const double h = 0.75 * r.grid->element_size;
+    const double cells = double(r.mesh.num_hexes()) * std::pow(r.grid->element_size / h, 3);
+    if (cells > double(options.seeds.max_hexes)) break;
+    g.element_size = h;
+    MeshSurfaceResult finer;
+    finer.diagnosis = r.diagnosis;
+    attempt(finer);
+    if (!better(finer, r)) break;
+    finer.grid->size_reason =
+        fmt::format("{}; refined to {:.3g}, for at {:.3g} the mesh had {}", r.grid->size_reason, h,
+                    r.grid->element_size, shortfall(r, options.auto_tolerance));
+    r = std::move(finer);
+  }
+}
+
+}  // namespace
+
+const char* mesh_method_name(MeshMethod m) {
+  switch (m) {
+    case MeshMethod::automatic:
+      return "auto";
+    case MeshMethod::block:
+      return "block";
+    case MeshMethod::ogrid:
+      return "ogrid";
+    case MeshMethod::grid:
+      return "grid";
+  }
+  return "?";
+}
+
+std::optional<MeshMethod> mesh_method_from_name(std::string_view name) {
+  for (MeshMethod m :
+       {MeshMethod::automatic, MeshMethod::block, MeshMethod::ogrid, MeshMethod::grid})
+    if (name == mesh_method_name(m)) return m;
+  return std::nullopt;
+}
 
 BlockStructure one_block_structure(const FittedBlock& block, const Divisions& divisions) {
   BlockStructure s;
@@ -18,24 +149,79 @@ BlockStructure one_block_structure(const FittedBlock& block, const Divisions& di
 MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurfaceOptions& options,
                                PhaseLog& log) {
   if (surface.triangles.empty()) throw InputError("surface", "has no triangles");
-  MeshSurfaceResult r;
-  r.diagnosis = log.run("diagnose surface", [&] { return diagnose_surface(surface); });
+  SurfaceDiagnosis diagnosis =
+      log.run("diagnose surface", [&] { return diagnose_surface(surface); });
   std::vector<std::string> warnings;
-  for (const std::string& defect : r.diagnosis.defects()) {
+  for (const std::string& defect : diagnosis.defects()) {
     warnings.push_back("surface defect: " + defect + "; meshing it anyway, check the result");
   }
-  r.block = fit_block(surface, options.block);
-  r.divisions = block_divisions(r.block.corners, options.seeds);
   const ClosestPointIndex index =
       log.run("build closest-point index", [&] { return ClosestPointIndex(surface); });
   const SurfaceConstraint constraint{surface, index};
-  BlockStructure structure = one_block_structure(r.block, r.divisions);
-  if (options.ogrid) structure = apply(structure, *options.ogrid);
-  MeshingOptions meshing = options.meshing;
-  meshing.max_hexes = options.seeds.max_hexes;
-  static_cast<MeshingResult&>(r) = mesh_block_structure(structure, &constraint, meshing, log);
+  MeshSurfaceResult r;
+  r.diagnosis = diagnosis;
+  const bool ogrid = options.method == MeshMethod::ogrid ||
+                     (options.method != MeshMethod::grid && options.ogrid.has_value());
+  const char* block_name = ogrid ? "O-grid" : "block";
+  switch (options.method) {
+    case MeshMethod::block:
+    case MeshMethod::ogrid:
+      mesh_by_blocks(surface, constraint, options, ogrid, r, log);
+      r.method_reason = "asked for";
+      measure(surface, index, r, log);
+      break;
+    case MeshMethod::grid:
+      mesh_by_grid(surface, constraint, options, r, log);
+      r.method_reason = "asked for";
+      break;
+    case MeshMethod::automatic: {
+      // The genus first: a box cannot keep a hole.
+      const Index chi = surface_euler_characteristic(surface);
+      if (options.seeds.divisions) {
+        // Divisions are the block's: asked for, the block it is.
+        mesh_by_blocks(surface, constraint, options, ogrid, r, log);
+        r.method_reason = "divisions of the block were given";
+        measure(surface, index, r, log);
+        break;
+      }
+      if (chi != 2) {
+        mesh_by_grid(surface, constraint, options, r, log);
+        r.method_reason = fmt::format(
+            "the surface's Euler characteristic is {} (a ball's is 2: it has {}), which a {} "
+            "cannot keep",
+            chi, chi < 2 ? "a hole through it or several pieces" : "several pieces", block_name);
+        break;
+      }
+      mesh_by_blocks(surface, constraint, options, ogrid, r, log);
+      measure(surface, index, r, log);
+      const std::string missing = shortfall(r, options.auto_tolerance);
+      if (missing.empty()) {
+        r.method_reason = fmt::format(
+            "the {} mesh is valid, keeps the topology and lies within {:.3g} % of the diagonal",
+            block_name, 100 * options.auto_tolerance);
+        break;
+      }
+      MeshSurfaceResult grid;
+      grid.diagnosis = diagnosis;
+      mesh_by_grid(surface, constraint, options, grid, log);
+      if (better(grid, r)) {
+        grid.method_reason =
+            fmt::format("the {} mesh had {}; the grid did better", block_name, missing);
+        r = std::move(grid);
+      } else {
+        r.method_reason = fmt::format("the {} mesh had {}, but the grid did no better ({})",
+                                      block_name, missing, shortfall(grid, options.auto_tolerance));
+      }
+      break;
+    }
+  }
   r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
-  r.fit = surface_fit(r.mesh, r.quality, index, r.diagnosis);
+  if (!r.topology.kept()) {
+    r.warnings.push_back(fmt::format(
+        "the topology was not kept: the mesh boundary's Euler characteristic is {}, the "
+        "surface's {} (a hole filled or a part lost; try --method grid or a smaller size)",
+        r.topology.boundary_euler, r.topology.surface_euler));
+  }
   return r;
 }
 

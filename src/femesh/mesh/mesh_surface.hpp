@@ -10,17 +10,41 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "femesh/blocks/block_divisions.hpp"
 #include "femesh/blocks/edits.hpp"
 #include "femesh/blocks/fit_block.hpp"
 #include "femesh/mesh/mesh_block_structure.hpp"
+#include "femesh/mesh/mesh_fidelity.hpp"
+#include "femesh/mesh/mesh_surface_grid.hpp"
 #include "femesh/mesh/surface_fit.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
 
 namespace femesh {
 
+// Which mesher: the block family (one block, or its O-grid) or the overlay
+// grid (mesh_surface_grid.hpp); auto picks (below).
+enum class MeshMethod { automatic, block, ogrid, grid };
+// "auto", "block", "ogrid", "grid".
+const char* mesh_method_name(MeshMethod m);
+std::optional<MeshMethod> mesh_method_from_name(std::string_view name);
+
 struct MeshSurfaceOptions {
+  // automatic: a surface whose Euler characteristic is not 2 (a hole through
+  // it, or several pieces) goes to the grid at once, for a box has the
+  // topology of a ball; otherwise the block method (the O-grid if `ogrid` is
+  // set) runs first and stands if every hex is valid, the topology is kept
+  // and both distances are within auto_tolerance of the diagonal; else the
+  // grid runs and the better of the two stands (valid first, then faithful).
+  // The library's default is the block method (what every caller had); the
+  // CLI's is automatic.
+  MeshMethod method = MeshMethod::block;
+  double auto_tolerance = 0.01;
+  // The grid method's element size (0: its default, mesh_surface_grid.hpp).
+  double grid_element_size = 0;
+
   FitBlockOptions block{};
   SeedOptions seeds{};
   // If set, the fitted block becomes this O-grid (blocks/ogrid.hpp): a core
@@ -34,6 +58,13 @@ struct MeshSurfaceResult : MeshingResult {
   FittedBlock block;
   Divisions divisions{};  // of the block (the O-grid's and the boundary layer's hexes come on top)
   SurfaceFit fit;         // distance of the surface nodes to the surface, volume against it
+  MeshMethod method = MeshMethod::block;  // the one whose mesh this is
+  std::string method_reason;              // why (auto), or "asked for"
+  std::optional<GridMeshReport> grid;     // if the grid method ran and stands
+  MeshTopology topology;
+  MeshFidelity fidelity;
+  // Invalid hexes or lost topology: the mesh is still the result, but no success.
+  bool acceptable() const { return summary.num_invalid == 0 && topology.kept(); }
 };
 
 // The block structure of one fitted block with its three chains seeded.

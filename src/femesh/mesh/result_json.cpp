@@ -121,6 +121,28 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
               {"volume", r.fit.volume},
               {"volume_ratio", r.fit.volume_ratio}};
   j.update(meshing_json(r));
+  j["method"] = {{"name", mesh_method_name(r.method)}, {"reason", r.method_reason}};
+  j["topology"] = to_json(r.topology);
+  j["fidelity"] = to_json(r.fidelity);
+  if (r.grid) {
+    const GridMeshReport& g = *r.grid;
+    j["grid"] = {{"element_size", g.element_size},
+                 {"size_reason", g.size_reason},
+                 {"thinnest", {{"thickness", g.thinness.thickness}, {"gap", g.thinness.gap}}},
+                 {"cells", {g.grid.cells[0], g.grid.cells[1], g.grid.cells[2]}},
+                 {"alignment", alignment_name(g.grid.alignment)},
+                 {"cells_inside", g.cells_inside},
+                 {"repair",
+                  {{"added", g.repair.added},
+                   {"edge_defects", g.repair.edge_defects},
+                   {"vertex_defects", g.repair.vertex_defects},
+                   {"thin_defects", g.repair.thin_defects},
+                   {"passes", g.repair.passes},
+                   {"left", g.repair.left}}},
+                 {"curve_nodes", g.curve_nodes},
+                 {"pinned_nodes", g.pinned_nodes},
+                 {"holes_capped", g.holes_capped}};
+  }
   return j;
 }
 

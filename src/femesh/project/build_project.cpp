@@ -8,6 +8,7 @@
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/io/iafemesh_blocks.hpp"
+#include "femesh/mesh/grid_meshing.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 #include "femesh/surface/closest_point_index.hpp"
 #include "femesh/surface/read_surface.hpp"
@@ -51,10 +52,20 @@ MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std:
     } else if (key == "optimize") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/optimize", "expected true or false");
       o.optimize = v.get<bool>();
+    } else if (key == "method") {
+      // Read by build_project (grid_method_of).
+      if (!v.is_string() || (v != "block" && v != "grid")) {
+        throw InputError(where + "#/meshing/method", "expected \"block\" or \"grid\"");
+      }
+    } else if (key == "element_size") {
+      if (!v.is_number() || !(v.get<double>() > 0) || !std::isfinite(v.get<double>())) {
+        throw InputError(where + "#/meshing/element_size", "expected a number > 0");
+      }
     } else {
       throw InputError(where + "#/meshing/" + key,
                        "unknown meshing option; valid: smooth, interior, interior_smooth, "
-                       "untangle, guarded_smooth, optimize, boundary_layer");
+                       "untangle, guarded_smooth, optimize, boundary_layer, method, "
+                       "element_size");
     }
   }
   return o;
@@ -87,9 +98,35 @@ std::optional<ProjectSurface> load_project_surface(const ProjectFile& p,
                         std::move(index)};
 }
 
+namespace {
+
+// A part meshed by the grid method: "meshing": {"method": "grid"}.
+bool grid_method_of(const ProjectPart& p) {
+  return p.meshing.is_object() && p.meshing.contains("method") && p.meshing["method"] == "grid";
+}
+
+}  // namespace
+
 ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_path,
                                  const ProjectSurface* surface, const MeshingOptions& options,
                                  PhaseLog& log) {
+  if (grid_method_of(p)) {
+    // No blocks: the overlay grid of the surface (mesh/grid_meshing.hpp).
+    if (surface == nullptr) {
+      throw InputError(project_path.string(), "the grid method needs the part's surface");
+    }
+    ProjectBuildResult r;
+    r.diagnosis = surface->diagnosis;
+    const SurfaceConstraint constraint{surface->surface, surface->index};
+    GridMeshOptions grid;
+    if (p.meshing.contains("element_size"))
+      grid.element_size = p.meshing["element_size"].get<double>();
+    grid.max_hexes = options.max_hexes;
+    GridMeshReport report;
+    static_cast<MeshingResult&>(r) =
+        mesh_grid_result(surface->surface, constraint, options, grid, report, log);
+    return r;
+  }
   const BlockStructure& s = p.blocks();
   if (s.num_blocks() == 0) throw InputError(project_path.string(), "the project has no blocks");
   ProjectBuildResult r;
@@ -111,7 +148,7 @@ ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_p
 ProjectBuildResult build_project(const ProjectFile& p, const fs::path& project_path,
                                  PhaseLog& log) {
   const MeshingOptions options = project_meshing_options(p.meshing, project_path.string());
-  if (p.blocks().num_blocks() == 0) {
+  if (p.blocks().num_blocks() == 0 && !grid_method_of(p)) {
     throw InputError(project_path.string(), "the project has no blocks");
   }
   const std::optional<ProjectSurface> surface = load_project_surface(p, project_path, log);

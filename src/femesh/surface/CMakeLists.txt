@@ -1,10 +1,13 @@
 # surface: triangle surfaces, their readers, diagnosis and closest-point search.
 femesh_layer(surface
+  cap_holes.cpp
   clean_surface.cpp
   closest_point_index.cpp
   diagnose_surface.cpp
+  implicit_surface.cpp
   orient_outward.cpp
   read_surface.cpp
   sample_phalanx.cpp
+  sample_shapes.cpp
   signed_volume.cpp
   PRIVATE_LIBS ${VTK_LIBRARIES})

@@ -1,0 +1,231 @@
+// The grid method (issue 17) on shapes of every genus: the generated torus,
+// double torus, thin-walled ring and vertebra-like ring, and every shared
+// surface (../shared/data/surfaces; skipped when absent), at the default
+// element size, as `femesh mesh --method grid` runs them. Asserted: every hex
+// valid (the 27 Bernstein coefficients of det J positive), the mesh
+// boundary's Euler characteristic the surface's (computed here from the
+// boundary faces, independently of the mesher's report), both distances
+// between surface and mesh boundary within 1 % of the diagonal, the volume
+// (the exact integral of det J) within 2 % of the enclosed one, the boundary
+// layer's promise (every hex touching the surface has exactly one face on
+// it), and that `auto` explains its choice.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include "femesh/core/element_faces.hpp"
+#include "femesh/mesh/manifold_voxels.hpp"
+#include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/quality/check_hex_topology.hpp"
+#include "femesh/quality/jacobian_bernstein.hpp"
+#include "femesh/surface/cap_holes.hpp"
+#include "femesh/surface/read_surface.hpp"
+#include "femesh/surface/sample_shapes.hpp"
+#include "support/boundary_distance.hpp"
+
+namespace femesh {
+namespace {
+
+const std::filesystem::path kData = FEMESH_SHARED_DATA;
+
+// V - E + F of the boundary faces, counted here.
+Index boundary_euler(const HexMesh& mesh) {
+  std::set<Index> v;
+  std::set<std::pair<Index, Index>> e;
+  Index f = 0;
+  for (const ElementFace& face : boundary_element_faces(mesh.hexes)) {
+    ++f;
+    const Hex& h = mesh.hexes[face.element];
+    for (int c = 0; c < 4; ++c) {
+      const Index a = h[kFaceCorners[face.face][c]], b = h[kFaceCorners[face.face][(c + 1) % 4]];
+      v.insert(a);
+      e.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  return static_cast<Index>(v.size()) - static_cast<Index>(e.size()) + f;
+}
+
+struct Shape {
+  std::string name;
+  std::function<TriangleSurface()> make;  // or empty: the shared file
+  std::string file;
+  double scale = 1;
+  Index euler = 0;  // of the surface (checked for the generated ones)
+  // The distances and the volume are checked; not for a surface cut open at
+  // both ends (iafemesh_surface2: 2 holes of 559 edges), whose enclosed
+  // volume is only approximate and whose caps are the mesher's own.
+  bool faithful = true;
+};
+void PrintTo(const Shape& s, std::ostream* os) { *os << s.name; }
+
+class GridMethod : public ::testing::TestWithParam<Shape> {};
+
+TEST_P(GridMethod, ValidFaithfulAndKeepsTheTopology) {
+  const Shape& s = GetParam();
+  TriangleSurface surface;
+  if (s.make) {
+    surface = s.make();
+  } else {
+    const auto path = kData / "surfaces" / s.file;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+    surface = read_surface(path, {.scale = s.scale}).surface;
+  }
+  MeshSurfaceOptions options;
+  options.method = MeshMethod::grid;
+  PhaseLog log;
+  const MeshSurfaceResult r = mesh_surface(surface, options, log);
+  ASSERT_EQ(r.method, MeshMethod::grid);
+  ASSERT_TRUE(r.grid.has_value());
+  if (s.make) {
+    EXPECT_TRUE(r.diagnosis.closed() && r.diagnosis.manifold()) << s.name;
+    EXPECT_EQ(r.diagnosis.euler_characteristic, s.euler);
+  }
+  Index invalid = 0;
+  double volume = 0;
+  for (const Hex& h : r.mesh.hexes) {
+    HexCorners x;
+    for (int k = 0; k < 8; ++k) x[k] = r.mesh.nodes[h[k]];
+    invalid += min_jacobian_bound(x) <= 0;
+    volume += exact_hex_volume(x);
+  }
+  EXPECT_EQ(invalid, 0);
+  EXPECT_EQ(invalid, r.summary.num_invalid);
+  // The surface's with every hole capped (+1 per boundary loop).
+  EXPECT_EQ(r.topology.surface_euler,
+            r.diagnosis.euler_characteristic + r.diagnosis.num_boundary_loops);
+  EXPECT_EQ(boundary_euler(r.mesh), r.topology.surface_euler);
+  EXPECT_TRUE(r.topology.kept());
+  const HexTopologyReport t = check_hex_topology(r.mesh);
+  EXPECT_EQ(t.num_faces_shared_by_more_than_two, 0);
+  EXPECT_TRUE(t.boundary_closed());
+  ASSERT_TRUE(r.layer.inserted);
+  std::vector<int> faces_on(r.mesh.hexes.size(), 0);
+  std::vector<std::uint8_t> on_boundary(r.mesh.nodes.size(), 0);
+  for (const ElementFace& f : boundary_element_faces(r.mesh.hexes)) {
+    ++faces_on[f.element];
+    for (int c : kFaceCorners[f.face]) on_boundary[r.mesh.hexes[f.element][c]] = 1;
+  }
+  for (Index h = 0; h < r.mesh.num_hexes(); ++h) {
+    const bool touches = std::any_of(r.mesh.hexes[h].begin(), r.mesh.hexes[h].end(),
+                                     [&](Index n) { return on_boundary[n] != 0; });
+    ASSERT_EQ(faces_on[h], touches ? 1 : 0) << "hex " << h;
+  }
+  const double diag = surface.bounds().diagonal();
+  // An open surface is meshed with its holes capped: the nodes lie on that.
+  TriangleSurface capped = surface;
+  EXPECT_EQ(cap_holes(capped), r.diagnosis.num_boundary_loops);
+  EXPECT_EQ(r.grid->holes_capped, r.diagnosis.num_boundary_loops);
+  EXPECT_LE(test::max_boundary_distance(r.mesh, capped), 1e-6 * diag);
+  if (s.faithful) {
+    EXPECT_LE(r.fidelity.surface_to_mesh_max, 0.01 * diag);
+    EXPECT_LE(r.fidelity.mesh_to_surface_max, 0.01 * diag);
+    EXPECT_NEAR(volume / r.diagnosis.enclosed_volume, 1.0, 0.02);
+  }
+  std::cout << fmt::format(
+      "{}: {} hexes (h {:.3g}), {} invalid, min SJ {:.3f}, volume {:.4f}, chi {} -> {}, "
+      "distances {:.3f} / {:.3f} % of the diagonal, {:.1f} s\n",
+      s.name, r.mesh.num_hexes(), r.grid->element_size, invalid,
+      r.summary[HexMetric::scaled_jacobian].min, volume / r.diagnosis.enclosed_volume,
+      r.topology.surface_euler, r.topology.boundary_euler,
+      100 * r.fidelity.surface_to_mesh_max / diag, 100 * r.fidelity.mesh_to_surface_max / diag,
+      log.total_seconds());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, GridMethod,
+    ::testing::Values(Shape{"torus", [] { return make_torus(); }, "", 1, 0},
+                      Shape{"double_torus", [] { return make_double_torus(); }, "", 1, -2},
+                      Shape{"thin_ring", [] { return make_thin_ring(); }, "", 1, 0},
+                      Shape{"vertebra_like", [] { return make_vertebra_like(); }, "", 1, 0},
+                      Shape{"phalanx", {}, "phalanx_index_proximal.vtp", 1000},
+                      Shape{"lowres_open", {}, "phalanx_index_proximal_lowres_open.vtp", 1000},
+                      Shape{"lunate", {}, "lunate.vtp", 1000},
+                      Shape{"femur", {}, "femur_r.vtp", 1000},
+                      Shape{"ct_femur", {}, "ct_femur_right.stl", 1},
+                      Shape{"iafemesh_surface2", {}, "iafemesh_surface2.vtk", 1, 0, false}),
+    [](const auto& info) { return info.param.name; });
+
+// auto: a surface with a hole goes to the grid at once, and says why; a ball
+// is meshed by the block if that mesh meets every target, and the reason
+// names what the block's mesh lacked otherwise.
+TEST(AutoMethod, ExplainsItsChoice) {
+  PhaseLog log;
+  MeshSurfaceOptions options;
+  options.method = MeshMethod::automatic;
+  const MeshSurfaceResult torus = mesh_surface(make_torus(), options, log);
+  EXPECT_EQ(torus.method, MeshMethod::grid);
+  EXPECT_NE(torus.method_reason.find("Euler characteristic is 0"), std::string::npos)
+      << torus.method_reason;
+  EXPECT_TRUE(torus.acceptable());
+
+  TriangleSurface phalanx;
+  {
+    // The sample phalanx: genus 0.
+    const auto path = kData / "surfaces" / "phalanx_index_proximal.vtp";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+    phalanx = read_surface(path, {.scale = 1000}).surface;
+  }
+  const MeshSurfaceResult r = mesh_surface(phalanx, options, log);
+  if (r.method == MeshMethod::block) {
+    EXPECT_NE(r.method_reason.find("is valid, keeps the topology"), std::string::npos);
+    EXPECT_EQ(r.summary.num_invalid, 0);
+    EXPECT_TRUE(r.topology.kept());
+    EXPECT_LE(r.fidelity.worst_relative(), 0.01);
+  } else {
+    EXPECT_EQ(r.method, MeshMethod::grid);
+    EXPECT_NE(r.method_reason.find("the block mesh had"), std::string::npos) << r.method_reason;
+  }
+}
+
+// The block's topology on a torus is a ball's: forced, it is reported as not kept.
+TEST(BlockMethod, ReportsTheLostHoleOfATorus) {
+  PhaseLog log;
+  MeshSurfaceOptions options;
+  options.method = MeshMethod::block;
+  const MeshSurfaceResult r = mesh_surface(make_torus(), options, log);
+  EXPECT_EQ(r.topology.surface_euler, 0);
+  EXPECT_EQ(r.topology.boundary_euler, 2);
+  EXPECT_FALSE(r.topology.kept());
+  EXPECT_FALSE(r.acceptable());
+}
+
+// Voxel sets whose boundary is not a manifold are mended by adding cells.
+TEST(ManifoldVoxels, MendsEdgeVertexAndNeckDefects) {
+  const std::array<Index, 3> n{8, 8, 8};
+  auto cell = [&](Index i, Index j, Index k) { return size_t(i + 8 * (j + 8 * k)); };
+  auto closeness = [](std::int64_t c) { return double(c % 7); };
+  {
+    std::vector<std::uint8_t> keep(512, 0);
+    keep[cell(3, 3, 3)] = keep[cell(4, 4, 3)] = 1;  // sharing only an edge
+    keep[cell(3, 3, 4)] = keep[cell(4, 4, 4)] = 1;
+    EXPECT_GT(count_voxel_defects(n, keep), 0);
+    const VoxelRepairReport r = make_voxels_manifold(n, keep, closeness);
+    EXPECT_GT(r.edge_defects, 0);
+    EXPECT_EQ(r.left, 0);
+    EXPECT_EQ(count_voxel_defects(n, keep), 0);
+  }
+  {
+    std::vector<std::uint8_t> keep(512, 0);
+    for (Index i = 2; i < 4; ++i)
+      for (Index j = 2; j < 4; ++j)
+        for (Index k = 2; k < 4; ++k) keep[cell(i, j, k)] = keep[cell(i + 2, j + 2, k + 2)] = 1;
+    // Two 2x2x2 cubes meeting at one vertex.
+    EXPECT_GT(count_voxel_defects(n, keep), 0);
+    const VoxelRepairReport r = make_voxels_manifold(n, keep, closeness);
+    EXPECT_GT(r.vertex_defects, 0);
+    EXPECT_EQ(count_voxel_defects(n, keep), 0);
+  }
+  {
+    std::vector<std::uint8_t> keep(512, 0);
+    for (Index i = 2; i < 6; ++i) keep[cell(i, 3, 3)] = 1;  // a rod one cell thick
+    const VoxelRepairReport r = make_voxels_manifold(n, keep, closeness);
+    EXPECT_GT(r.thin_defects, 0);
+    EXPECT_EQ(count_voxel_defects(n, keep), 0);
+  }
+}
+
+}  // namespace
+}  // namespace femesh
