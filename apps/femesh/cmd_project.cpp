@@ -24,6 +24,7 @@
 #include "femesh/project/project_description.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
+#include "meshing_flags.hpp"
 #include "option_values.hpp"
 
 namespace femesh::cli {
@@ -38,19 +39,26 @@ struct NewArgs {
   std::string blocks;
   std::string output;
   double scale = 1.0;
-  AlignmentFlags alignment;
-  double padding = 0;
-  std::string divisions;
-  double element_size = 0;
-  std::int64_t max_elements = SeedOptions{}.max_hexes;
+  MeshingFlags meshing;  // the options table's rows but the O-grid's
   bool force = false;
-  std::string method = "block";
   CommonFlags flags;
 };
 
 void run_new(const NewArgs& a) {
   if (!a.force && fs::exists(a.output)) {
     throw InputError(a.output, "exists; use --force to overwrite it");
+  }
+  // Block rows shape the new block; meshing rows are stored in the project.
+  const MeshSurfaceOptions options = a.meshing.options();
+  const nlohmann::json meshing_values = a.meshing.given(OptionScope::meshing);
+  if (!a.blocks.empty()) {
+    const nlohmann::json block_values = a.meshing.given(OptionScope::block);
+    for (const auto& [key, v] : block_values.items()) {
+      if (key != "max_elements") {
+        throw InputError(meshing_option_flag(*find_meshing_option(key)),
+                         "shapes a fitted block; --blocks brings its own");
+      }
+    }
   }
   ProjectFile p;
   if (!a.blocks.empty()) {
@@ -59,21 +67,20 @@ void run_new(const NewArgs& a) {
     p = new_project_from_blocks(a.blocks, surface, a.scale);
   } else {
     if (a.surface.empty()) throw InputError("project new", "give a SURFACE or --blocks FILE.vtk");
-    SeedOptions seeds;
-    seeds.max_hexes = a.max_elements;
-    if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
-    if (a.element_size != 0) seeds.element_size = a.element_size;
-    p = new_project_from_surface(a.surface, a.scale,
-                                 {.alignment = a.alignment.value(), .padding = a.padding}, seeds);
-    if (a.method == "grid") {
-      // No blocks to edit: the part is meshed by the overlay grid of its surface.
-      p.history = History(BlockStructure{});
-      p.meshing["method"] = "grid";
-      if (a.element_size != 0) p.meshing["element_size"] = a.element_size;
-    } else if (a.method != "block") {
-      throw InputError("--method", "unknown method \"" + a.method + "\"; valid: block, grid");
-    }
+    p = new_project_from_surface(a.surface, a.scale, options.block, options.seeds);
   }
+  if (!meshing_values.empty()) p.meshing = meshing_values;
+  const bool grid = options.method == MeshMethod::grid;
+  if (grid) {
+    // No blocks to edit: the part is meshed by the overlay grid of its surface.
+    if (!a.blocks.empty()) throw InputError("--method grid", "meshes a surface, not --blocks");
+    p.history = History(BlockStructure{});
+    if (options.seeds.element_size && !p.meshing.contains("grid_element_size"))
+      p.meshing["grid_element_size"] = *options.seeds.element_size;
+  } else if (options.method != MeshMethod::block && options.method != MeshMethod::automatic) {
+    throw InputError("--method", "a project's part takes block or grid");
+  }
+  if (options.method == MeshMethod::automatic) p.meshing.erase("method");
   if (p.surface) {
     p.name = part_name_for_surface(*p.surface);
     p.surface = path_for_project(*p.surface, a.output);
@@ -88,9 +95,9 @@ void run_new(const NewArgs& a) {
     j["blocks"] = s.num_blocks();
     j["vertices"] = s.num_vertices();
     j["hexes"] = num_hexes(s);
-    j["method"] = a.method;
+    j["method"] = grid ? "grid" : "block";
     std::cout << j.dump(2) << "\n";
-  } else if (a.method == "grid") {
+  } else if (grid) {
     fmt::print("wrote {}: no blocks, the part is meshed by the overlay grid of its surface\n",
                a.output);
   } else {
@@ -498,26 +505,10 @@ void register_project(CLI::App& app) {
       "new", "Create a project: one block around a surface, or IA-FEMesh blocks (--blocks)");
   cmd->add_option("SURFACE", na->surface, "Surface file: .stl .obj .ply .vtk .vtp");
   cmd->add_option("-o,--output", na->output, "Project file to write, NAME.femesh.json")->required();
-  CLI::Option* blocks =
-      cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");
+  cmd->add_option("--blocks", na->blocks, "IA-FEMesh building-block file (.vtk) to import");
   cmd->add_option("--scale", na->scale, "Multiply surface coordinates by S (1000: m to mm)");
-  const auto [oriented, axis_aligned] = add_alignment_flags(*cmd, na->alignment);
-  oriented->excludes(blocks);
-  axis_aligned->excludes(blocks);
-  cmd->add_option("--padding", na->padding, "Grow the block by P on every side")->excludes(blocks);
-  CLI::Option* div =
-      cmd->add_option("--divisions", na->divisions, "Elements per block axis: N or I,J,K")
-          ->excludes(blocks);
-  cmd->add_option("--element-size", na->element_size, "Target element size H")
-      ->excludes(div)
-      ->excludes(blocks);
-  cmd->add_option("--max-elements", na->max_elements, "Refuse more hexes than this")
-      ->capture_default_str();
+  add_new_block_flags(*cmd, na->meshing);
   cmd->add_flag("--force", na->force, "Overwrite an existing project file");
-  cmd->add_option("--method", na->method,
-                  "block (one block to edit, the default) or grid (no blocks: the part is meshed "
-                  "by the overlay grid of its surface, any genus; docs/grid_method.md)")
-      ->capture_default_str();
   add_common_flags(*cmd, na->flags);
   cmd->footer(
       "Example: femesh project new bone.vtp --scale 1000 --element-size 1 -o "
@@ -543,8 +534,8 @@ void register_project(CLI::App& app) {
       ->required();
   add_common_flags(*cmd, ba->flags);
   cmd->footer(
-      "Meshing options come from the project's \"meshing\" object: smooth, interior_smooth, "
-      "untangle.");
+      "Meshing options come from the project's \"meshing\" object, whose keys are the "
+      "meshing options of `femesh options` (docs/options.md).");
   cmd->callback([ba] { run_build(*ba); });
 
   register_project_model(*project);

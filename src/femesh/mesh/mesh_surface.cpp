@@ -158,6 +158,9 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
   const ClosestPointIndex index =
       log.run("build closest-point index", [&] { return ClosestPointIndex(surface); });
   const SurfaceConstraint constraint{surface, index};
+  if (options.method == MeshMethod::grid && options.ogrid) {
+    throw InputError("--ogrid", "is --method ogrid; it contradicts --method grid");
+  }
   MeshSurfaceResult r;
   r.diagnosis = diagnosis;
   const bool ogrid = options.method == MeshMethod::ogrid ||
