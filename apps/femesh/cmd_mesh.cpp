@@ -31,6 +31,7 @@ struct MeshArgs {
   bool skin_triangles = false;
   std::vector<std::int32_t> labels;  // of a label map
   int label_smooth = LabelSurfaceOptions{}.smoothing_iterations;
+  bool allow_invalid = false;
   CommonFlags flags;
 };
 
@@ -42,6 +43,7 @@ void run_mesh(const MeshArgs& a) {
                                            "\"; valid: C3D8, C3D8R, C3D8I, C3D20, C3D20R");
   }
   MeshSurfaceOptions options;
+  options.method = MeshMethod::automatic;  // femesh mesh's default (docs/grid_method.md)
   apply_meshing_options(a.meshing.given(), options, kAllScopes, "");
   PhaseLog log = make_phase_log(a.flags);
   if (is_image_path(a.surface)) {  // a label map: label_map_cli.hpp
@@ -53,8 +55,12 @@ void run_mesh(const MeshArgs& a) {
                      .skin_triangles = a.skin_triangles,
                      .element_type = *element_type};
     job.surface.smoothing_iterations = a.label_smooth;
-    // The invalid count: for the exit status once `femesh mesh` has one of its own.
-    [[maybe_unused]] const Index num_invalid = run_label_mesh(job, options, log, a.flags);
+    const Index num_invalid = run_label_mesh(job, options, log, a.flags);
+    if (num_invalid > 0 && !a.allow_invalid) {
+      throw UnacceptableMesh(fmt::format(
+          "{}: {} invalid hexes; the mesh was written for inspection (--allow-invalid accepts it)",
+          a.surface, num_invalid));
+    }
     return;
   }
   if (!a.labels.empty())
@@ -92,17 +98,41 @@ void run_mesh(const MeshArgs& a) {
     j["phases"] = phases_json(log);
     std::cout << j.dump(2) << "\n";
   } else {
-    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}, block along {}), {:.2f} s\n", a.surface,
+    const bool grid = r.method == MeshMethod::grid;
+    fmt::print("{}: {} nodes, {} hexes ({}x{}x{}, {} along {}), {:.2f} s\n", a.surface,
                r.mesh.num_nodes(), r.mesh.num_hexes(), r.divisions[0], r.divisions[1],
-               r.divisions[2],
+               r.divisions[2], grid ? "overlay grid" : "block",
                r.block.alignment == BlockAlignment::principal ? "the principal axes" : "x, y, z",
                log.total_seconds());
+    fmt::print("method: {} ({})\n", mesh_method_name(r.method), r.method_reason);
+    if (r.grid) {
+      fmt::print(
+          "grid: element size {:.4g} ({}); {} cells inside, {} added for a manifold "
+          "boundary\n",
+          r.grid->element_size, r.grid->size_reason, r.grid->cells_inside, r.grid->repair.added);
+    }
+    fmt::print("topology: Euler characteristic of the surface {}, of the mesh boundary {} ({})\n",
+               r.topology.surface_euler, r.topology.boundary_euler,
+               r.topology.kept() ? "kept" : "NOT kept");
+    fmt::print(
+        "fidelity: surface to mesh max {:.4g} (mean {:.3g}), mesh to surface max {:.4g} "
+        "(mean {:.3g}); worst {:.2f} % of the diagonal; volume {:.4f} of the surface's\n",
+        r.fidelity.surface_to_mesh_max, r.fidelity.surface_to_mesh_mean,
+        r.fidelity.mesh_to_surface_max, r.fidelity.mesh_to_surface_mean,
+        100 * r.fidelity.worst_relative(), r.fit.volume_ratio);
     fmt::print("{}", optimize_line(r.optimize));
     fmt::print("{}", boundary_layer_line(r.layer));
     fmt::print("{}", fallback_line(r.fallback));
     fmt::print("{}", interior_fallback_line(r.interior_fallback));
     fmt::print("{}", quality_table(r.summary));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
+  }
+  if (!r.acceptable() && !a.allow_invalid) {
+    throw UnacceptableMesh(
+        r.summary.num_invalid > 0
+            ? fmt::format("the mesh was written, but {} of its {} elements are invalid",
+                          r.summary.num_invalid, r.summary.num_hexes)
+            : "the mesh was written, but it did not keep the surface's topology");
   }
 }
 
@@ -139,10 +169,17 @@ void register_mesh(CLI::App& app) {
   cmd->add_flag("--skin-triangles", args->skin_triangles,
                 "The exterior as triangles (S3 in .inp), each quad split along its shorter "
                 "diagonal");
+  cmd->add_flag("--allow-invalid", args->allow_invalid,
+                "Exit 0 even if elements are invalid or the topology was lost (default: exit "
+                "status 4 once the mesh is written; docs/cli.md)");
   add_common_flags(*cmd, args->flags);
   cmd->footer(
       "Without --divisions or --element-size, the element size gives about 8000 hexes\n"
-      "(before the boundary layer, which adds one hex per boundary quad).\n"
+      "(before the boundary layer, which adds one hex per boundary quad); the grid's\n"
+      "gives about 8000 cells inside the surface, its thinnest part 2 across.\n"
+      "--method auto (the default) takes the block where its mesh is valid, keeps the\n"
+      "topology and lies within 1 % of the diagonal, else the overlay grid.\n"
+      "Exit status 4: the mesh was written but has invalid elements or lost the topology.\n"
       "Example: femesh mesh bone.vtp --scale 1000 --element-size 1 -o bone.inp -o bone.vtu");
   cmd->callback([args] { run_mesh(*args); });
 }

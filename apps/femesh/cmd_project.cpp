@@ -82,6 +82,17 @@ void run_new(const NewArgs& args) {
     p = new_project_from_surface(a.surface, a.scale, options.block, options.seeds);
   }
   if (!meshing_values.empty()) p.meshing = meshing_values;
+  const bool grid = options.method == MeshMethod::grid;
+  if (grid) {
+    // No blocks to edit: the part is meshed by the overlay grid of its surface.
+    if (!a.blocks.empty()) throw InputError("--method grid", "meshes a surface, not --blocks");
+    p.history = History(BlockStructure{});
+    if (options.seeds.element_size && !p.meshing.contains("grid_element_size"))
+      p.meshing["grid_element_size"] = *options.seeds.element_size;
+  } else if (options.method != MeshMethod::block && options.method != MeshMethod::automatic) {
+    throw InputError("--method", "a project's part takes block or grid");
+  }
+  if (options.method == MeshMethod::automatic) p.meshing.erase("method");
   if (p.surface) {
     p.name = part_name_for_surface(*p.surface);
     p.surface = path_for_project(*p.surface, a.output);
@@ -96,7 +107,11 @@ void run_new(const NewArgs& args) {
     j["blocks"] = s.num_blocks();
     j["vertices"] = s.num_vertices();
     j["hexes"] = num_hexes(s);
+    j["method"] = grid ? "grid" : "block";
     std::cout << j.dump(2) << "\n";
+  } else if (grid) {
+    fmt::print("wrote {}: no blocks, the part is meshed by the overlay grid of its surface\n",
+               a.output);
   } else {
     fmt::print("wrote {}: {} blocks, {} vertices, {} hexes\n", a.output, s.num_blocks(),
                s.num_vertices(), num_hexes(s));

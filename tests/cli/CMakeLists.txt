@@ -41,3 +41,7 @@ add_test(NAME Cli.Options
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/options_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Options PROPERTIES TIMEOUT 600)
+add_test(NAME Cli.Grid
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/grid_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Grid PROPERTIES TIMEOUT 600)

@@ -129,6 +129,29 @@ const std::vector<MeshingOption>& rows() {
          return std::string(1, static_cast<char>('u' + *o.ogrid->axis));
        }},
       // --- the pipeline (femesh mesh, a project's "meshing")
+      {.key = "method",
+       .type = OptionType::choice,
+       .scope = OptionScope::meshing,
+       .help = "Mesher: auto (femesh mesh's default: the block where its mesh is valid, keeps "
+               "the topology and lies within 1 % of the diagonal, else the grid), block, ogrid, "
+               "or grid (an overlay grid of cubes, projected and pillowed: any genus, no blocks; "
+               "docs/grid_method.md). A project's part takes block or grid",
+       .choices = {"auto", "block", "ogrid", "grid"},
+       .set = [](MeshSurfaceOptions& o,
+                 const json& v) { o.method = *mesh_method_from_name(v.get<std::string>()); },
+       .get = [](const MeshSurfaceOptions& o) -> json { return mesh_method_name(o.method); }},
+      {.key = "grid_element_size",
+       .type = OptionType::number,
+       .scope = OptionScope::meshing,
+       .help = "The grid method's cell size H (surface units; default: element_size if given, "
+               "else about 8000 cells inside the surface, the thinnest part 2 across)",
+       .value_name = "H",
+       .min = 0,
+       .max = kInf,
+       .set = [](MeshSurfaceOptions& o, const json& v) { o.grid_element_size = v.get<double>(); },
+       .get = [](const MeshSurfaceOptions& o) -> json {
+         return o.grid_element_size > 0 ? json(o.grid_element_size) : json(nullptr);
+       }},
       {.key = "smooth",
        .type = OptionType::integer,
        .scope = OptionScope::meshing,
