@@ -19,18 +19,20 @@ packages=(
   chromium
 )
 
-# The editor page (web/, issue 7) is built with Node.js >= 20.19 and npm (Vite 7
-# needs it). Debian 12's own nodejs is 18, too old: use NodeSource's or
-# Debian backports' nodejs (it bundles npm). Without it the page is skipped
-# (femesh serve then shows its built-in page) and the web tests are not registered.
+# The editor page (web/) is built with Node.js >= 18 and npm: its toolchain is
+# pinned to versions that run on Debian 12's own nodejs 18.20 and npm 9 (Vite
+# 5.4, TypeScript 5.9, playwright-core 1.61; `engines` in web/package.json).
+# A newer Node already installed (NodeSource's, backports') is used as it is;
+# otherwise Debian's nodejs and npm are installed. Without them the page is
+# skipped (femesh serve then shows its built-in page) and the web tests are not registered.
 node_ok() {
   command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 &&
-    node -e 'const [a,b]=process.versions.node.split(".").map(Number); process.exit(a>20||(a===20&&b>=19)?0:1)'
+    node -e 'process.exit(Number(process.versions.node.split(".")[0]) >= 18 ? 0 : 1)'
 }
 node_candidate_ok() {
   local v
   v=$(apt-cache policy nodejs 2>/dev/null | sed -n 's/^ *Candidate: *\([0-9]*:\)\?\([0-9][0-9.]*\).*/\2/p')
-  [ -n "$v" ] && [ "$(printf '%s\n' 20.19 "$v" | sort -V | head -1)" = 20.19 ]
+  [ -n "$v" ] && [ "$(printf '%s\n' 18 "$v" | sort -V | head -1)" = 18 ]
 }
 
 missing=()
@@ -40,9 +42,8 @@ if ! node_ok; then
     # Debian's split packaging has npm apart; NodeSource's nodejs contains it.
     if apt-cache show npm >/dev/null 2>&1 && ! apt-cache show nodejs 2>/dev/null | grep -q nodesource; then packages+=(npm); fi
   else
-    echo "install-deps: Node.js >= 20.19 with npm is needed for the editor page (web/);" \
-         "apt offers no such nodejs: install it from NodeSource (https://github.com/nodesource/distributions)" \
-         "or Debian backports, else the page is not built" >&2
+    echo "install-deps: Node.js >= 18 with npm is needed for the editor page (web/);" \
+         "apt offers no such nodejs (run apt-get update?), else the page is not built" >&2
   fi
 fi
 for p in "${packages[@]}"; do

@@ -4,7 +4,7 @@
 # changed (a stamp file); `npm run build` when a source changed.
 # This directory's own CMake files go to web-build/ (see the top CMakeLists.txt),
 # so the page's folder holds only the page.
-option(FEMESH_BUILD_WEB "Build the browser editor page (needs Node.js >= 20.19 and npm)" ON)
+option(FEMESH_BUILD_WEB "Build the browser editor page (needs Node.js >= 18 and npm)" ON)
 if(NOT FEMESH_BUILD_WEB)
   return()
 endif()
@@ -46,7 +46,9 @@ add_custom_target(femesh_web ALL DEPENDS ${FEMESH_WEB_DIR}/index.html)
 # `femesh serve` on the built-in sample and a fresh headless Chromium profile.
 # Screenshots go to web-artifacts/ in the build tree.
 if(FEMESH_BUILD_TESTS AND EXISTS /usr/bin/chromium)
-  set(web_tests drag_vertex drag_face split_edge extrude_face undo_redo build quality_colour threshold_shrink_save cutting_plane mirror click_nodes box_select boundary_load_export)
+  set(web_tests drag_vertex drag_face split_edge extrude_face undo_redo build quality_colour threshold_shrink_save cutting_plane mirror click_nodes box_select boundary_load_export
+    band_rule_survives_edits explicit_ids_remapped quality_always_current keys_after_controls
+    glyphs_and_tree ogrid_tool second_tab_follows help_and_tooltips second_part_edited)
   foreach(t IN LISTS web_tests)
     add_test(NAME Web.${t}
       COMMAND ${FEMESH_NODE} ${FEMESH_WEB_SOURCE}/e2e/run.mjs
@@ -56,4 +58,13 @@ if(FEMESH_BUILD_TESTS AND EXISTS /usr/bin/chromium)
   endforeach()
 elseif(FEMESH_BUILD_TESTS)
   message(WARNING "femesh: /usr/bin/chromium not found: the editor's end-to-end tests are not registered")
+endif()
+
+# The page builds with Debian 12's own Node 18 and npm 9, without engine
+# warnings (tests/web/node18_build_test.sh; Node 18 is unpacked into the build
+# tree by scripts/debian-node18.sh when the installed one is newer).
+if(FEMESH_BUILD_TESTS)
+  add_test(NAME Web.node18_build
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/web/node18_build_test.sh ${FEMESH_WEB_SOURCE} ${CMAKE_BINARY_DIR}/node18)
+  set_tests_properties(Web.node18_build PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS web)
 endif()

@@ -22,18 +22,18 @@
 #include "femesh/blocks/block_divisions.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/project/project_json.hpp"
 #include "femesh/io/write_feb.hpp"
 #include "femesh/io/write_inp_model.hpp"
 #include "femesh/io/write_model_vtu.hpp"
 #include "femesh/io/write_msh.hpp"
-#include "femesh/project/build_project.hpp"
 #include "femesh/mesh/result_json.hpp"
-#include "femesh/project/build_project_model.hpp"
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
-#include "femesh/project/ct_cell_arrays.hpp"
 #include "femesh/model/model_json.hpp"
+#include "femesh/project/build_project.hpp"
+#include "femesh/project/build_project_model.hpp"
+#include "femesh/project/ct_cell_arrays.hpp"
+#include "femesh/project/project_json.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -121,7 +121,7 @@ struct ModelArgs {
   CommonFlags flags;
   // node / element sets and surfaces
   std::string block_face, ids, union_of, difference, blocks, material_rule;
-  std::vector<double> box, sphere, nearest;
+  std::vector<double> box, sphere, nearest, frustum;
   bool surface_only = false, all_nodes = false;
   // materials and sections
   double youngs = 0, nu = 0;
@@ -332,11 +332,13 @@ void register_sets(CLI::App& project) {
   VerbApp v = add_verb(
       project, "nset", "Add a node set to a part, by one rule",
       "Examples: --box 0 0 0 10 10 5 --surface-only;  --block-face 0:w0;  --sphere 1 2 3 0.5;\n"
-      "--nearest 1 2 3;  --ids 1,2,3 (part-local ids);  --union a,b;  --difference a,b",
+      "--nearest 1 2 3;  --ids 1,2,3 (part-local ids);  --union a,b;  --difference a,b;\n"
+      "--frustum 1 0 0 10  -1 0 0 0 (planes NX NY NZ D: the nodes with NX*x+NY*y+NZ*z <= D)",
       [](ProjectFile& p, const ModelArgs& a) {
         exactly_one("project nset", {{"--block-face", !a.block_face.empty()},
                                      {"--box", !a.box.empty()},
                                      {"--sphere", !a.sphere.empty()},
+                                     {"--frustum", !a.frustum.empty()},
                                      {"--nearest", !a.nearest.empty()},
                                      {"--ids", !a.ids.empty()},
                                      {"--union", !a.union_of.empty()},
@@ -348,6 +350,17 @@ void register_sets(CLI::App& project) {
           d.rule = node_rule::Box{point3(a.box), point3(a.box, 3), a.surface_only};
         } else if (!a.sphere.empty()) {
           d.rule = node_rule::Sphere{point3(a.sphere), a.sphere[3], a.surface_only};
+        } else if (!a.frustum.empty()) {
+          if (a.frustum.size() % 4 != 0 || a.frustum.size() > 24)
+            throw InputError(
+                "--frustum",
+                fmt::format("expected 1 to 6 planes of 4 numbers (NX NY NZ D), got {} numbers",
+                            a.frustum.size()));
+          node_rule::Frustum f{{}, a.surface_only};
+          for (std::size_t i = 0; i < a.frustum.size(); i += 4)
+            f.planes.push_back(
+                {a.frustum[i], a.frustum[i + 1], a.frustum[i + 2], a.frustum[i + 3]});
+          d.rule = f;
         } else if (!a.nearest.empty()) {
           d.rule = node_rule::Nearest{point3(a.nearest)};
         } else if (!a.ids.empty()) {
@@ -368,12 +381,17 @@ void register_sets(CLI::App& project) {
   v.app->add_option("--block-face", v.args->block_face, "Exterior block face BLOCK:SIDE (0:w1)");
   add_box(v, "the nodes inside");
   v.app->add_option("--sphere", v.args->sphere, "Sphere X Y Z R: the nodes inside")->expected(4);
+  v.app
+      ->add_option("--frustum", v.args->frustum,
+                   "Planes NX NY NZ D ... (1 to 6): the nodes on the inner side of every plane "
+                   "(the editor's rubber band)")
+      ->expected(4, 24);
   v.app->add_option("--nearest", v.args->nearest, "Point X Y Z: its nearest node")->expected(3);
   v.app->add_option("--ids", v.args->ids, "Part-local node ids, 1-based: 1,2,3");
   v.app->add_option("--union", v.args->union_of, "Union of sets A,B,...");
   v.app->add_option("--difference", v.args->difference, "Difference A,B: A minus B");
   v.app->add_flag("--surface-only", v.args->surface_only,
-                  "With --box or --sphere: only the nodes on the part's boundary");
+                  "With --box, --sphere or --frustum: only the nodes on the part's boundary");
 
   v = add_verb(project, "elset", "Add an element set to a part, by one rule",
                "Examples: --blocks 0,2;  --box 0 0 0 10 10 5 [--all-nodes];  --material bone",

@@ -31,3 +31,8 @@ add_test(NAME Cli.Serve
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Serve PROPERTIES TIMEOUT 300)
+
+add_test(NAME Cli.FrustumNodeSet
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/frustum_nset_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.FrustumNodeSet PROPERTIES TIMEOUT 600)

@@ -54,7 +54,7 @@ export async function startServer(femesh, web, { elementSize = 2, extra = [] } =
     async blocks() { return (await this.json("/api/project")).description; },
   };
   return {
-    dir, url, api, proc,
+    dir, url, api, proc, femesh,
     async stop() {
       proc.kill("SIGTERM");
       await new Promise((r) => (proc.exitCode !== null ? r() : proc.once("exit", r)));

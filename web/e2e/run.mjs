@@ -6,7 +6,11 @@
 import { parseArgs } from "node:util";
 import { resolve } from "node:path";
 import { launchBrowser, openEditor, startServer, screenshot } from "./lib.mjs";
-import { tests } from "./tests.mjs";
+import { tests as base } from "./tests.mjs";
+import { tests as rulesQualityKeys } from "../../tests/web/editor_rules_quality_keys.mjs";
+import { tests as modelTabs } from "../../tests/web/editor_model_tabs.mjs";
+
+const tests = { ...base, ...rulesQualityKeys, ...modelTabs };
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,

@@ -256,10 +256,11 @@ export const tests = {
     await screenshot(page, artifacts, "build");
   },
 
-  /** Colour by scaled Jacobian: the legend's range is the values' range, each face has its hex's colour, as on the legend. */
+  /** Colour by scaled Jacobian, range auto: the legend's range is the values' range, each face has its hex's colour, as on the legend. */
   async quality_colour({ page, api, artifacts }) {
     await page.locator("#panel-quality .q-on").check();
-    await page.waitForFunction(() => window.femesh.stats().quality.colouring && window.femesh.stats().quality.range[0] !== 0);
+    await page.selectOption("#panel-quality .q-range", "auto"); // the values' own range (the default is the acceptable one)
+    await page.waitForFunction(() => window.femesh.stats().quality.colouring && window.femesh.stats().quality.range[0] !== 0.5);
     await waitIdle(page);
     const s = await stats(page);
     check(s.quality.metric === "scaled_jacobian", `metric ${s.quality.metric}`);
@@ -288,7 +289,7 @@ export const tests = {
     check(checked > 20, `${checked} faces checked`);
     // The worst element listed first is the minimum.
     const first = await page.textContent(".q-worst li:first-child");
-    check(first.includes(`hex ${values.indexOf(values.reduce((a, b) => Math.min(a, b))) + 1}`), `worst element listed first: ${first}`);
+    check(first.includes(`element ${values.indexOf(values.reduce((a, b) => Math.min(a, b))) + 1}`), `worst element listed first: ${first}`);
     // The pixels: the worst element's colour is on screen after flying to it.
     await page.click(".q-worst li:first-child a");
     await sleep(600);
@@ -491,7 +492,7 @@ export const tests = {
     await screenshot(page, artifacts, "click_nodes");
   },
 
-  /** Rubber band over the top view, surface nodes only: the set has the nodes the box covers on screen. */
+  /** Rubber band over the orthographic top view, surface nodes only: a frustum rule with the nodes the box covers on screen. */
   async box_select({ page, api, artifacts }) {
     await page.locator("#panel-view .v-ortho").check(); // an axis view in orthographic projection: the screen box is a box in space
     await page.click("#panel-view .v-axis[data-axis='+z']");
@@ -522,18 +523,13 @@ export const tests = {
     const model = (await api.json("/api/model")).model;
     const set = model.node_sets.find((s) => s.name === "tip");
     check(set, "node set 'tip' in the model definition");
-    let got;
-    if (set.box) {
-      check(set.box.surface_only === true, "a surface-only box rule");
-      const [a, b] = [set.box.min, set.box.max];
-      got = 0;
-      for (let v = 0; v < mesh.numNodes; v++) {
-        const p = [0, 1, 2].map((k) => mesh.nodes[3 * v + k]);
-        if (surface[v] && p.every((x, k) => x >= a[k] && x <= b[k])) got++;
-      }
-    } else got = set.ids.length;
-    check(set.box, "stored as a box rule (it survives a rebuild)");
-    check(got === expected, `the set's rule selects ${got} nodes, the box on screen ${expected} (${set.box ? "box" : "ids"} rule)`);
+    check(set.frustum && set.frustum.surface_only === true, "stored as a surface-only frustum rule (it survives a rebuild)");
+    let got = 0;
+    for (let v = 0; v < mesh.numNodes; v++) {
+      const p = [0, 1, 2].map((k) => mesh.nodes[3 * v + k]);
+      if (surface[v] && set.frustum.planes.every((pl) => pl[0] * p[0] + pl[1] * p[1] + pl[2] * p[2] <= pl[3])) got++;
+    }
+    check(got === expected, `the set's rule selects ${got} nodes, the box on screen ${expected}`);
     if ((await api.status("/api/sets?draft=1")) === 200) { // (without draft=1 it would build the full mesh)
       const ev = await api.json(`/api/sets${(await stats(page)).mesh.draft ? "?draft=1" : ""}`);
       const e = ev.node_sets.find((s) => s.name === "tip");

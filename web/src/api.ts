@@ -43,6 +43,7 @@ export interface NodeSetDef {
   block_face?: { block: number; side: number };
   box?: { min: Vec3; max: Vec3; surface_only?: boolean };
   sphere?: { centre: Vec3; radius: number; surface_only?: boolean };
+  frustum?: { planes: [number, number, number, number][]; surface_only?: boolean };
   nearest?: { point: Vec3 };
   ids?: number[]; union?: string[]; difference?: string[];
 }
@@ -133,37 +134,44 @@ export function parseQuality(buf: ArrayBuffer): QualityBuffer {
 
 // ---- endpoints ------------------------------------------------------------
 
+/** The part the page edits ("" = the first); every part-wise request carries it. */
+export const session = { part: "" };
+const withPart = <T extends object>(o: T): T & { part?: string } => (session.part ? { ...o, part: session.part } : o);
+const q = (params: Record<string, string | number | boolean | undefined>) => query(withPart(params));
+
 export const api = {
   project: () => getJson<{ revision: number; file: string; root: string; project: any; description: any }>("/api/project"),
   edit: (edit: Record<string, unknown>, gesture?: string) =>
-    sendJson<Change>("POST", "/api/edit", gesture ? { ...edit, gesture } : edit),
-  undo: () => sendJson<Change>("POST", "/api/undo", {}),
-  redo: () => sendJson<Change>("POST", "/api/redo", {}),
-  history: () => getJson<HistoryReply>("/api/history"),
-  build: (draft: boolean) => sendJson<BuildReply>("POST", "/api/build", { draft }),
+    sendJson<Change>("POST", "/api/edit", withPart(gesture ? { ...edit, gesture } : edit)),
+  undo: () => sendJson<Change>("POST", "/api/undo", withPart({})),
+  redo: () => sendJson<Change>("POST", "/api/redo", withPart({})),
+  history: () => getJson<HistoryReply>("/api/history" + q({})),
+  blocks: (part?: string) => getJson<{ part: string; revision: number; parts: string[]; valid: boolean; diagnostics: Diagnostic[]; blocks: Blocks }>(
+    "/api/blocks" + query({ part: part ?? session.part })),
+  build: (draft: boolean) => sendJson<BuildReply>("POST", "/api/build", withPart({ draft })),
   buildStatus: () => getOptional<BuildStatus>("/api/build/status"),
   async mesh(draft: boolean): Promise<MeshBuffer> {
-    const r = await check(await fetch("/api/mesh" + query({ draft })));
+    const r = await check(await fetch("/api/mesh" + q({ draft })));
     const rev = Number(r.headers.get("X-Femesh-Revision") ?? -1);
     return parseMesh(await r.arrayBuffer(), rev);
   },
-  async surface(): Promise<SurfaceBuffer | null> {
-    const r = await fetch("/api/surface");
+  async surface(part?: string): Promise<SurfaceBuffer | null> {
+    const r = await fetch("/api/surface" + query({ part: part ?? session.part }));
     if (r.status === 404) return null;
     return parseSurface(await (await check(r)).arrayBuffer());
   },
   async quality(metric: string, draft: boolean): Promise<QualityBuffer> {
-    const r = await check(await fetch("/api/quality" + query({ metric, draft })));
+    const r = await check(await fetch("/api/quality" + q({ metric, draft })));
     return parseQuality(await r.arrayBuffer());
   },
   qualitySummary: (draft: boolean) =>
-    getJson<{ part: string; draft: boolean; revision: number; quality: QualitySummary; metrics: string[] }>("/api/quality/summary" + query({ draft })),
+    getJson<{ part: string; draft: boolean; revision: number; quality: QualitySummary; metrics: string[] }>("/api/quality/summary" + q({ draft })),
   model: () => getJson<{ revision: number; model: ModelDef; parts: string[] }>("/api/model"),
   putModel: (model: unknown) => sendJson<Change>("PUT", "/api/model", model),
-  sets: (draft: boolean) => getOptional<SetsReply>("/api/sets" + query({ draft })),
-  materials: () => getOptional<{ part: string; materials: Record<string, unknown> | null }>("/api/materials"),
+  sets: (draft: boolean) => getOptional<SetsReply>("/api/sets" + q({ draft })),
+  materials: () => getOptional<{ part: string; materials: Record<string, unknown> | null }>("/api/materials" + q({})),
   putMaterials: (materials: Record<string, unknown> | null) =>
-    sendJson<Change & { summary?: unknown }>("PUT", "/api/materials", { materials }),
+    sendJson<Change & { summary?: unknown }>("PUT", "/api/materials", withPart({ materials })),
   save: (path: string) => sendJson<{ saved: string }>("POST", "/api/save", { path }),
   exportTo: (path: string) => sendJson<{ exported: string }>("POST", "/api/export", { path }),
 };

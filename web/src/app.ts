@@ -1,7 +1,7 @@
 // The page's controller: holds what the server last said (structure, mesh),
 // sends every edit to POST /api/edit and redraws from the reply's `blocks`.
 import * as THREE from "three";
-import { api, ApiError, type Blocks, type Change, type MeshBuffer, type BuildReply } from "./api";
+import { api, ApiError, session, type Blocks, type Change, type MeshBuffer, type BuildReply } from "./api";
 import { BlockModel } from "./blockModel";
 import { BlocksView } from "./blocksView";
 import { MeshView } from "./meshView";
@@ -53,24 +53,61 @@ export class App {
     if (kind === "error") console.warn(msg);
   }
 
+  /** The project's parts (the selector lists them; the others are drawn greyed). */
+  parts: string[] = [];
+  readonly others = new THREE.Group();
+  private otherMaterial = new THREE.MeshLambertMaterial({ color: 0x8a8f98, transparent: true, opacity: 0.25, depthWrite: false, side: THREE.DoubleSide });
+
   async load(): Promise<void> {
     const p = await api.project();
-    const d = p.description;
-    this.applyBlocks(d as Blocks, p.revision);
+    const b = await api.blocks();
+    this.parts = b.parts;
+    const d: Blocks = { ...b.blocks, valid: b.valid, diagnostics: b.diagnostics };
+    this.applyBlocks(d, b.revision);
+    this.mesh = null;
     this.signals.emit("history");
     const surface = await api.surface().catch(() => null);
     if (surface) this.surfaceView.set(surface);
     const box = surface ? this.surfaceView.bounds() : new THREE.Box3();
-    for (const v of (d as Blocks).vertices) box.expandByPoint(new THREE.Vector3(...v.position));
+    for (const v of d.vertices) box.expandByPoint(new THREE.Vector3(...v.position));
     this.viewer.bounds.copy(box);
     this.viewer.fit(box);
-    document.title = `femesh — ${p.file}`;
+    document.title = `femesh — ${p.file}${session.part ? ` — ${session.part}` : ""}`;
     const f = document.getElementById("project-file");
     if (f) f.textContent = p.file;
+    void this.drawOtherParts();
     this.signals.emit("project");
     // A quick draft first, then the full build (as after a drag).
     this.builder.fullAfterDraft = true;
     this.builder.request(true);
+  }
+
+  /** Edits another part: its structure, surface and mesh; the others greyed. */
+  async switchPart(name: string): Promise<void> {
+    session.part = name === this.parts[0] ? "" : name;
+    await this.load();
+    this.status(`editing part ${name}`);
+  }
+
+  /** The surfaces of the parts not edited, grey and translucent. */
+  private async drawOtherParts(): Promise<void> {
+    if (!this.others.parent) this.viewer.scene.add(this.others);
+    for (const o of [...this.others.children]) { this.others.remove(o); (o as THREE.Mesh).geometry.dispose(); }
+    const current = session.part || this.parts[0];
+    for (const name of this.parts) {
+      if (name === current) continue;
+      const s = await api.surface(name).catch(() => null);
+      if (!s) continue;
+      const g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.BufferAttribute(s.points, 3));
+      g.setIndex(new THREE.BufferAttribute(s.triangles, 1));
+      g.computeVertexNormals();
+      const m = new THREE.Mesh(g, this.otherMaterial);
+      m.name = `part ${name}`;
+      m.renderOrder = 1;
+      this.others.add(m);
+    }
+    this.viewer.requestRender();
   }
 
   applyBlocks(b: Blocks, revision: number): void {
@@ -99,7 +136,7 @@ export class App {
     try {
       const c = await api.edit(edit, gesture);
       this.applyChange(c);
-      if (!this.dragging) this.status(`${edit.type}: done (revision ${c.revision})`);
+      if (!this.dragging) this.status(`${String(edit.type).replace(/_/g, " ")}: done (history step ${c.cursor})`);
       if (this.liveBuild && c.valid) this.builder.request(this.dragging);
       return c;
     } catch (e) {
@@ -118,7 +155,7 @@ export class App {
     try {
       const c = await f();
       this.applyChange(c);
-      this.status(`${name}: revision ${c.revision}`);
+      this.status(`${name}: now at history step ${c.cursor}`);
       if (this.liveBuild && c.valid) this.builder.request(false);
     } catch (e) {
       this.status(`${name}: ${(e as Error).message}`, (e instanceof ApiError && e.status === 400) ? "info" : "error");
@@ -142,6 +179,37 @@ export class App {
   get meshCurrent(): boolean { return this.mesh !== null && this.meshSeq === this.structureSeq; }
 
   readonly builder = new BuildController(this);
+
+  /**
+   * Another tab (or the CLI through a reload) changed the project: every 2 s
+   * the server's revision is compared with ours (GET /api/history, cheap); a
+   * different one, while nothing of ours is in flight, reloads the structure,
+   * the model and the mesh, and says so.
+   */
+  watchOtherTabs(periodMs = 2000): void {
+    const tick = async () => {
+      if (this.busyEdits > 0 || this.dragging || document.hidden) return;
+      let h;
+      try { h = await api.history(); } catch { return; }
+      if (h.revision === this.revision || this.busyEdits > 0 || this.dragging) return;
+      const p = await api.blocks();
+      if (this.busyEdits > 0 || this.dragging) return;
+      this.applyBlocks(p.blocks, p.revision);
+      this.signals.emit("history");
+      this.signals.emit("project");
+      if (this.liveBuild && p.blocks.valid) this.builder.request(false);
+      const el = document.getElementById("stale");
+      if (el) {
+        el.textContent = `updated: the project was changed elsewhere (another tab?); now at revision ${p.revision}, history step ${h.cursor}`;
+        el.hidden = false;
+        window.clearTimeout(this.staleTimer);
+        this.staleTimer = window.setTimeout(() => { el.hidden = true; }, 6000);
+      }
+      this.status(`the project was changed elsewhere: reloaded (history step ${h.cursor})`);
+    };
+    window.setInterval(() => void tick(), periodMs);
+  }
+  private staleTimer = 0;
 }
 
 /** Runs builds one at a time: the newest structure wins; drafts while dragging, full otherwise. */
@@ -202,17 +270,20 @@ export class BuildController {
     el.hidden = !on;
     window.clearInterval(this.timer);
     if (!on) return;
+    // The time shown is the server's own (GET /api/build/status: the running
+    // build's phase and elapsed seconds), not the page's wait, which includes
+    // queued requests and transfers.
     const tick = async () => {
-      const s = ((performance.now() - this.t0) / 1000).toFixed(1);
-      let phase = this.phase;
-      if (this.statusEndpoint && performance.now() - this.t0 > 400) {
+      let text = this.phase;
+      if (this.statusEndpoint && performance.now() - this.t0 > 300) {
         try {
           const st = await api.buildStatus();
           if (st === null) this.statusEndpoint = false;
-          else if (st.running && st.phase) phase = `${st.draft ? "draft" : "full"} build: ${st.phase}`;
+          else if (st.running && st.phase) text = `${st.draft ? "draft" : "full"} build: ${st.phase}${st.elapsed !== undefined ? ` ${st.elapsed.toFixed(1)} s on the server` : ""}`;
+          else text = `${this.phase}: transferring the mesh`;
         } catch { this.statusEndpoint = false; }
       }
-      el.querySelector(".label")!.textContent = `${phase} ${s} s`;
+      el.querySelector(".label")!.textContent = text;
     };
     void tick();
     this.timer = window.setInterval(tick, 300);

@@ -10,6 +10,23 @@ export const AXIS_EDGES: [number, number][][] = [
   [[0, 4], [1, 5], [2, 6], [3, 7]],
 ];
 export const SIDE_NAMES = ["u0", "u1", "v0", "v1", "w0", "w1"];
+/** Corners of each block side (VTK_HEXAHEDRON corner indices), u0 u1 v0 v1 w0 w1. */
+const SIDE_CORNERS = [[0, 3, 7, 4], [1, 2, 6, 5], [0, 1, 5, 4], [3, 2, 6, 7], [0, 1, 2, 3], [4, 5, 6, 7]];
+const DIRECTION_NAMES = [["left (−x)", "right (+x)"], ["front (−y)", "back (+y)"], ["bottom (−z)", "top (+z)"]];
+
+/**
+ * A user-facing name of a block side, from the direction it faces in space:
+ * "top (+z) face of block 0" (its outward direction's dominant axis).
+ */
+export function faceName(model: BlockModel | null, block: number, side: number): string {
+  const b = model?.data.blocks.find((x) => x.id === block);
+  if (!b || !model) return `face ${SIDE_NAMES[side] ?? side} of block ${block}`;
+  const c = (ids: number[]) => [0, 1, 2].map((k) => ids.reduce((s, i) => s + model.pos.get(b.vertices[i])![k], 0) / ids.length);
+  const centre = c([0, 1, 2, 3, 4, 5, 6, 7]), face = c(SIDE_CORNERS[side]);
+  const d = face.map((x, k) => x - centre[k]);
+  const axis = [0, 1, 2].reduce((a, k) => (Math.abs(d[k]) > Math.abs(d[a]) ? k : a), 0);
+  return `${DIRECTION_NAMES[axis][d[axis] >= 0 ? 1 : 0]} face of block ${block}`;
+}
 
 export const edgeKey = (a: number, b: number): string => (a < b ? `${a}-${b}` : `${b}-${a}`);
 

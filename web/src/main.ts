@@ -1,10 +1,12 @@
 // The editor page: wires the view, the tools and the panels together.
 import "./style.css";
+import { session } from "./api";
 import { App } from "./app";
 import { Input } from "./input";
 import { installKeys } from "./keys";
 import { BuildPanel } from "./panels/build";
 import { ExportPanel } from "./panels/exportSave";
+import { HelpPanel } from "./panels/help";
 import { HistoryPanel } from "./panels/history";
 import { MaterialsPanel } from "./panels/materials";
 import { QualityPanel } from "./panels/quality";
@@ -18,6 +20,7 @@ import { lockTool } from "./tools/lock";
 import { mirrorTool } from "./tools/mirror";
 import { moveTool } from "./tools/move";
 import { nodesTool } from "./tools/nodes";
+import { ogridTool } from "./tools/ogrid";
 import { splitTool } from "./tools/split";
 import { Viewer } from "./viewer";
 
@@ -37,7 +40,7 @@ new MaterialsPanel(app, $("panel-materials"), quality);
 new ExportPanel(app, $("panel-export"));
 
 input.tools = [moveTool(app), lockTool(app), splitTool(app), extrudeTool(app), deleteTool(app),
-  mirrorTool(app, input), densityTool(app), nodesTool(app, sets)];
+  mirrorTool(app, input), ogridTool(app), densityTool(app), nodesTool(app, sets)];
 
 const bar = $("tools");
 for (const t of input.tools) {
@@ -56,8 +59,16 @@ app.signals.on("tool", () => {
   opts.hidden = !input.active?.panel;
   $("hover-info").textContent = "";
 });
+new HelpPanel(app, $("help"), input, $("help-button"));
+const partSelect = $<HTMLSelectElement>("part-select");
+app.signals.on("project", () => {
+  partSelect.innerHTML = app.parts.map((p) => `<option>${p}</option>`).join("");
+  partSelect.value = session.part || app.parts[0];
+  partSelect.hidden = app.parts.length < 2;
+});
+partSelect.onchange = () => { void app.switchPart(partSelect.value); partSelect.blur(); };
 input.setTool("move");
 installKeys(app, input, () => build.build(false));
-installTestHook(app, quality);
+installTestHook(app, quality, sets);
 
-app.load().then(() => { document.body.dataset.ready = "1"; }).catch((e) => app.status(`loading the project: ${(e as Error).message}`, "error"));
+app.load().then(() => { document.body.dataset.ready = "1"; app.watchOtherTabs(); }).catch((e) => app.status(`loading the project: ${(e as Error).message}`, "error"));

@@ -5,8 +5,9 @@ import * as THREE from "three";
 import { api, parseMesh, query, type BuildReply } from "./api";
 import type { App } from "./app";
 import type { QualityPanel } from "./panels/quality";
+import type { SetsPanel } from "./panels/sets";
 
-export function installTestHook(app: App, quality: QualityPanel): void {
+export function installTestHook(app: App, quality: QualityPanel, sets: SetsPanel): void {
   const v = app.viewer;
   (window as any).femesh = {
     stats: () => ({
@@ -31,7 +32,15 @@ export function installTestHook(app: App, quality: QualityPanel): void {
     face: (i: number) => ({ hex: app.meshView.faceHex[i], color: app.meshView.faceColor(i) }),
     /** A hex whose centroid projects inside the canvas, facing the camera (for pixel checks). */
     hexCentroid: (h: number) => app.meshView.hexCentroid(h).toArray(),
+    /** True when one of hex h's faces is drawn (not cut away, not filtered out). */
+    hexDrawn: (h: number) => app.meshView.faceHex.includes(h),
+    /** What has the keyboard focus: "view" (the canvas) or the element's tag.class. */
+    focused: () => { const a = document.activeElement as HTMLElement | null; return a ? (a === v.canvas ? "view" : a.tagName.toLowerCase() + (a.className ? "." + a.className : "")) : null; },
     nextFrame: () => v.nextFrame(),
+    /** The parts drawn greyed (not edited). */
+    otherParts: () => app.others.children.map((o) => o.name),
+    /** The boundary-condition and load glyphs drawn: cones, arrows, hatched faces; and the arrows' lengths. */
+    glyphs: () => ({ ...sets.glyphs.counts, arrowLengths: sets.glyphs.arrowLengths() }),
     /** Benchmark: orbits the camera for `ms`, returns frames and the frame time split. */
     orbit: (ms: number) => new Promise((resolve) => {
       const t0 = performance.now(), f0 = v.frames;

@@ -125,6 +125,15 @@ void check_node_rule(const Checker& c, const std::string& where, const std::stri
           for (double v : r.centre) check_finite(where, "the centre", v);
           if (!(r.radius > 0) || !std::isfinite(r.radius))
             throw InputError(where, "the sphere's radius must be a positive number");
+        } else if constexpr (std::is_same_v<R, node_rule::Frustum>) {
+          if (r.planes.empty() || r.planes.size() > 6)
+            throw InputError(where,
+                             fmt::format("a frustum has 1 to 6 planes, not {}", r.planes.size()));
+          for (const auto& pl : r.planes) {
+            for (double v : pl) check_finite(where, "a frustum plane", v);
+            if (pl[0] * pl[0] + pl[1] * pl[1] + pl[2] * pl[2] == 0)
+              throw InputError(where, "a frustum plane's normal (nx, ny, nz) is zero");
+          }
         } else if constexpr (std::is_same_v<R, node_rule::Nearest>) {
           for (double v : r.point) check_finite(where, "the point", v);
         } else if constexpr (std::is_same_v<R, node_rule::Ids>) {

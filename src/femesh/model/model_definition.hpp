@@ -70,6 +70,15 @@ struct Sphere {  // nodes with |x - centre| <= radius
   bool surface_only = false;
   bool operator==(const Sphere&) const = default;
 };
+// Nodes on the inner side of every plane: nx*x + ny*y + nz*z <= d for each (nx, ny, nz, d).
+// The editor's rubber band: the four planes through the eye (or, in an
+// orthographic view, along the view direction) and the band's edges, so the
+// selection is the band's frustum through the whole depth, in any view.
+struct Frustum {
+  std::vector<std::array<double, 4>> planes;  // 1..6 planes
+  bool surface_only = false;
+  bool operator==(const Frustum&) const = default;
+};
 struct Nearest {  // the one node nearest to a point (lowest id on ties)
   Point3 point{};
   bool operator==(const Nearest&) const = default;
@@ -90,7 +99,7 @@ struct Difference {  // the nodes of `a` that are not in `b`
 
 using NodeSetRule =
     std::variant<node_rule::BlockFace, node_rule::Box, node_rule::Sphere, node_rule::Nearest,
-                 node_rule::Ids, node_rule::Union, node_rule::Difference>;
+                 node_rule::Ids, node_rule::Union, node_rule::Difference, node_rule::Frustum>;
 
 struct NodeSetDef {
   std::string name;

@@ -124,11 +124,11 @@ BlockFaceRef read_face(const Field& f) {
 }
 
 NodeSetDef read_node_set(const Field& f) {
-  f.expect_object(
-      {"name", "part", "block_face", "box", "sphere", "nearest", "ids", "union", "difference"});
+  f.expect_object({"name", "part", "block_face", "box", "sphere", "frustum", "nearest", "ids",
+                   "union", "difference"});
   NodeSetDef d{f.at("name").string(), f.string_at("part", ""), {}};
   const std::string rule =
-      f.one_of({"block_face", "box", "sphere", "nearest", "ids", "union", "difference"});
+      f.one_of({"block_face", "box", "sphere", "frustum", "nearest", "ids", "union", "difference"});
   const Field r = f.at(rule.c_str());
   if (rule == "block_face") {
     d.rule = node_rule::BlockFace{read_face(r)};
@@ -140,6 +140,15 @@ NodeSetDef read_node_set(const Field& f) {
     r.expect_object({"centre", "radius", "surface_only"});
     d.rule = node_rule::Sphere{r.at("centre").point(), r.at("radius").number(),
                                r.boolean_at("surface_only", false)};
+  } else if (rule == "frustum") {
+    r.expect_object({"planes", "surface_only"});
+    node_rule::Frustum fr{{}, r.boolean_at("surface_only", false)};
+    for (const Field& plane : r.array_at("planes")) {
+      const std::vector<Field> abcd = plane.array();
+      if (abcd.size() != 4) plane.fail("expected a plane [nx, ny, nz, d] (4 numbers)");
+      fr.planes.push_back({abcd[0].number(), abcd[1].number(), abcd[2].number(), abcd[3].number()});
+    }
+    d.rule = fr;
   } else if (rule == "nearest") {
     r.expect_object({"point"});
     d.rule = node_rule::Nearest{r.at("point").point()};
@@ -267,6 +276,8 @@ json to_json(const NodeSetDef& s) {
         } else if constexpr (std::is_same_v<R, node_rule::Sphere>) {
           j["sphere"] = {
               {"centre", point(r.centre)}, {"radius", r.radius}, {"surface_only", r.surface_only}};
+        } else if constexpr (std::is_same_v<R, node_rule::Frustum>) {
+          j["frustum"] = {{"planes", r.planes}, {"surface_only", r.surface_only}};
         } else if constexpr (std::is_same_v<R, node_rule::Nearest>) {
           j["nearest"] = {{"point", point(r.point)}};
         } else if constexpr (std::is_same_v<R, node_rule::Ids>) {

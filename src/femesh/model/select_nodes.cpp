@@ -73,6 +73,14 @@ std::vector<Index> select_nodes(const NodeSetRule& rule, const FeModel& model,
           return nodes_where(p, [&](Index i) {
             return (!r.surface_only || on_boundary[i] != 0) && (x[i] - c).squaredNorm() <= r2;
           });
+        } else if constexpr (std::is_same_v<R, node_rule::Frustum>) {
+          what = r.surface_only ? "the frustum (surface nodes only)" : "the frustum";
+          return nodes_where(p, [&](Index i) {
+            if (r.surface_only && on_boundary[i] == 0) return false;
+            for (const auto& pl : r.planes)
+              if (pl[0] * x[i][0] + pl[1] * x[i][1] + pl[2] * x[i][2] > pl[3]) return false;
+            return true;
+          });
         } else if constexpr (std::is_same_v<R, node_rule::Nearest>) {
           what = "the nearest node";
           const Vec3 q = vec(r.point);

@@ -4,9 +4,9 @@ import type { App } from "../app";
 
 export class BuildPanel {
   constructor(private app: App, root: HTMLElement) {
-    root.innerHTML = `<div class="row"><button class="b-full" title="B">Build</button> <button class="b-draft" title="draft: no optimization">Draft</button>
-      <label><input type="checkbox" class="b-live" checked> live rebuild</label>
-      <label><input type="checkbox" class="b-mesh" checked> show mesh</label></div>
+    root.innerHTML = `<div class="row"><button class="b-full" title="build the full mesh (B)">Build</button> <button class="b-draft" title="a quick draft mesh: no optimization">Draft</button>
+      <label title="rebuild the mesh after every edit (a draft while dragging)"><input type="checkbox" class="b-live" checked> live rebuild</label>
+      <label title="show or hide the mesh"><input type="checkbox" class="b-mesh" checked> show mesh</label></div>
       <div class="b-info hint"></div>`;
     const q = <T extends HTMLElement>(s: string) => root.querySelector(s) as T;
     q<HTMLButtonElement>(".b-full").onclick = () => this.build(false);

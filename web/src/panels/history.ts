@@ -11,7 +11,14 @@ function describe(e: Record<string, unknown>): string {
     case "move_edge": return `move edge ${JSON.stringify(e.edge)}`;
     case "move_face": return `move face ${e.block}:${e.side}`;
     case "split_block": return `split block ${e.block}${f("edge")}${f("axis")}`;
-    case "extrude_face": return `extrude ${e.block}:${e.side} by ${e.distance}`;
+    case "extrude_face": return `extrude face ${e.block}:${e.side} by ${e.distance}`;
+    case "lock_vertex": return `lock vertex ${e.vertex}`;
+    case "unlock_vertex": return `unlock vertex ${e.vertex}`;
+    case "delete_block": return `delete block ${e.block}`;
+    case "mirror": return `mirror ${Array.isArray(e.blocks) && e.blocks.length ? `blocks ${(e.blocks as number[]).join(", ")}` : "all blocks"} about ${e.plane ?? "a plane"}${e.offset !== undefined ? ` = ${e.offset}` : ""}`;
+    case "ogrid": return `O-grid of ${Array.isArray(e.blocks) && e.blocks.length ? `blocks ${(e.blocks as number[]).join(", ")}` : "all blocks"} (core ${e.core ?? 0.5})`;
+    case "set_divisions": return `divisions${e.all ? " of all chains" : e.edge ? ` of edge ${JSON.stringify(e.edge)}` : ` of block ${e.block} axis ${e.axis}`}: ${e.count !== undefined ? e.count : `element size ${e.element_size}`}`;
+    case "set_grading": return `grading${e.edge ? ` of edge ${JSON.stringify(e.edge)}` : ""} ${e.ratio}`;
     default: return t.replace(/_/g, " ") + f("block") + f("vertex") + f("edge") + f("count") + f("element_size") + f("ratio");
   }
 }

@@ -12,15 +12,15 @@ export class MaterialsPanel {
   constructor(private app: App, private root: HTMLElement, private quality: QualityPanel) {
     root.innerHTML = `<div class="m-note hint">loading…</div>
       <div class="m-form" hidden>
-        <div class="row"><label>CT image <input class="m-image" placeholder="ct.nii.gz" size="14"></label></div>
-        <div class="row"><label>α <input class="m-alpha" type="number" step="0.01" value="0" style="width:5em"></label>
-          <label>β <input class="m-beta" type="number" step="0.0001" value="0.0008" style="width:6em"></label></div>
-        <div class="row"><label>method <select class="m-method"><option>gauss_hu</option><option>gauss_modulus</option><option>voxel_mean</option><option>voxel_median</option><option>voxel_max</option></select></label></div>
-        <div class="row"><label>power law <select class="m-law">${LAWS.map((l) => `<option>${l}</option>`).join("")}</select></label></div>
-        <div class="row"><label>binning <select class="m-binning"><option>equal_width</option><option>equal_count</option></select></label>
-          <label>bins <input class="m-bins" type="number" min="1" value="10" style="width:3.5em"></label>
-          <label>ν <input class="m-nu" type="number" step="0.01" value="0.3" style="width:4em"></label></div>
-        <div class="row"><button class="m-apply">Apply</button> <button class="m-clear">No CT materials</button> <button class="m-colour">Colour by modulus</button></div>
+        <div class="row"><label title="the CT image (NIfTI .nii/.nii.gz or a DICOM folder), a path under the server's root">CT image <input class="m-image" placeholder="ct.nii.gz" size="14"></label></div>
+        <div class="row"><label title="calibration: density = α + β · HU (g/cm³)">α <input class="m-alpha" type="number" step="0.01" value="0" style="width:5em"></label>
+          <label title="calibration: density = α + β · HU (g/cm³)">β <input class="m-beta" type="number" step="0.0001" value="0.0008" style="width:6em"></label></div>
+        <div class="row"><label title="how each element samples the image (docs/materials.md)">method <select class="m-method"><option>gauss_hu</option><option>gauss_modulus</option><option>voxel_mean</option><option>voxel_median</option><option>voxel_max</option></select></label></div>
+        <div class="row"><label title="modulus from density, E = a ρ^b (docs/materials.md)">power law <select class="m-law">${LAWS.map((l) => `<option>${l}</option>`).join("")}</select></label></div>
+        <div class="row"><label title="how element moduli are grouped into materials">binning <select class="m-binning"><option>equal_width</option><option>equal_count</option></select></label>
+          <label title="number of materials (bins)">bins <input class="m-bins" type="number" min="1" value="10" style="width:3.5em"></label>
+          <label title="Poisson's ratio of every bin">ν <input class="m-nu" type="number" step="0.01" value="0.3" style="width:4em"></label></div>
+        <div class="row"><button class="m-apply" title="sample the image for the part and assign the materials">Apply</button> <button class="m-clear" title="remove the CT materials from the part">No CT materials</button> <button class="m-colour" title="colour the elements by their modulus">Colour by modulus</button></div>
         <pre class="m-summary"></pre>
       </div>`;
     const q = <T extends HTMLElement>(s: string) => root.querySelector(s) as T;
@@ -62,6 +62,7 @@ export class MaterialsPanel {
     this.app.status("materials: sampling the CT image…", "busy");
     try {
       const r = await api.putMaterials(m);
+      this.app.revision = r.revision;
       this.q(".m-summary").textContent = r.summary ? JSON.stringify(r.summary, null, 1).slice(0, 2000) : "";
       this.app.status(m ? "CT materials applied" : "CT materials removed");
       await this.refresh();

@@ -3,13 +3,13 @@ import type { App } from "../app";
 
 export class ViewPanel {
   constructor(app: App, root: HTMLElement) {
-    root.innerHTML = `<div class="row"><button class="v-fit" title="F">Fit</button>
-      ${["+x", "-x", "+y", "-y", "+z", "-z"].map((a) => `<button class="v-axis" data-axis="${a}">${a}</button>`).join("")}</div>
+    root.innerHTML = `<div class="row"><button class="v-fit" title="fit the surface and blocks in the view (F)">Fit</button>
+      ${["+x", "-x", "+y", "-y", "+z", "-z"].map((a) => `<button class="v-axis" data-axis="${a}" title="look from ${a} towards the centre">${a}</button>`).join("")}</div>
       <div class="row"><label title="O: orthographic projection (axis views map a screen box to a box in space)"><input type="checkbox" class="v-ortho"> orthographic</label></div>
-      <div class="row"><label>surface <input class="v-surface" type="range" min="0" max="1" step="0.05" value="0.35"></label></div>
-      <div class="row"><label>block faces <input class="v-faces" type="range" min="0" max="0.8" step="0.02" value="0.12"></label></div>
-      <div class="row"><label><input type="checkbox" class="v-blocks" checked> blocks</label>
-        <label><input type="checkbox" class="v-seeds" checked> seed points</label></div>`;
+      <div class="row"><label title="opacity of the bone surface">surface <input class="v-surface" type="range" min="0" max="1" step="0.05" value="0.35"></label></div>
+      <div class="row"><label title="opacity of the blocks' faces">block faces <input class="v-faces" type="range" min="0" max="0.8" step="0.02" value="0.12"></label></div>
+      <div class="row"><label title="show or hide the block structure"><input type="checkbox" class="v-blocks" checked> blocks</label>
+        <label title="show or hide the seed points (element divisions) on the edges"><input type="checkbox" class="v-seeds" checked> seed points</label></div>`;
     const q = <T extends HTMLElement>(s: string) => root.querySelector(s) as T;
     q<HTMLButtonElement>(".v-fit").onclick = () => app.viewer.fit();
     root.querySelectorAll<HTMLButtonElement>(".v-axis").forEach((b) => { b.onclick = () => app.viewer.viewAlong(b.dataset.axis!); });

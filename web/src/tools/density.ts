@@ -6,10 +6,10 @@ import { num, panel, pick, setHot, type Tool } from "./tool";
 
 export function densityTool(app: App): Tool {
   const p = panel(`<div class="density-sel">click an edge to select its chain</div>
-    <label>divisions <input class="density-count" type="number" min="1" step="1" value="10"></label> <button class="density-count-go">Set</button><br>
-    <label>element size <input class="density-size" type="number" min="0" step="0.1" value="2"></label> <button class="density-size-go">Set</button>
+    <label title="elements along the selected chain">divisions <input class="density-count" type="number" min="1" step="1" value="10"></label> <button class="density-count-go" title="set the chain's divisions">Set</button><br>
+    <label title="divisions from an element size (mm)">element size <input class="density-size" type="number" min="0" step="0.1" value="2"></label> <button class="density-size-go" title="set the chain's divisions from the element size">Set</button>
     <button class="density-size-all" title="every chain of the structure">Set for all</button><br>
-    <label>grading <input class="density-grading" type="number" min="0.01" step="0.1" value="1"></label> <button class="density-grading-go">Set</button>
+    <label title="ratio of the last element's length to the first's along the chain">grading <input class="density-grading" type="number" min="0.01" step="0.1" value="1"></label> <button class="density-grading-go" title="set the chain's grading">Set</button>
     <div class="hint">grading = first / last element length along the highlighted direction (from the smaller vertex id)</div>`);
   let selectedKey = ""; // the selected chain's clicked edge ("a-b"), stable across structures
   const cur = (): number => (selectedKey ? app.model?.edgeIndex.get(selectedKey) ?? -1 : -1);

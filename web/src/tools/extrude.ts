@@ -1,11 +1,11 @@
 // Extrude tool: the exterior face under the pointer is highlighted; a click
 // extrudes a new block from it by the distance given (along its outward normal).
 import type { App } from "../app";
-import { SIDE_NAMES } from "../blockModel";
+import { faceName } from "../blockModel";
 import { num, panel, pick, setHot, type Tool } from "./tool";
 
 export function extrudeTool(app: App): Tool {
-  const p = panel(`<label>distance <input class="extrude-distance" type="number" value="5" min="0" step="0.5"></label>`);
+  const p = panel(`<label title="how far the new block reaches, along the face's outward normal (mm)">distance <input class="extrude-distance" type="number" value="5" min="0" step="0.5"></label>`);
   return {
     id: "extrude", label: "Extrude", key: "e", panel: p,
     hint: "Extrude: click an exterior face (highlighted) to add a block on it, the distance given",
@@ -13,7 +13,7 @@ export function extrudeTool(app: App): Tool {
       const f = pick.face(app, ev);
       setHot(app, { face: f });
       const info = document.getElementById("hover-info");
-      if (info) info.textContent = f >= 0 ? `block ${app.blocksView.exteriorFaces[f].block} face ${SIDE_NAMES[app.blocksView.exteriorFaces[f].side]}` : "";
+      if (info) info.textContent = f >= 0 ? faceName(app.model, app.blocksView.exteriorFaces[f].block, app.blocksView.exteriorFaces[f].side) : "";
     },
     click(ev) {
       const f = pick.face(app, ev);

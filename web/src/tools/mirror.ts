@@ -8,11 +8,11 @@ import { PlaneWidget } from "../planeWidget";
 import { num, panel, pick, setHot, type Tool } from "./tool";
 
 export function mirrorTool(app: App, input: Input): Tool {
-  const p = panel(`<label>plane <select class="mirror-axis"><option value="0">x</option><option value="1">y</option><option value="2">z</option></select></label>
-    <label>offset <input class="mirror-offset" type="number" step="0.5" value="0"></label>
+  const p = panel(`<label title="the mirror plane's normal axis">plane <select class="mirror-axis"><option value="0">x</option><option value="1">y</option><option value="2">z</option></select></label>
+    <label title="the plane's position along its axis (mm); or drag the plane">offset <input class="mirror-offset" type="number" step="0.5" value="0"></label>
     <label title="merge radius for vertices on the plane; empty: the server's default (1e-3 x mean edge)">tolerance <input class="mirror-tol" type="number" step="0.01" placeholder="auto"></label>
     <div class="mirror-sel">selected: all blocks</div>
-    <button class="mirror-go">Mirror</button> <button class="mirror-clear">Clear selection</button>`);
+    <button class="mirror-go" title="mirror the selected blocks (all when none)">Mirror</button> <button class="mirror-clear" title="select no block">Clear selection</button>`);
   const widget = new PlaneWidget(app.viewer, 0x36d6c3);
   const axisSel = p.querySelector(".mirror-axis") as HTMLSelectElement;
   const offset = p.querySelector(".mirror-offset") as HTMLInputElement;

@@ -2,7 +2,7 @@
 // every block using it), or drag an edge or a face; locked vertices stay put.
 import * as THREE from "three";
 import type { App } from "../app";
-import { SIDE_NAMES } from "../blockModel";
+import { faceName } from "../blockModel";
 import { DragSender } from "./dragSender";
 import { pick, setHot, type Tool } from "./tool";
 
@@ -38,7 +38,7 @@ export function moveTool(app: App): Tool {
       if (!info || !m) return;
       if (t.vertex !== undefined) info.textContent = `vertex ${t.vertex}${m.locked.has(t.vertex) ? " (locked)" : ""}`;
       else if (t.edge !== undefined) info.textContent = `edge ${m.edges[t.edge].a}-${m.edges[t.edge].b}`;
-      else if (t.face !== undefined) { const f = app.blocksView.exteriorFaces[t.face]; info.textContent = `block ${f.block} face ${SIDE_NAMES[f.side]}`; }
+      else if (t.face !== undefined) { const f = app.blocksView.exteriorFaces[t.face]; info.textContent = faceName(app.model, f.block, f.side); }
       else info.textContent = "";
     },
     down(ev) {

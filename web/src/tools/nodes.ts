@@ -3,13 +3,14 @@
 //    to the pending list, "Create" stores them (as `ids`: a hand-picked list
 //    can only be said so; the set then holds this mesh's numbers);
 //  - block face: click an exterior block face -> a `block_face` rule;
-//  - box: drag a rubber band; all nodes inside it (through the depth), or only
-//    surface nodes. Stored as a `box` rule (which survives rebuilds) when the
-//    selection's bounding box selects exactly the same nodes, else as `ids`.
+//  - box: drag a rubber band, in any view; all nodes inside it (through the
+//    depth), or only surface nodes. Stored as a `frustum` rule: the four
+//    planes through the eye and the band's edges (parallel planes in an
+//    orthographic view), so the set follows every rebuild (docs/model.md).
 import * as THREE from "three";
 import type { App } from "../app";
-import type { NodeSetDef, Vec3 } from "../api";
-import { SIDE_NAMES } from "../blockModel";
+import type { NodeSetDef } from "../api";
+import { faceName } from "../blockModel";
 import { surfaceNodes } from "../meshTopology";
 import type { SetsPanel } from "../panels/sets";
 import { evaluateLocally } from "../panels/sets";
@@ -33,14 +34,41 @@ export function projectNodes(app: App, nodes: Float32Array): Float32Array {
   return out;
 }
 
+/**
+ * The rubber band (canvas px) as half-spaces n.x <= d: for each band edge the
+ * plane through its two corners' rays (near and far points), oriented so the
+ * band's centre ray is inside. Works for perspective and orthographic cameras.
+ */
+export function bandFrustum(app: App, x0: number, y0: number, x1: number, y1: number): [number, number, number, number][] {
+  const cam = app.viewer.camera;
+  cam.updateMatrixWorld();
+  const w = app.viewer.width, h = app.viewer.height;
+  const at = (x: number, y: number, z: number) => new THREE.Vector3((x / w) * 2 - 1, 1 - (y / h) * 2, z).unproject(cam);
+  const corners = [[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
+  const near = corners.map(([x, y]) => at(x, y, -1)), far = corners.map(([x, y]) => at(x, y, 1));
+  const centre = at((x0 + x1) / 2, (y0 + y1) / 2, 0);
+  const size = app.model?.size ?? 1;
+  const planes: [number, number, number, number][] = [];
+  for (let i = 0; i < 4; i++) {
+    const j = (i + 1) % 4;
+    const n = new THREE.Vector3().crossVectors(far[i].clone().sub(near[i]), near[j].clone().sub(near[i])).normalize();
+    let d = n.dot(near[i]);
+    if (n.dot(centre) > d) { n.negate(); d = -d; }
+    // A hair outwards (1e-5 of the model): nodes drawn on the band's edge stay in.
+    planes.push([n.x, n.y, n.z, d + 1e-5 * size]);
+  }
+  return planes;
+}
+
 export function nodesTool(app: App, sets: SetsPanel): Tool {
-  const p = panel(`<label>mode <select class="nodes-mode">
+  const p = panel(`<label title="how to pick nodes: click them, a block face, or a rubber band">mode <select class="nodes-mode">
       <option value="click">click nodes</option><option value="face">block face</option>
       <option value="box">box: all nodes inside</option><option value="box-surface">box: surface nodes only</option></select></label>
-    <label>name <input class="nodes-name" placeholder="auto" size="10"></label>
+    <label title="the set's name (auto: set1, set2, ...)">name <input class="nodes-name" placeholder="auto" size="10"></label>
+    <label title="block face mode: make a surface (element faces, for a pressure) instead of a node set"><input type="checkbox" class="nodes-surface"> as a surface</label>
     <div class="nodes-pending"></div>
-    <button class="nodes-create">Create set from clicked nodes</button> <button class="nodes-clear">Clear</button>
-    <div class="hint">box and block-face sets are rules that follow rebuilds; clicked nodes are stored as ids (this mesh only)</div>`);
+    <button class="nodes-create" title="store the clicked nodes as a set of explicit ids">Create set from clicked nodes</button> <button class="nodes-clear" title="forget the clicked nodes">Clear</button>
+    <div class="hint">a rubber band (any view) and a block face are rules that follow rebuilds; clicked nodes are explicit ids, re-mapped to the nearest nodes after an edit</div>`);
   const mode = () => (p.querySelector(".nodes-mode") as HTMLSelectElement).value;
   const nameInput = p.querySelector(".nodes-name") as HTMLInputElement;
   const name = () => nameInput.value.trim() || sets.nextName();
@@ -102,22 +130,18 @@ export function nodesTool(app: App, sets: SetsPanel): Tool {
     const surf = surfaceOnly ? surfaceNodes(m) : null;
     const s = projectNodes(app, m.nodes);
     const picked: number[] = [];
-    const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
     for (let v = 0; v < m.numNodes; v++) {
       if (surf && !surf[v]) continue;
       const x = s[3 * v], y = s[3 * v + 1];
       if (!(x >= x0 && x <= x1 && y >= y0 && y <= y1)) continue;
       picked.push(v);
-      for (let k = 0; k < 3; k++) { lo[k] = Math.min(lo[k], m.nodes[3 * v + k]); hi[k] = Math.max(hi[k], m.nodes[3 * v + k]); }
     }
     if (!picked.length) { app.status("box: no node inside", "error"); return; }
-    // The bounding box of the selection, padded a little: is it the same selection?
-    const pad = 1e-4 * (app.model?.size ?? 1);
-    const rule = { min: lo.map((x) => x - pad) as Vec3, max: hi.map((x) => x + pad) as Vec3, surface_only: surfaceOnly };
-    const same = evaluateLocally(app, { name: "", box: rule });
-    const asBox = same !== null && same.length === picked.length;
-    const def: NodeSetDef = asBox ? { name: name(), box: rule } : { name: name(), ids: picked.map((v) => v + 1) };
-    if (!asBox) app.status(`box: the selection is not an axis-aligned box in space (${same?.length} nodes would be), stored as ids (this mesh only)`);
+    const planes = bandFrustum(app, x0, y0, x1, y1);
+    const def: NodeSetDef = { name: name(), frustum: { planes, surface_only: surfaceOnly } };
+    const same = evaluateLocally(app, def) ?? [];
+    app.status(`rubber band: ${picked.length} nodes, stored as a frustum rule (follows rebuilds)` +
+      (same.length !== picked.length ? `; on this mesh the rule selects ${same.length}` : ""));
     await create(def);
   };
 
@@ -174,8 +198,11 @@ export function nodesTool(app: App, sets: SetsPanel): Tool {
         const f = pick.face(app, ev);
         if (f < 0) return;
         const face = app.blocksView.exteriorFaces[f];
-        void create({ name: name(), block_face: { block: face.block, side: face.side } });
-        app.status(`block ${face.block} face ${SIDE_NAMES[face.side]}`);
+        const asSurface = (p.querySelector(".nodes-surface") as HTMLInputElement).checked;
+        const bf = { block: face.block, side: face.side };
+        if (asSurface) void sets.addSurface({ name: name(), block_face: bf }).then((ok) => { if (ok) nameInput.value = ""; });
+        else void create({ name: name(), block_face: bf });
+        app.status(`${asSurface ? "surface" : "node set"}: ${faceName(app.model, face.block, face.side)}`);
         return;
       }
       if (md !== "click") return;

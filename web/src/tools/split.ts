@@ -5,8 +5,8 @@ import type { App } from "../app";
 import { num, panel, pick, setHot, type Tool } from "./tool";
 
 export function splitTool(app: App): Tool {
-  const p = panel(`<label>at <select class="split-where"><option value="t">fraction t</option><option value="click">the clicked point</option></select></label>
-    <label>t <input class="split-t" type="number" value="0.5" min="0.05" max="0.95" step="0.05"></label>
+  const p = panel(`<label title="where the split goes along the edge">at <select class="split-where"><option value="t">fraction t</option><option value="click">the clicked point</option></select></label>
+    <label title="fraction along the edge from its smaller vertex id">t <input class="split-t" type="number" value="0.5" min="0.05" max="0.95" step="0.05"></label>
     <label title="split on a division of the edge, so both parts keep whole divisions"><input type="checkbox" class="split-snap" checked> snap to seed points</label>`);
   return {
     id: "split", label: "Split", key: "s", panel: p,
