@@ -2,7 +2,7 @@
 """femesh project nset --frustum (the editor's rubber band as a rule): the
 deck's node set is exactly the mesh nodes on the inner side of every plane
 (checked against the deck's own node coordinates), with --surface-only the
-boundary ones among them; a malformed --frustum exits non-zero with one line
+boundary ones among them; a malformed --frustum exits non-zero, its first line
 naming it and leaves the project file byte-identical. Runs on the built-in
 sample (femesh demo), no shared data needed.
 """
@@ -76,9 +76,9 @@ class FrustumNodeSet(cli_support.TempDirCase):
         for bad in (["1", "0", "0"], ["1", "0", "0", "1", "2"], ["0", "0", "0", "1"]):
             p = femesh("project", "nset", self.project, "--name", "band", "--frustum", *bad)
             self.assertNotEqual(p.returncode, 0, bad)
-            lines = p.stderr.strip().splitlines()
-            self.assertEqual(len(lines), 1, p.stderr)
-            self.assertTrue("frustum" in lines[0] or "band" in lines[0], lines[0])
+            # The first line names the option or the set (CLI11 adds "Run with --help").
+            first = p.stderr.strip().splitlines()[0]
+            self.assertTrue("frustum" in first or "band" in first, p.stderr)
             self.assertEqual(read_bytes(self.project), before)
 
 

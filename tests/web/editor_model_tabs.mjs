@@ -141,6 +141,40 @@ export const tests = {
     check((m3.surfaces ?? []).length === 0 && (m3.steps[0].pressures ?? []).length === 0, "surface and its pressure deleted");
   },
 
+  /** Model changes are undo steps with the block edits: lock (blocks), BC (model); Ctrl+Z undoes the BC, then the lock; Ctrl+Shift+Z redoes them. */
+  async model_changes_undo({ page, api, artifacts }) {
+    const d = await api.blocks();
+    const cam = await camera(page), r = await rect(page);
+    const front = d.vertices.map((v) => ({ v, s: projectWith(cam, r, v.position) })).sort((a, b) => a.s.z - b.s.z)[0];
+    await pressKey(page, "l");
+    await page.mouse.click(front.s.x, front.s.y);
+    await waitIdle(page);
+    await faceSet(page, api, "fixed", 0);
+    await page.waitForSelector(".set-row[data-set='fixed']");
+    await page.selectOption(".bc-set", "fixed");
+    await page.click(".bc-add");
+    await page.waitForSelector(".bc-row");
+    const locked = async () => (await api.blocks()).vertices.find((v) => v.id === front.v.id).locked;
+    const model = async () => (await api.json("/api/model")).model;
+    check(await locked() && (await model()).boundaries.length === 1, "locked, and one BC");
+    check((await page.textContent("#panel-history")).includes("boundary on fixed"), "the history lists the model change");
+    await pressKey(page, "Control+z");
+    await waitIdle(page);
+    await page.waitForFunction(() => document.querySelectorAll(".bc-row").length === 0);
+    check((await model()).boundaries.length === 0 && (await model()).node_sets.length === 1, "Ctrl+Z undid the BC (the set stays)");
+    check(await locked(), "the lock is still there");
+    await pressKey(page, "Control+z"); // the set
+    await waitIdle(page);
+    check((await model()).node_sets.length === 0, "Ctrl+Z undid the node set");
+    await pressKey(page, "Control+z"); // the lock
+    await waitIdle(page);
+    check(!(await locked()), "Ctrl+Z then undid the lock");
+    for (let i = 0; i < 3; i++) { await pressKey(page, "Control+Shift+z"); await waitIdle(page); }
+    check(await locked() && (await model()).boundaries.length === 1, "Ctrl+Shift+Z redid all three");
+    await page.waitForSelector(".bc-row");
+    await screenshot(page, artifacts, "model_changes_undo");
+  },
+
   /** The O-grid tool: all blocks, core 0.5: a core and 6 layer blocks, built into a valid full mesh. */
   async ogrid_tool({ page, api, artifacts }) {
     const h0 = (await stats(page)).mesh.hexes;

@@ -177,7 +177,8 @@ export const tests = {
       }
       check(ids.includes(best + 1), `the node nearest (${p.map((x) => x.toFixed(2))}) is ${best + 1}, in the re-mapped ids ${ids}`);
     }
-    check(/explicit ids after the edit: picked: 2 ids re-mapped/.test(await page.textContent("#status")), `the status line says so: ${await page.textContent("#status")}`);
+    const note = await page.textContent(".ids-note");
+    check(/explicit ids after the edit \(revision \d+\): picked: \d ids re-mapped, \d of 2 nodes moved/.test(note), `the panel says so: ${note}`);
     await screenshot(page, artifacts, "explicit_ids_remapped");
     await pressKey(page, "Control+z");
     await waitIdle(page);

@@ -136,6 +136,7 @@ export class App {
     try {
       const c = await api.edit(edit, gesture);
       this.applyChange(c);
+      this.recordBlocks(c);
       if (!this.dragging) this.status(`${String(edit.type).replace(/_/g, " ")}: done (history step ${c.cursor})`);
       if (this.liveBuild && c.valid) this.builder.request(this.dragging);
       return c;
@@ -145,11 +146,69 @@ export class App {
     } finally { this.busyEdits--; }
   }
 
-  async undo(): Promise<void> { await this.step(() => api.undo(), "undo"); }
-  async redo(): Promise<void> { await this.step(() => api.redo(), "redo"); }
-  private async step(f: () => Promise<Change>, name: string): Promise<void> {
+  /**
+   * The page's undo timeline: block steps (the server's history) and model
+   * changes (sets, BCs, loads, materials: PUT /api/model, which the server
+   * does not keep a history of) in the order they were made in this tab.
+   * Ctrl+Z undoes the latest of either; a model step is undone by sending
+   * the model as it was before it. Entries before this tab was opened are
+   * the server's block steps only.
+   */
+  timeline: ({ kind: "blocks" } | { kind: "model"; label: string; before: unknown; after: unknown })[] = [];
+  tcursor = 0;
+
+  recordBlocks(c: Change): void {
+    if (c.merged) return;
+    this.timeline.splice(this.tcursor);
+    this.timeline.push({ kind: "blocks" });
+    this.tcursor = this.timeline.length;
+  }
+
+  recordModel(label: string, before: unknown, after: unknown): void {
+    this.timeline.splice(this.tcursor);
+    this.timeline.push({ kind: "model", label, before, after });
+    this.tcursor = this.timeline.length;
+    this.signals.emit("timeline");
+  }
+
+  /** Model steps of the timeline, with whether each is applied (for the history list). */
+  get modelSteps(): { label: string; applied: boolean }[] {
+    return this.timeline.flatMap((e, i) => (e.kind === "model" ? [{ label: e.label, applied: i < this.tcursor }] : []));
+  }
+
+  private async modelStep(model: unknown, name: string, label: string): Promise<void> {
+    this.busyEdits++;
+    try {
+      const c = await api.putModel(model);
+      this.revision = c.revision;
+      this.status(`${name}: ${label}`);
+      this.signals.emit("project");
+      this.signals.emit("timeline");
+    } catch (e) {
+      this.status(`${name} ${label}: ${(e as Error).message}`, "error");
+      throw e;
+    } finally { this.busyEdits--; }
+  }
+
+  async undo(): Promise<void> {
+    const e = this.tcursor > 0 ? this.timeline[this.tcursor - 1] : null;
+    if (e?.kind === "model") {
+      try { await this.modelStep(e.before, "undo", e.label); this.tcursor--; this.signals.emit("timeline"); } catch { /* said */ }
+      return;
+    }
+    if (await this.step(() => api.undo(), "undo") && this.tcursor > 0) this.tcursor--;
+  }
+  async redo(): Promise<void> {
+    const e = this.tcursor < this.timeline.length ? this.timeline[this.tcursor] : null;
+    if (e?.kind === "model") {
+      try { await this.modelStep(e.after, "redo", e.label); this.tcursor++; this.signals.emit("timeline"); } catch { /* said */ }
+      return;
+    }
+    if (await this.step(() => api.redo(), "redo") && this.tcursor < this.timeline.length) this.tcursor++;
+  }
+  private async step(f: () => Promise<Change>, name: string): Promise<boolean> {
     if (this.change && ((name === "undo" && !this.change.can_undo) || (name === "redo" && !this.change.can_redo))) {
-      this.status(`nothing to ${name}`); return;
+      this.status(`nothing to ${name}`); return false;
     }
     this.busyEdits++;
     try {
@@ -157,8 +216,10 @@ export class App {
       this.applyChange(c);
       this.status(`${name}: now at history step ${c.cursor}`);
       if (this.liveBuild && c.valid) this.builder.request(false);
+      return true;
     } catch (e) {
       this.status(`${name}: ${(e as Error).message}`, (e instanceof ApiError && e.status === 400) ? "info" : "error");
+      return false;
     } finally { this.busyEdits--; }
   }
 

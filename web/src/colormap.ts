@@ -78,7 +78,7 @@ export function drawHistogram(canvas: HTMLCanvasElement, values: Float32Array, l
   }
   const g = canvas.getContext("2d")!;
   const W = canvas.width, H = canvas.height;
-  const L = 30, B = 16, T = 4, R = 6; // margins: y labels, x labels
+  const L = 30, B = 16, T = 8, R = 6; // margins: y labels, x labels
   const w = W - L - R, h = H - B - T;
   g.clearRect(0, 0, W, H);
   const top = Math.max(1, ...bins);

@@ -31,7 +31,9 @@ export class HistoryPanel {
   constructor(private app: App, private root: HTMLElement, private undoBtn: HTMLButtonElement, private redoBtn: HTMLButtonElement) {
     undoBtn.onclick = () => void app.undo();
     redoBtn.onclick = () => void app.redo();
+
     app.signals.on("history", () => void this.refresh());
+    app.signals.on("timeline", () => void this.refresh());
     app.signals.on("drag-end", () => { if (this.deferred) void this.refresh(); });
   }
 
@@ -44,8 +46,9 @@ export class HistoryPanel {
     try { h = await api.history(); } catch (e) { this.app.status(`history: ${(e as Error).message}`, "error"); return; }
     if (t !== this.ticket) return;
     this.history = h;
-    this.undoBtn.disabled = !h.can_undo;
-    this.redoBtn.disabled = !h.can_redo;
+    const tl = this.app.timeline, tc = this.app.tcursor;
+    this.undoBtn.disabled = !h.can_undo && !(tc > 0 && tl[tc - 1].kind === "model");
+    this.redoBtn.disabled = !h.can_redo && !(tc < tl.length && tl[tc].kind === "model");
     const ol = document.createElement("ol");
     ol.start = 0;
     const items = [{ label: "initial structure" }, ...h.steps.map((s) => ({ label: s.edits.length > 1 ? `${describe(s.edits[0])} (${s.edits.length} edits, one drag)` : describe(s.edits[0] ?? {}) }))];
@@ -57,7 +60,21 @@ export class HistoryPanel {
       li.onclick = () => void this.goTo(i);
       ol.appendChild(li);
     });
-    this.root.replaceChildren(ol);
+    const steps = this.app.modelSteps;
+    if (steps.length) {
+      const h4 = document.createElement("div");
+      h4.className = "hint";
+      h4.textContent = "model changes in this tab (Ctrl+Z / Ctrl+Shift+Z undo and redo them in order with the block steps):";
+      const ml = document.createElement("ul");
+      ml.className = "model-steps";
+      for (const s of steps) {
+        const li = document.createElement("li");
+        li.textContent = s.label;
+        li.className = s.applied ? "" : "redo";
+        ml.appendChild(li);
+      }
+      this.root.replaceChildren(ol, h4, ml);
+    } else this.root.replaceChildren(ol);
   }
 
   private async goTo(i: number): Promise<void> {

@@ -85,7 +85,7 @@ export class QualityPanel {
     app.signals.on("mesh", () => { void this.onMesh(); });
     app.inspectHex = (h) => {
       const b = app.mesh?.hexBlock[h];
-      app.status(`hex ${h + 1} (block ${b})${this.values ? `: ${this.metric} = ${fmt(this.values[h])}` : ""}`);
+      app.status(`element ${h + 1} (block ${b})${this.values ? `: ${this.metric} = ${fmt(this.values[h])}` : ""}`);
     };
   }
 
@@ -284,7 +284,7 @@ export class QualityPanel {
     if (this.cutOn) this.cutThrough(c);
     const size = this.app.model?.size ?? 10;
     await this.app.viewer.flyTo(c, size * 0.35);
-    this.app.status(`hex ${h + 1}: ${this.metric} = ${this.values ? fmt(this.values[h]) : "?"}`);
+    this.app.status(`element ${h + 1}: ${this.metric} = ${this.values ? fmt(this.values[h]) : "?"}`);
   }
 }
 

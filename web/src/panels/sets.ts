@@ -126,6 +126,7 @@ export class SetsPanel {
     this.points.renderOrder = 35;
     root.innerHTML = `
       <div class="sets-list"></div>
+      <div class="ids-note hint"></div>
       <div class="hint">units: those of the project, consistent: mm, N, MPa (docs/model.md)</div>
       <h4>Boundary conditions</h4>
       <div class="bc-list"></div>
@@ -202,7 +203,11 @@ export class SetsPanel {
       changed = true;
       notes.push(`${s.name}: ${s.ids.length} ids re-mapped, ${moved} of ${r.ids.length} nodes moved (up to ${maxDistance.toFixed(3)})`);
     }
-    if (notes.length) this.app.status(`explicit ids after the edit: ${notes.join("; ")}`, notes.some((n) => n.includes("refused")) ? "error" : "info");
+    if (notes.length) {
+      const text = `explicit ids after the edit (revision ${to.revision}): ${notes.join("; ")}`;
+      (this.root.querySelector(".ids-note") as HTMLElement).textContent = text;
+      this.app.status(text, notes.some((n) => n.includes("refused")) ? "error" : "info");
+    }
     if (changed) {
       try { this.app.revision = (await api.putModel(model)).revision; this.model = model; } catch (e) { this.app.status(`re-mapping ids: ${(e as Error).message}`, "error"); }
     }
@@ -256,7 +261,9 @@ export class SetsPanel {
 
   private async put(model: ModelDef, what: string): Promise<boolean> {
     try {
+      const before = structuredClone(this.model);
       this.app.revision = (await api.putModel(model)).revision;
+      this.app.recordModel(what, before, structuredClone(model));
       this.model = model;
       this.app.status(`${what}: saved in the model definition`);
       await this.refresh(true);
