@@ -3,6 +3,7 @@
 // loads).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numeric>
 
 #include "../blocks/block_test_support.hpp"
@@ -255,6 +256,28 @@ TEST(ModelDefinition, EmptySelectionsAndSubsetsOfParts) {
   d = good_definition();
   d.node_sets[0].rule = node_rule::BlockFace{{0, 1}};
   EXPECT_THROW((void)evaluate_model(t.parts(), d), InputError);
+}
+
+// The rubber band's frustum rule: read and written as it was, checked (1 to 6
+// planes, finite, non-zero normals), each refusal naming the set.
+TEST(ModelDefinition, FrustumRuleRoundTripAndChecks) {
+  ModelDefinition d = good_definition();
+  d.node_sets.push_back(
+      {"band", "phalanx", node_rule::Frustum{{{0, 0, 1, 5}, {0.6, 0.8, 0, -2.5}}, true}});
+  EXPECT_NO_THROW(check_model_definition(d, kParts));
+  const nlohmann::json j = to_json(d);
+  EXPECT_EQ(model_definition_from_json(j), d);
+  EXPECT_EQ(j["node_sets"].back()["frustum"]["planes"][1][3], -2.5);
+  auto with = [&](std::vector<std::array<double, 4>> planes) {
+    ModelDefinition b = good_definition();
+    b.node_sets.push_back({"band", "phalanx", node_rule::Frustum{std::move(planes), false}});
+    return b;
+  };
+  expect_refused(with({}), "band", "1 to 6 planes");
+  expect_refused(with(std::vector<std::array<double, 4>>(7, {1, 0, 0, 1})), "band",
+                 "1 to 6 planes");
+  expect_refused(with({{0, 0, 0, 1}}), "band", "normal");
+  expect_refused(with({{1, 0, 0, std::numeric_limits<double>::infinity()}}), "band", "frustum");
 }
 
 }  // namespace

@@ -34,8 +34,8 @@ export class QualityPanel {
     root.innerHTML = `
       <div class="row"><label title="colour the elements by the metric"><input type="checkbox" class="q-on"> colour by</label> <select class="q-metric" title="the quality metric (Verdict), or a CT material value"></select></div>
       <div class="row" title="colour range: the metric's acceptable range (Verdict), the values' own range, or your own">range
-        <select class="q-range" title="colour range"><option value="acceptable">acceptable</option><option value="auto">auto (min–max)</option><option value="manual">manual</option></select>
-        <input class="q-range-lo" type="number" step="any" style="width:4.5em" title="low end of the colour range" disabled>–<input class="q-range-hi" type="number" step="any" style="width:4.5em" title="high end of the colour range" disabled></div>
+        <select class="q-range" title="colour range"><option value="acceptable">acceptable</option><option value="auto" title="the values' minimum to maximum">auto</option><option value="manual">manual</option></select>
+        <input class="q-range-lo" type="number" step="any" style="width:4em" title="low end of the colour range" disabled>–<input class="q-range-hi" type="number" step="any" style="width:4em" title="high end of the colour range" disabled></div>
       <div class="legend"><canvas class="q-legend" width="260" height="12"></canvas>
         <div class="legend-labels"><span class="q-lo">–</span><span class="q-dir"></span><span class="q-hi">–</span></div></div>
       <canvas class="q-hist" width="276" height="110" title="histogram of the metric over the elements: x the value, y the number of elements (square-root scale)"></canvas>
