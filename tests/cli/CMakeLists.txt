@@ -36,3 +36,8 @@ add_test(NAME Cli.FrustumNodeSet
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/frustum_nset_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.FrustumNodeSet PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.Options
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/options_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Options PROPERTIES TIMEOUT 600)
