@@ -11,7 +11,14 @@ function describe(e: Record<string, unknown>): string {
     case "move_edge": return `move edge ${JSON.stringify(e.edge)}`;
     case "move_face": return `move face ${e.block}:${e.side}`;
     case "split_block": return `split block ${e.block}${f("edge")}${f("axis")}`;
-    case "extrude_face": return `extrude ${e.block}:${e.side} by ${e.distance}`;
+    case "extrude_face": return `extrude face ${e.block}:${e.side} by ${e.distance}`;
+    case "lock_vertex": return `lock vertex ${e.vertex}`;
+    case "unlock_vertex": return `unlock vertex ${e.vertex}`;
+    case "delete_block": return `delete block ${e.block}`;
+    case "mirror": return `mirror ${Array.isArray(e.blocks) && e.blocks.length ? `blocks ${(e.blocks as number[]).join(", ")}` : "all blocks"} about ${e.plane ?? "a plane"}${e.offset !== undefined ? ` = ${e.offset}` : ""}`;
+    case "ogrid": return `O-grid of ${Array.isArray(e.blocks) && e.blocks.length ? `blocks ${(e.blocks as number[]).join(", ")}` : "all blocks"} (core ${e.core ?? 0.5})`;
+    case "set_divisions": return `divisions${e.all ? " of all chains" : e.edge ? ` of edge ${JSON.stringify(e.edge)}` : ` of block ${e.block} axis ${e.axis}`}: ${e.count !== undefined ? e.count : `element size ${e.element_size}`}`;
+    case "set_grading": return `grading${e.edge ? ` of edge ${JSON.stringify(e.edge)}` : ""} ${e.ratio}`;
     default: return t.replace(/_/g, " ") + f("block") + f("vertex") + f("edge") + f("count") + f("element_size") + f("ratio");
   }
 }
@@ -24,7 +31,9 @@ export class HistoryPanel {
   constructor(private app: App, private root: HTMLElement, private undoBtn: HTMLButtonElement, private redoBtn: HTMLButtonElement) {
     undoBtn.onclick = () => void app.undo();
     redoBtn.onclick = () => void app.redo();
+
     app.signals.on("history", () => void this.refresh());
+    app.signals.on("timeline", () => void this.refresh());
     app.signals.on("drag-end", () => { if (this.deferred) void this.refresh(); });
   }
 
@@ -37,8 +46,9 @@ export class HistoryPanel {
     try { h = await api.history(); } catch (e) { this.app.status(`history: ${(e as Error).message}`, "error"); return; }
     if (t !== this.ticket) return;
     this.history = h;
-    this.undoBtn.disabled = !h.can_undo;
-    this.redoBtn.disabled = !h.can_redo;
+    const tl = this.app.timeline, tc = this.app.tcursor;
+    this.undoBtn.disabled = !h.can_undo && !(tc > 0 && tl[tc - 1].kind === "model");
+    this.redoBtn.disabled = !h.can_redo && !(tc < tl.length && tl[tc].kind === "model");
     const ol = document.createElement("ol");
     ol.start = 0;
     const items = [{ label: "initial structure" }, ...h.steps.map((s) => ({ label: s.edits.length > 1 ? `${describe(s.edits[0])} (${s.edits.length} edits, one drag)` : describe(s.edits[0] ?? {}) }))];
@@ -50,7 +60,21 @@ export class HistoryPanel {
       li.onclick = () => void this.goTo(i);
       ol.appendChild(li);
     });
-    this.root.replaceChildren(ol);
+    const steps = this.app.modelSteps;
+    if (steps.length) {
+      const h4 = document.createElement("div");
+      h4.className = "hint";
+      h4.textContent = "model changes in this tab (Ctrl+Z / Ctrl+Shift+Z undo and redo them in order with the block steps):";
+      const ml = document.createElement("ul");
+      ml.className = "model-steps";
+      for (const s of steps) {
+        const li = document.createElement("li");
+        li.textContent = s.label;
+        li.className = s.applied ? "" : "redo";
+        ml.appendChild(li);
+      }
+      this.root.replaceChildren(ol, h4, ml);
+    } else this.root.replaceChildren(ol);
   }
 
   private async goTo(i: number): Promise<void> {
