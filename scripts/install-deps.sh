@@ -17,6 +17,8 @@ packages=(
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
   # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)
   chromium
+  # `femesh batch --slurm`: a real single-node Slurm cluster in the tests (scripts/slurm-local.sh)
+  slurm-wlm munge
 )
 
 # The editor page (web/, issue 7) is built with Node.js >= 20.19 and npm (Vite 7

@@ -12,7 +12,9 @@ add_executable(femesh
   cmd_project_materials.cpp
   cmd_project.cpp
   cmd_project_model.cpp
-  cmd_serve.cpp)
+  cmd_serve.cpp
+  cmd_batch.cpp
+  cmd_project_refit.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)
 # femesh_http: `femesh serve`'s HTTP server (cpp-httplib), on top of femesh_lib.
 target_link_libraries(femesh PRIVATE femesh_lib femesh_http CLI11::CLI11)

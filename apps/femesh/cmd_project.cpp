@@ -13,6 +13,7 @@
 #include "cli_common.hpp"
 #include "cmd_project_materials.hpp"
 #include "cmd_project_model.hpp"
+#include "cmd_project_refit.hpp"
 #include "commands.hpp"
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/blocks/check_block_structure.hpp"
@@ -532,6 +533,7 @@ void register_project(CLI::App& app) {
 
   register_project_model(*project);
   register_project_materials(*project);
+  register_project_refit(*project);
 }
 
 }  // namespace femesh::cli

@@ -21,10 +21,13 @@ int main(int argc, char** argv) {
   femesh::cli::register_project(app);
   femesh::cli::register_materials(app);
   femesh::cli::register_serve(app);
+  femesh::cli::register_batch(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const femesh::cli::ExitStatus& e) {
+    return e.code;
   } catch (const femesh::InputError& e) {
     fmt::print(stderr, "femesh: error: {}\n", e.what());
     return 1;

@@ -31,3 +31,15 @@ add_test(NAME Cli.Serve
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Serve PROPERTIES TIMEOUT 300)
+
+add_test(NAME Cli.Batch
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Batch PROPERTIES TIMEOUT 1200)
+
+# A real single-node Slurm (scripts/slurm-local.sh); skipped (77) only where
+# slurm-wlm and munge cannot be installed.
+add_test(NAME Cli.BatchSlurm
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch_slurm_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.BatchSlurm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

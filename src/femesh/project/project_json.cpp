@@ -120,6 +120,7 @@ json to_json(const ProjectFile& p) {
   j["parts"] = json::array();
   for (Index i = 0; i < p.num_parts(); ++i) j["parts"].push_back(part_json(p.part(i)));
   j["model"] = to_json(p.model);
+  if (!p.notes.empty()) j["notes"] = p.notes;
   return j;
 }
 
@@ -145,8 +146,15 @@ ProjectFile project_from_json(const json& j, const std::string& where) {
       return p;
     }
     for (const auto& [key, value] : j.items()) {
-      if (key != "femesh_project_version" && key != "parts" && key != "model")
-        fail("/" + key, "unknown key; valid: femesh_project_version, parts, model");
+      if (key != "femesh_project_version" && key != "parts" && key != "model" && key != "notes")
+        fail("/" + key, "unknown key; valid: femesh_project_version, parts, model, notes");
+    }
+    if (const auto n = j.find("notes"); n != j.end()) {
+      if (!n->is_array()) fail("/notes", "expected an array of strings");
+      for (size_t i = 0; i < n->size(); ++i) {
+        if (!(*n)[i].is_string()) fail("/notes/" + std::to_string(i), "expected a string");
+        p.notes.push_back((*n)[i].get<std::string>());
+      }
     }
     const auto parts = j.find("parts");
     if (parts == j.end() || !parts->is_array() || parts->empty())

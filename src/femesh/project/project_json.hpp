@@ -49,6 +49,8 @@ struct ProjectPart {
 struct ProjectFile : ProjectPart {
   std::vector<ProjectPart> more_parts;  // parts 2, 3, ...
   ModelDefinition model;
+  // Free-text provenance ("notes": e.g. what a re-fit came from); not read by builds.
+  std::vector<std::string> notes;
 
   Index num_parts() const { return 1 + static_cast<Index>(more_parts.size()); }
   const ProjectPart& part(Index i) const { return i == 0 ? *this : more_parts.at(i - 1); }

@@ -7,4 +7,5 @@ femesh_layer(surface
   read_surface.cpp
   sample_phalanx.cpp
   signed_volume.cpp
+  register_surfaces.cpp
   PRIVATE_LIBS ${VTK_LIBRARIES})
