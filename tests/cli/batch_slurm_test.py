@@ -39,7 +39,7 @@ def main():
             femesh = args[k + 1]
         if args[k] == "--data":
             data = args[k + 1]
-    cohort = os.path.join(data, "cohort")
+    cohort = os.path.join(os.path.abspath(data), "cohort")
     if not os.path.isdir(cohort):
         print(f"SKIP: {cohort} is absent")
         return 77
@@ -77,7 +77,8 @@ def main():
         print(r.stdout)
         assert r.returncode == 0, f"femesh batch --slurm: {r.returncode}: {r.stderr}"
         assert "submitted job" in r.stdout, r.stdout
-        script = open(os.path.join(slurm, "slurm", "batch.sbatch")).read()
+        with open(os.path.join(slurm, "slurm", "batch.sbatch")) as f:
+            script = f.read()
         assert "#SBATCH --array=0-2" in script, script
         assert "--only" in script
         outs = [f for f in os.listdir(os.path.join(slurm, "slurm")) if f.endswith(".out")]

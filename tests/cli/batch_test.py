@@ -23,6 +23,7 @@ COLUMNS = ["id", "status", "hexes", "invalid", "min_scaled_jacobian", "volume_ra
 def cohort_manifest(dir_, data):
     """6 bones (the 4 lunates of shared/data/cohort, the lunate and phalanx of
     shared/data/surfaces in metres) and one missing file, at small sizes."""
+    data = os.path.abspath(data)
     c = os.path.join(data, "cohort")
     s = os.path.join(data, "surfaces")
     rows = [
@@ -41,6 +42,16 @@ def cohort_manifest(dir_, data):
         for r in rows:
             w.writerow(r)
     return path, [r[0] for r in rows]
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def read_text(path):
+    with open(path) as f:
+        return f.read()
 
 
 def read_summary(out):
@@ -108,12 +119,12 @@ class BatchCohort(TempDirCase):
                 self.assertTrue(os.path.isfile(os.path.join(d, i + suffix)), i + suffix)
             elements, _ = inp_counts(os.path.join(d, i + ".inp"))
             self.assertEqual(elements, int(r["hexes"]))
-            report = json.load(open(os.path.join(d, i + ".json")))
+            report = load_json(os.path.join(d, i + ".json"))
             self.assertEqual(report["status"], "ok")
             self.assertEqual(report["quality"]["num_invalid"], 0)
-            project = json.load(open(os.path.join(d, i + ".femesh.json")))
+            project = load_json(os.path.join(d, i + ".femesh.json"))
             self.assertEqual(project["femesh_project_version"], 2)
-        html = open(os.path.join(out, "report.html")).read()
+        html = read_text(os.path.join(out, "report.html"))
         self.assertEqual(html.count('<svg class="thumbnail"'), 6)
         for i in ids:
             self.assertIn(i, html)
@@ -131,7 +142,10 @@ class BatchCohort(TempDirCase):
         self.assertEqual(p2.returncode, 1, p2.stderr)
         self.assertLess(elapsed, 2.0)
         header2, rows2 = read_summary(out)
-        self.assertEqual(rows2, rows)
+        # Identical rows; the failed subject was tried again (its seconds differ).
+        self.assertEqual([r for r in rows2 if r[0] != "missing"],
+                         [r for r in rows if r[0] != "missing"])
+        self.assertEqual([r[:6] + r[7:] for r in rows2], [r[:6] + r[7:] for r in rows])
         self.assertEqual(done_counts(out), {i: 1 for i in ids if i != "missing"})
 
         # An input changed: only that subject is meshed again.
