@@ -3,7 +3,9 @@
 // shared phalanx scaled anisotropically and bent, builds a valid mesh whose
 // deck has the set, on the right end of the new bone; a lunate is refused.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -92,16 +94,19 @@ class Refit : public ::testing::Test {
   fs::path make_template(int& long_axis) {
     ProjectFile p = new_project_from_surface(kPhalanx, 1000, {}, {.element_size = 2.0});
     p.name = "phalanx";
-    const BlockStructure& s0 = p.blocks();
-    const Block& b = s0.block(s0.block_ids().front());
-    auto corner = [&](int c) { return s0.vertex(b.vertices[c]).position; };
+    // Copies: History::apply reallocates its states.
+    const BlockStructure s0 = p.blocks();
+    const BlockId first_block = s0.block_ids().front();
+    std::array<Vec3, 8> corners;
+    for (int c = 0; c < 8; ++c) corners[c] = s0.vertex(s0.block(first_block).vertices[c]).position;
+    auto corner = [&](int c) { return corners[c]; };
     const std::array<double, 3> len = {(corner(1) - corner(0)).norm(),
                                        (corner(3) - corner(0)).norm(),
                                        (corner(4) - corner(0)).norm()};
     long_axis = static_cast<int>(std::max_element(len.begin(), len.end()) - len.begin());
-    p.history.apply(SplitBlock{s0.block_ids().front(), long_axis, std::nullopt, 1.0 / 3});
+    p.history.apply(SplitBlock{first_block, long_axis, std::nullopt, 1.0 / 3});
     // Split the larger of the two again.
-    const BlockStructure& s1 = p.history.current();
+    const BlockStructure s1 = p.history.current();
     BlockId larger = s1.block_ids().front();
     double best = 0;
     for (BlockId id : s1.block_ids()) {
@@ -184,7 +189,7 @@ TEST_F(Refit, BentAnisotropicPhalanxBuildsAValidMeshWithTheSet) {
   std::stringstream text;
   text << in.rdbuf();
   const std::string deck = text.str();
-  const auto at = deck.find("*NSET, NSET=fixed");
+  const auto at = deck.find("*NSET, NSET=phalanx_fixed\n");
   ASSERT_NE(at, std::string::npos);
   // The set's first line of ids is not empty.
   const auto line_end = deck.find('\n', at);

@@ -66,8 +66,9 @@ TEST(RegisterSurfaces, RecoversAnAnisotropicStretch) {
 TEST(RegisterSurfaces, SplineFollowsABend) {
   const TriangleSurface s = make_sample_phalanx();
   const Bounds b = s.bounds();
-  const int along =
-      static_cast<int>(std::max_element(b.size().data(), b.size().data() + 3) - b.size().data());
+  const Vec3 extent = b.size();
+  int along = 0;
+  extent.maxCoeff(&along);
   const int across = (along + 1) % 3;
   // Bend: a displacement across the bone growing with the square of the length coordinate.
   TriangleSurface t = s;

@@ -15,6 +15,10 @@ namespace femesh {
 
 namespace {
 
+// The 3-D thin-plate (biharmonic) kernel, -r: conditionally positive
+// definite with that sign, so the smoothing term lambda adds to its diagonal.
+double tps_kernel(double r) { return -r; }
+
 using Affine = std::pair<Eigen::Matrix3d, Vec3>;  // linear, translation
 
 std::vector<Vec3> sample_points(const TriangleSurface& s, int max_samples) {
@@ -167,8 +171,8 @@ void fit_tps(SurfaceMap& m, const std::vector<Vec3>& centres, const std::vector<
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n + 4, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) {
-      a(i, j) =
-          (centres[static_cast<std::size_t>(i)] - centres[static_cast<std::size_t>(j)]).norm();
+      a(i, j) = tps_kernel(
+          (centres[static_cast<std::size_t>(i)] - centres[static_cast<std::size_t>(j)]).norm());
     }
     a(i, i) += lambda;
     a(i, n) = a(n, i) = 1.0;
@@ -191,7 +195,7 @@ Vec3 SurfaceMap::operator()(const Vec3& x) const {
   if (tps_centres.empty()) return y;
   Vec3 d = tps_affine.col(0) + tps_affine.rightCols<3>() * y;
   for (std::size_t i = 0; i < tps_centres.size(); ++i)
-    d += tps_weights[i] * (y - tps_centres[i]).norm();
+    d += tps_weights[i] * tps_kernel((y - tps_centres[i]).norm());
   return y + d;
 }
 
@@ -203,7 +207,7 @@ double SurfaceMap::volume_scale(const Vec3& x) const {
     for (std::size_t i = 0; i < tps_centres.size(); ++i) {
       const Vec3 r = y - tps_centres[i];
       const double n = r.norm();
-      if (n > 0) g += tps_weights[i] * (r / n).transpose();
+      if (n > 0) g -= tps_weights[i] * (r / n).transpose();  // d/dy of -|y - c|
     }
     j = g * linear;
   }

@@ -47,7 +47,7 @@ struct RegistrationOptions {
 struct SurfaceMap {
   Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();
   Vec3 translation = Vec3::Zero();
-  // Thin-plate spline applied after the affine part: f(y) = y + sum_i w_i |y - c_i|
+  // Thin-plate spline applied after the affine part: f(y) = y - sum_i w_i |y - c_i|
   // + a * [1, y]; empty centres: none.
   std::vector<Vec3> tps_centres;
   std::vector<Vec3> tps_weights;
