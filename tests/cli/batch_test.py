@@ -189,6 +189,39 @@ class BatchCohort(TempDirCase):
         self.assertEqual(done_counts(out), {i: 1 for i in ids if i != "missing"})
 
 
+class BatchTemplate(TempDirCase):
+    def test_template_rows_are_refitted(self):
+        c = os.path.join(os.path.abspath(DATA), "cohort")
+        if not os.path.isdir(c):
+            self.skipTest(f"{c} is absent")
+        t = self.path("template.femesh.json")
+        self.run_ok("project", "new", os.path.join(c, "ControlSample1_R_Lunate.vtk"),
+                    "--element-size", "1.8", "-o", t)
+        self.run_ok("project", "nset", t, "--name", "fixed", "--block-face", "0:u0")
+        manifest = self.path("m.csv")
+        with open(manifest, "w") as f:
+            f.write("id,surface,template\n")
+            f.write(f"injury1,{c}/InjurySample1_R_Lunate.vtk,template.femesh.json\n")
+            f.write(f"phalanx,{os.path.abspath(DATA)}/surfaces/phalanx_index_proximal.vtp,"
+                    "template.femesh.json\n")
+        out = self.path("out")
+        p = femesh("batch", manifest, "-o", out, "--quiet")
+        self.assertEqual(p.returncode, 1, p.stderr)
+        _, rows = read_summary(out)
+        by_id = {r[0]: dict(zip(COLUMNS, r)) for r in rows}
+        self.assertEqual(by_id["injury1"]["status"], "ok", by_id)
+        # A different bone (its size does not matter: the similarity scales): refused.
+        self.assertEqual(by_id["phalanx"]["status"], "failed")
+        self.assertIn("does not fit the template", by_id["phalanx"]["message"])
+        report = load_json(os.path.join(out, "injury1", "injury1.json"))
+        self.assertLess(report["refit"]["residual"]["mean"],
+                        0.03 * report["refit"]["surface_size"])
+        _, nsets = inp_counts(os.path.join(out, "injury1", "injury1.inp"))
+        self.assertTrue(any(n.endswith("_fixed") for n in nsets), nsets)
+        project = load_json(os.path.join(out, "injury1", "injury1.femesh.json"))
+        self.assertTrue(any("re-fitted" in n for n in project["notes"]), project["notes"])
+
+
 class BatchManifestErrors(TempDirCase):
     def write(self, text):
         path = self.path("m.csv")

@@ -9,6 +9,7 @@ femesh_layer(project
   ct_cell_arrays.cpp
   export_project.cpp
   mesh_thumbnail.cpp
+  meshing_option_table.cpp
   project_description.cpp
   project_json.cpp
   refit_project.cpp

@@ -19,6 +19,7 @@
 #include "femesh/project/build_project.hpp"
 #include "femesh/project/export_project.hpp"
 #include "femesh/project/mesh_thumbnail.hpp"
+#include "femesh/project/meshing_option_table.hpp"
 #include "femesh/project/refit_project.hpp"
 #include "femesh/quality/quality_histogram.hpp"
 
