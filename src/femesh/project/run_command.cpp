@@ -114,8 +114,13 @@ std::optional<std::pair<int, int>> wait_any_child() {
 
 std::filesystem::path current_executable() {
   std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path("femesh") : p;
+  std::string p = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  if (ec) return "femesh";
+  // Rebuilt while running: the link names the unlinked file; the new one is
+  // at the same path.
+  const std::string deleted = " (deleted)";
+  if (p.size() > deleted.size() && p.ends_with(deleted)) p.resize(p.size() - deleted.size());
+  return p;
 }
 
 std::string shell_quote(const std::string& s) {
