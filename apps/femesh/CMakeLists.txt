@@ -14,6 +14,8 @@ add_executable(femesh
   cmd_project.cpp
   cmd_project_model.cpp
   cmd_serve.cpp
+  cmd_batch.cpp
+  cmd_project_refit.cpp
   meshing_flags.cpp
   cmd_options.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   femesh::cli::register_project(app);
   femesh::cli::register_materials(app);
   femesh::cli::register_serve(app);
+  femesh::cli::register_batch(app);
   femesh::cli::register_options(app);
   try {
     app.parse(argc, argv);
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "femesh: {} (exit status {}; --allow-invalid accepts it)\n", e.what(),
                femesh::cli::kExitUnacceptableMesh);
     return femesh::cli::kExitUnacceptableMesh;
+  } catch (const femesh::cli::ExitStatus& e) {
+    return e.code;
   } catch (const femesh::InputError& e) {
     fmt::print(stderr, "femesh: error: {}\n", e.what());
     return 1;

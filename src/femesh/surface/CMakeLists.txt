@@ -10,4 +10,5 @@ femesh_layer(surface
   sample_phalanx.cpp
   sample_shapes.cpp
   signed_volume.cpp
+  register_surfaces.cpp
   PRIVATE_LIBS ${VTK_LIBRARIES})
