@@ -15,6 +15,8 @@ packages=(
   libcpp-httplib-dev
   # real tools used by the tests and benchmarks
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
+  # the peer of bench/stage_profile.py: OpenFOAM's blockMesh (../shared/peers)
+  openfoam python3-vtk9
   # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)
   chromium
 )

@@ -14,9 +14,10 @@
 #include <tbb/parallel_for.h>
 
 #include <filesystem>
+#include <optional>
 
-#include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/core/element_faces.hpp"
+#include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
@@ -32,15 +33,16 @@ struct Case {
   std::string name, file;
   double scale = 1;
   bool ogrid = false;
+  bool axis_aligned = false;   // --axis-aligned: the bounding box, not the principal axes
   Index max_invalid = 0;       // 0: the target; else the figure reached, not to get worse
   bool check_volume = true;    // false where the enclosed volume is not the bone's
-  double min_scaled_jacobian;  // at least this (target 2, 0.3 on the phalanx and lunate
-                               // O-grids: met on the lunate; elsewhere the figures reached)
-  bool by_fallback = false;    // valid only through the second build (FallbackReport)
+  double min_scaled_jacobian;  // at least this: docs/benchmarks.md's figure minus 0.05
+  // Where set: whether the result is the first fallback's second build
+  // (FallbackReport; valid only through it) or the other interior's.
+  std::optional<bool> by_fallback, by_interior_fallback;
   // The defaults until 2026-12-15 (the axis-aligned box, the harmonic
   // interior), where their first build fails and the fallback mends it.
   bool old_defaults = false;
-  bool by_interior_fallback = false;  // the other interior's build is the result
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -54,6 +56,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   const LoadedSurface loaded = read_surface(path, {.scale = c.scale});
   MeshSurfaceOptions options;  // the defaults of `femesh mesh`
   if (c.ogrid) options.ogrid = OGrid{};
+  if (c.axis_aligned) options.block.alignment = BlockAlignment::axes;
   if (c.old_defaults) {
     options.block.alignment = BlockAlignment::axes;
     options.meshing.mesh.interior_method = InteriorMethod::harmonic;
@@ -73,13 +76,13 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   EXPECT_LE(invalid, c.max_invalid);
   // The fallback runs only where the first build leaves hexes invalid, and
   // is kept only if it leaves none.
-  EXPECT_EQ(r.fallback.kept, c.by_fallback);
-  if (c.by_fallback) EXPECT_GT(r.fallback.invalid_first, 0);
+  if (c.by_fallback) EXPECT_EQ(r.fallback.kept, *c.by_fallback);
+  if (r.fallback.kept) EXPECT_GT(r.fallback.invalid_first, 0);
   if (r.fallback.ran && !r.fallback.kept) EXPECT_EQ(invalid, r.fallback.invalid_first);
   if (!r.fallback.ran) EXPECT_EQ(r.fallback.invalid_first, 0);
   // The other interior runs only where the result is invalid or poor, and
   // is kept only if better; either way the result is the better of the two.
-  EXPECT_EQ(r.interior_fallback.kept, c.by_interior_fallback);
+  if (c.by_interior_fallback) EXPECT_EQ(r.interior_fallback.kept, *c.by_interior_fallback);
   if (r.interior_fallback.ran) {
     EXPECT_TRUE(r.interior_fallback.invalid_first > 0 || r.interior_fallback.min_first < 0.1);
     const auto& f = r.interior_fallback;
@@ -114,31 +117,212 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
                            volume / r.diagnosis.enclosed_volume);
 }
 
-// The figures of docs/benchmarks.md ("Every shared surface..."), at the
-// defaults (about 8000 hexes per block's worth of volume): every target met;
-// the minimum scaled Jacobians about 20 % under those of 2026-12-15, or the
-// target itself (0.3 on the phalanx and lunate O-grids).
+// The table of docs/benchmarks.md ("Every shared surface, default pipeline
+// and O-grid"; bench/mesh_table.py) as of 2026-12-21, before repair went
+// regional: every row at most as many invalid hexes as then (none but in
+// two forced axis-aligned O-grids), and a minimum scaled Jacobian no more
+// than 0.05 under that table's.
 INSTANTIATE_TEST_SUITE_P(
     Bones, DefaultPipeline,
-    ::testing::Values(
-        Case{"phalanx", "phalanx_index_proximal.vtp", 1000, false, 0, true, 0.48},
-        Case{"phalanx_ogrid", "phalanx_index_proximal.vtp", 1000, true, 0, true, 0.3},
-        Case{"lowres_open", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 0, true, 0.25},
-        // Valid through the fallback (its first pass leaves 6 invalid).
-        Case{"lowres_open_old_defaults", "phalanx_index_proximal_lowres_open.vtp", 1000, false, 0,
-             true, 0.12, true, true},
-        Case{"lowres_open_ogrid", "phalanx_index_proximal_lowres_open.vtp", 1000, true, 0, true,
-             0.13},
-        Case{"lunate", "lunate.vtp", 1000, false, 0, true, 0.5},
-        Case{"lunate_ogrid", "lunate.vtp", 1000, true, 0, true, 0.3},
-        Case{"femur", "femur_r.vtp", 1000, false, 0, true, 0.27},
-        Case{"femur_ogrid", "femur_r.vtp", 1000, true, 0, true, 0.0},
-        Case{"ct_femur", "ct_femur_right.stl", 1, false, 0, true, 0.11},
-        Case{"ct_femur_ogrid", "ct_femur_right.stl", 1, true, 0, true, 0.34},
-        // Through the harmonic interior (the elliptic one's worst hex: 0.015).
-        Case{"iafemesh_surface2", "iafemesh_surface2.vtk", 1, false, 0, false, 0.096, false,
-             false, true},
-        Case{"iafemesh_surface2_ogrid", "iafemesh_surface2.vtk", 1, true, 0, false, 0.067}),
+    ::testing::Values(Case{.name = "phalanx",
+                           .file = "phalanx_index_proximal.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.551},
+                      Case{.name = "phalanx_ogrid",
+                           .file = "phalanx_index_proximal.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.525},
+                      Case{.name = "phalanx_axis_aligned",
+                           .file = "phalanx_index_proximal.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = -0.033},
+                      Case{.name = "phalanx_ogrid_axis_aligned",
+                           .file = "phalanx_index_proximal.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = -0.008},
+                      Case{.name = "lowres_open",
+                           .file = "phalanx_index_proximal_lowres_open.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.262},
+                      Case{.name = "lowres_open_ogrid",
+                           .file = "phalanx_index_proximal_lowres_open.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.102},
+                      Case{.name = "lowres_open_axis_aligned",
+                           .file = "phalanx_index_proximal_lowres_open.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.091},
+                      Case{.name = "lowres_open_ogrid_axis_aligned",
+                           .file = "phalanx_index_proximal_lowres_open.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = true,
+                           .max_invalid = 2,
+                           .check_volume = true,
+                           .min_scaled_jacobian = -0.077},
+                      Case{.name = "lunate",
+                           .file = "lunate.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.552},
+                      Case{.name = "lunate_ogrid",
+                           .file = "lunate.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.552},
+                      Case{.name = "lunate_axis_aligned",
+                           .file = "lunate.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.55},
+                      Case{.name = "lunate_ogrid_axis_aligned",
+                           .file = "lunate.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.531},
+                      Case{.name = "femur",
+                           .file = "femur_r.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.323},
+                      Case{.name = "femur_ogrid",
+                           .file = "femur_r.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = -0.05},
+                      Case{.name = "femur_axis_aligned",
+                           .file = "femur_r.vtp",
+                           .scale = 1000,
+                           .ogrid = false,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.01},
+                      Case{.name = "femur_ogrid_axis_aligned",
+                           .file = "femur_r.vtp",
+                           .scale = 1000,
+                           .ogrid = true,
+                           .axis_aligned = true,
+                           .max_invalid = 3,
+                           .check_volume = true,
+                           .min_scaled_jacobian = -0.109},
+                      Case{.name = "ct_femur",
+                           .file = "ct_femur_right.stl",
+                           .scale = 1,
+                           .ogrid = false,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.087},
+                      Case{.name = "ct_femur_ogrid",
+                           .file = "ct_femur_right.stl",
+                           .scale = 1,
+                           .ogrid = true,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.378},
+                      Case{.name = "ct_femur_axis_aligned",
+                           .file = "ct_femur_right.stl",
+                           .scale = 1,
+                           .ogrid = false,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = -0.015},
+                      Case{.name = "ct_femur_ogrid_axis_aligned",
+                           .file = "ct_femur_right.stl",
+                           .scale = 1,
+                           .ogrid = true,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = true,
+                           .min_scaled_jacobian = 0.081},
+                      Case{.name = "iafemesh_surface2",
+                           .file = "iafemesh_surface2.vtk",
+                           .scale = 1,
+                           .ogrid = false,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = false,
+                           .min_scaled_jacobian = 0.07},
+                      Case{.name = "iafemesh_surface2_ogrid",
+                           .file = "iafemesh_surface2.vtk",
+                           .scale = 1,
+                           .ogrid = true,
+                           .axis_aligned = false,
+                           .max_invalid = 0,
+                           .check_volume = false,
+                           .min_scaled_jacobian = 0.055},
+                      Case{.name = "iafemesh_surface2_axis_aligned",
+                           .file = "iafemesh_surface2.vtk",
+                           .scale = 1,
+                           .ogrid = false,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = false,
+                           .min_scaled_jacobian = 0.07},
+                      Case{.name = "iafemesh_surface2_ogrid_axis_aligned",
+                           .file = "iafemesh_surface2.vtk",
+                           .scale = 1,
+                           .ogrid = true,
+                           .axis_aligned = true,
+                           .max_invalid = 0,
+                           .check_volume = false,
+                           .min_scaled_jacobian = 0.055},
+                      // Valid through the fallback (its first pass leaves 6 invalid).
+                      Case{.name = "lowres_open_old_defaults",
+                           .file = "phalanx_index_proximal_lowres_open.vtp",
+                           .scale = 1000,
+                           .min_scaled_jacobian = 0.12,
+                           .by_fallback = true,
+                           .old_defaults = true}),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -8,6 +8,7 @@ femesh_layer(mesh
   harmonic_nodes.cpp
   hex_barrier_energy.cpp
   hex_region_energy.cpp
+  hex_submesh.cpp
   hexes_within_rings.cpp
   improve_surface_quads.cpp
   insert_boundary_layer.cpp

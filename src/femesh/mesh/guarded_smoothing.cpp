@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 
 #include "femesh/core/hex_convention.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/mesh/hex_submesh.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/node_hex_incidence.hpp"
 #include "femesh/mesh/sharp_edges.hpp"
@@ -50,13 +52,55 @@ bool proven_valid(const std::vector<Vec3>& x, const Hex& h) {
   return min_jacobian_bound(c) > 0;
 }
 
+// guarded_smooth on the poor region only (GuardedSmoothOptions::region_below).
+GuardedSmoothReport guarded_smooth_region(HexMesh& mesh, const SurfaceConstraint* surface,
+                                          const std::vector<std::uint8_t>& fixed,
+                                          const GuardedSmoothOptions& options) {
+  std::vector<double> sj(mesh.hexes.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t h = r.begin(); h != r.end(); ++h)
+                        sj[h] = hex_scaled_jacobian(mesh.nodes, mesh.hexes[h]);
+                    });
+  GuardedSmoothReport report;
+  report.min_scaled_jacobian_before = *std::min_element(sj.begin(), sj.end());
+  report.min_scaled_jacobian_after = report.min_scaled_jacobian_before;
+  const NodeHexIncidence incidence = node_hex_incidence(mesh.num_nodes(), mesh.hexes);
+  const std::vector<Index> region =
+      region_below(sj, {}, options.region_below, options.region_rings, mesh.hexes, incidence);
+  if (region.empty()) return report;
+  HexSubmesh sub = extract_hex_submesh(mesh, incidence, region, fixed);
+  GuardedSmoothOptions whole = options;
+  whole.region_below = std::numeric_limits<double>::infinity();
+  const GuardedSmoothReport r = guarded_smooth(sub.mesh, surface, sub.fixed, whole);
+  write_back(sub, mesh);
+  // Hexes outside the region did not change.
+  double outside = std::numeric_limits<double>::infinity();
+  for (size_t h = 0, q = 0; h < sj.size(); ++h) {
+    if (q < region.size() && region[q] == static_cast<Index>(h)) {
+      ++q;
+      continue;
+    }
+    outside = std::min(outside, sj[h]);
+  }
+  report.sweeps = r.sweeps;
+  report.moves = r.moves;
+  report.search_moves = r.search_moves;
+  report.min_scaled_jacobian_after = std::min(outside, r.min_scaled_jacobian_after);
+  report.region_hexes = static_cast<Index>(region.size());
+  return report;
+}
+
 }  // namespace
 
 GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surface,
                                    const std::vector<std::uint8_t>& fixed,
                                    const GuardedSmoothOptions& options) {
   if (options.sweeps < 0) throw InputError("guarded smoothing", "sweeps must be >= 0");
+  if (options.sweeps > 0 && !mesh.hexes.empty() && std::isfinite(options.region_below))
+    return guarded_smooth_region(mesh, surface, fixed, options);
   GuardedSmoothReport report;
+  report.region_hexes = mesh.num_hexes();
   report.min_scaled_jacobian_before = report.min_scaled_jacobian_after =
       mesh.hexes.empty() ? 0.0 : mesh_min_scaled_jacobian(mesh);
   if (options.sweeps == 0 || mesh.hexes.empty()) return report;

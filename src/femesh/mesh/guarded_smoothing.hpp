@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "femesh/core/hex_mesh.hpp"
@@ -43,6 +44,13 @@ struct GuardedSmoothOptions {
   // Surface nodes search too (sliding on the surface, in its tangent plane),
   // where every hex around them is proven valid.
   bool surface_search = false;
+  // Only where the mesh is poor: the hexes within region_rings node rings of
+  // those whose scaled Jacobian is below region_below, as a mesh of their own
+  // whose border nodes stay (hex_submesh.hpp). Nodes farther away do not move,
+  // so the cost is one pass of checking plus what the poor region costs;
+  // nothing below it: one pass. +infinity: every node, the whole mesh.
+  double region_below = std::numeric_limits<double>::infinity();
+  int region_rings = 2;
 };
 
 struct GuardedSmoothReport {
@@ -51,6 +59,7 @@ struct GuardedSmoothReport {
   Index search_moves = 0;                 // ... of which by the pattern search
   double min_scaled_jacobian_before = 0;  // over the mesh
   double min_scaled_jacobian_after = 0;
+  Index region_hexes = 0;  // the hexes it worked on (all of them without a region)
 };
 
 // Nodes with fixed[n] != 0 stay (fixed may be empty); nodes with

@@ -68,7 +68,7 @@ struct MeshingOptions {
   // and brought the CT femur's volume from 4.6 % to 1.7 % over; 10 sweeps
   // here and 5 for the search below lose at most 0.014 of the final minima at
   // half the cost (docs/benchmarks.md).
-  GuardedSmoothOptions layer_guarded{.sweeps = 10};
+  GuardedSmoothOptions layer_guarded{.sweeps = 10, .region_below = 0.5};
   // Then the worst hexes improved once more with every surface node fixed:
   // the boundary, and so the volume, stay exactly as they are, while the
   // layer's inner nodes and the interior move (hexes below scaled Jacobian
@@ -81,11 +81,15 @@ struct MeshingOptions {
   // to hexes below search_below search for the position that most raises
   // their worst hex (guarded_smoothing.hpp): the barrier energy improves the
   // worst hexes on the whole; this raises the minimum itself.
-  GuardedSmoothOptions interior_search{.sweeps = 5, .search_below = 0.6};
+  GuardedSmoothOptions interior_search{.sweeps = 5, .search_below = 0.6, .region_below = 0.6};
   // Before it, the same search with the surface nodes sliding on the surface
   // (those with every hex around them valid; guarded_smoothing.hpp).
   GuardedSmoothOptions surface_search{
-      .sweeps = 5, .search_below = 0.6, .search_only = true, .surface_search = true};
+      .sweeps = 5,
+      .search_below = 0.6,
+      .search_only = true,
+      .surface_search = true,
+      .region_below = 0.6};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;

@@ -11,6 +11,7 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/hex_region_energy.hpp"
+#include "femesh/mesh/hex_submesh.hpp"
 #include "femesh/mesh/hexes_within_rings.hpp"
 
 namespace femesh {
@@ -330,6 +331,33 @@ void check_input(const HexMesh& mesh, const std::vector<std::uint8_t>& fixed) {
 
 }  // namespace
 
+namespace {
+
+// The whole run on `mesh` (or a submesh of it); `scale`: the work limits'
+// hexes per hex of this mesh (the whole mesh's count over this one's, so a
+// submesh gets the budget the whole mesh would).
+void run_optimizer(HexMesh& mesh, const SurfaceConstraint* surface,
+                   const std::vector<std::uint8_t>& fixed, const OptimizeOptions& options,
+                   double scale, OptimizeReport& report, Summary& before, Summary& after,
+                   double& sum_before, double& sum_after) {
+  OptimizeOptions scaled = options;
+  scaled.untangle_work *= scale;
+  scaled.improve_work *= scale;
+  Optimizer optimizer(mesh, surface, fixed, scaled);
+  before = summarize(optimizer.states());
+  sum_before = before.mean_sj * static_cast<double>(mesh.num_hexes());
+  optimizer.untangle(report);
+  optimizer.improve(report);
+  after = summarize(optimizer.states());
+  sum_after = after.mean_sj * static_cast<double>(mesh.num_hexes());
+}
+
+// Meshes below this many hexes are optimized whole: the region would save
+// little.
+constexpr Index kRegionFrom = 20000;
+
+}  // namespace
+
 OptimizeReport optimize_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
                               const std::vector<std::uint8_t>& fixed,
                               const OptimizeOptions& options) {
@@ -337,19 +365,85 @@ OptimizeReport optimize_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
   check_input(mesh, fixed);
   OptimizeReport report;
   if (mesh.hexes.empty()) return report;
-  Optimizer optimizer(mesh, surface, fixed, options);
-  const Summary before = summarize(optimizer.states());
-  report.invalid_before = before.invalid;
-  report.min_scaled_jacobian_before = before.min_sj;
-  report.mean_scaled_jacobian_before = before.mean_sj;
-  optimizer.untangle(report);
-  optimizer.improve(report);
-  const Summary after = summarize(optimizer.states());
-  report.invalid_after = after.invalid;
-  report.min_scaled_jacobian_after = after.min_sj;
-  report.mean_scaled_jacobian_after = after.mean_sj;
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+  auto finish = [&](const Summary& before, const Summary& after) {
+    report.invalid_before = before.invalid;
+    report.min_scaled_jacobian_before = before.min_sj;
+    report.mean_scaled_jacobian_before = before.mean_sj;
+    report.invalid_after = after.invalid;
+    report.min_scaled_jacobian_after = after.min_sj;
+    report.mean_scaled_jacobian_after = after.mean_sj;
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  };
+  Summary before, after;
+  double sum_before = 0, sum_after = 0;
+  const Index num_hexes = mesh.num_hexes();
+  const bool bounded = options.untangle_rings >= 0 && options.improve_rings >= 0;
+  if (!bounded || num_hexes < kRegionFrom) {
+    run_optimizer(mesh, surface, fixed, options, 1.0, report, before, after, sum_before,
+                  sum_after);
+    return finish(before, after);
+  }
+  // Only where the damage is: one checking pass over every hex, then the
+  // passes on the hexes near the invalid ones and those below improve_below,
+  // as a mesh of their own whose border nodes stay (hex_submesh.hpp). Every
+  // pass's region lies within max(max_rings, improve_rings) rings of them,
+  // and the submesh has two rings more, so each variable sees all its hexes.
+  HexStates all;
+  all.min_coefficient.resize(static_cast<size_t>(num_hexes));
+  all.scaled_jacobian.resize(static_cast<size_t>(num_hexes));
+  tbb::parallel_for(tbb::blocked_range<Index>(0, num_hexes, 1024),
+                    [&](const tbb::blocked_range<Index>& r) {
+                      for (Index h = r.begin(); h != r.end(); ++h) {
+                        const HexCorners x = corners_of(mesh.nodes, mesh.hexes[h]);
+                        const double size = hex_mean_edge(x);
+                        const HexBarrierValue v = hex_validity(x, size > 0 ? 1.0 / size : 1.0);
+                        all.min_coefficient[h] = v.min_coefficient;
+                        all.scaled_jacobian[h] = v.min_scaled_jacobian;
+                      }
+                    });
+  before = summarize(all);
+  std::vector<std::uint8_t> valid(static_cast<size_t>(num_hexes));
+  for (Index h = 0; h < num_hexes; ++h) valid[h] = all.min_coefficient[h] > 0;
+  const bool untangles = before.invalid > 0 && options.max_passes > 0;
+  const double below = options.improve_passes > 0 ? options.improve_below : -2.0;
+  const int rings = std::max(untangles ? std::max(options.max_rings, options.untangle_rings) : 0,
+                             options.improve_rings) +
+                    2;
+  const NodeHexIncidence incidence = node_hex_incidence(mesh.num_nodes(), mesh.hexes);
+  std::vector<Index> region = region_below(all.scaled_jacobian, untangles ? valid : std::vector<std::uint8_t>{},
+                                           below, rings, mesh.hexes, incidence);
+  if (region.empty()) return finish(before, before);
+  if (2 * region.size() > static_cast<size_t>(num_hexes)) {
+    run_optimizer(mesh, surface, fixed, options, 1.0, report, before, after, sum_before,
+                  sum_after);
+    return finish(before, after);
+  }
+  HexSubmesh sub = extract_hex_submesh(mesh, incidence, region, fixed);
+  Summary sub_before, sub_after;
+  double sub_sum_before = 0, sub_sum_after = 0;
+  run_optimizer(sub.mesh, surface, sub.fixed, options,
+                static_cast<double>(num_hexes) / static_cast<double>(region.size()), report,
+                sub_before, sub_after, sub_sum_before, sub_sum_after);
+  write_back(sub, mesh);
+  // The hexes outside the region did not change.
+  Summary outside;
+  outside.min_sj = std::numeric_limits<double>::infinity();
+  double outside_sum = 0;
+  for (Index h = 0, q = 0; h < num_hexes; ++h) {
+    if (q < static_cast<Index>(region.size()) && region[q] == h) {
+      ++q;
+      continue;
+    }
+    outside.invalid += valid[h] ? 0 : 1;
+    outside.min_sj = std::min(outside.min_sj, all.scaled_jacobian[h]);
+    outside_sum += all.scaled_jacobian[h];
+  }
+  after.invalid = outside.invalid + sub_after.invalid;
+  after.min_sj = std::min(outside.min_sj, sub_after.min_sj);
+  after.mean_sj = (outside_sum + sub_sum_after) / static_cast<double>(num_hexes);
+  return finish(before, after);
 }
 
 }  // namespace femesh

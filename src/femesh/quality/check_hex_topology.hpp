@@ -16,7 +16,8 @@
 //
 // Input: mesh.nodes (#N) and mesh.hexes (#H, VTK order); nothing else is read.
 // Throws InputError if a hex refers to a node outside [0, #N).
-// Cost: O(#H log #H) time (sorting 6 #H face keys), O(#H) memory.
+// Cost: O(#H) time (face uses grouped by their smallest node by counting, a
+// dozen per group sorted; likewise hexes), O(#H) memory; parallel.
 #pragma once
 
 #include <array>
