@@ -26,7 +26,8 @@ test: deps build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 bench: deps build
-	./bench/femur_scaling.sh $(BUILD)/femesh
+	/usr/bin/python3 bench/stage_profile.py --femesh $(BUILD)/femesh
+	/usr/bin/python3 bench/quality_vs_vtk.py --femesh $(BUILD)/femesh
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -2,15 +2,19 @@
 """The per-stage profile of docs/benchmarks.md: where `femesh mesh` spends its time.
 
   /usr/bin/python3 bench/stage_profile.py [--femesh build/femesh]
-      [--surface ../shared/data/surfaces/femur_r.vtp] [--scale 1000]
-      [--divisions 22,46,100] [--runs 3] [-- EXTRA femesh mesh args]
+      [--surface SPHERE.stl] [--scale 1] [--divisions 21,46,100] [--runs 3,3,1]
+      [-- EXTRA femesh mesh args]
 
 Runs `femesh mesh SURFACE --scale S --divisions N -o OUT.inp -o OUT.vtu --json`
-under `/usr/bin/time -v` RUNS times per N and prints a Markdown table: one
-column per N (about 10^4, 10^5 and 10^6 hexes with the boundary layer for the
-femur), one row per phase of the JSON's `phases` (seconds, the median over the
-runs), then the hexes, the final invalid count and minimum scaled Jacobian,
-the wall time and the peak resident memory (medians).
+under `/usr/bin/time -v` RUNS times per N (one count per N, or one for all)
+and prints a Markdown table: one column per N (one block of N^3 hexes plus
+the boundary layer's 6 N^2: about 10^4, 10^5 and 10^6 hexes), one row per
+phase of the JSON's `phases` (seconds, the median over the runs), then the
+sum of the phases, the wall time and the peak resident memory (medians), the
+hexes, the final invalid count and minimum scaled Jacobian. Without
+--surface, the unit icosphere of ../shared/peers (stl/icosphere.py 5: 20 480
+triangles), the surface of blockMesh's sphere case, written to a temporary
+folder.
 """
 import argparse
 import json
@@ -55,23 +59,31 @@ def run_once(femesh, surface, scale, n, extra, tmp):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--femesh", default="build/femesh")
-    ap.add_argument("--surface", default="../shared/data/surfaces/femur_r.vtp")
-    ap.add_argument("--scale", type=float, default=1000)
-    ap.add_argument("--divisions", default="22,46,100")
-    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--surface", default="")
+    ap.add_argument("--scale", type=float, default=1)
+    ap.add_argument("--divisions", default="21,46,100")
+    ap.add_argument("--runs", default="3,3,1")
     ap.add_argument("extra", nargs="*")
     a = ap.parse_args()
     sizes = [int(x) for x in a.divisions.split(",")]
+    runs = [int(x) for x in a.runs.split(",")]
+    runs = runs * len(sizes) if len(runs) == 1 else runs
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for n in sizes:
-            results[n] = [run_once(a.femesh, a.surface, a.scale, n, a.extra, tmp)
-                          for _ in range(a.runs)]
+        surface = a.surface
+        if not surface:
+            surface = os.path.join(tmp, "sphere.stl")
+            subprocess.run(["/usr/bin/python3", "../shared/peers/stl/icosphere.py", "5", surface],
+                           check=True, stdout=subprocess.DEVNULL)
+        for n, count in zip(sizes, runs):
+            results[n] = [run_once(a.femesh, surface, a.scale, n, a.extra, tmp)
+                          for _ in range(count)]
     names = [p for p in ORDER if any(p in r["phases"] for rs in results.values() for r in rs)]
     names += sorted({p for rs in results.values() for r in rs for p in r["phases"]}
                     - set(ORDER) - {"total"})
     med = lambda xs: statistics.median(xs)
-    print("| stage | " + " | ".join(f"--divisions {n}" for n in sizes) + " |")
+    print("| stage (s) | " + " | ".join(f"--divisions {n} ({len(results[n])} runs)"
+                                        for n in sizes) + " |")
     print("|---|" + "---|" * len(sizes))
     print("| hexes | " + " | ".join(f"{results[n][0]['hexes']:,}".replace(",", " ")
                                     for n in sizes) + " |")

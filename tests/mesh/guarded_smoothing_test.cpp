@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -73,6 +74,48 @@ TEST(MeshGuardedSmoothing, FixedNodesStayAndAValidMeshStaysValid) {
   EXPECT_TRUE(valid());
   EXPECT_GE(r.min_scaled_jacobian_after, r.min_scaled_jacobian_before);
   for (Index n : g.boundary_nodes()) EXPECT_EQ(m.nodes[n], before[n]);
+}
+
+// With region_below, only the hexes near the poor ones move: every node of a
+// hex farther than region_rings rings from them stays bit for bit, the
+// minimum does not fall, and the poor hexes still gain; a mesh with nothing
+// below the threshold is left as it is.
+TEST(MeshGuardedSmoothing, RegionBelowMovesOnlyNearThePoorHexes) {
+  HexMesh m = jittered_grid(12, 0.05, 5);
+  // One badly placed node near a corner of the grid.
+  const BlockGrid g{{12, 12, 12}};
+  m.nodes[g.node(2, 2, 2)] += Vec3(0.45, 0.4, 0.35);
+  const std::vector<Vec3> before = m.nodes;
+  std::vector<double> sj(m.hexes.size());
+  for (size_t h = 0; h < sj.size(); ++h) sj[h] = hex_scaled_jacobian(m.nodes, m.hexes[h]);
+  const double worst = *std::min_element(sj.begin(), sj.end());
+  ASSERT_LT(worst, 0.5);
+  const GuardedSmoothReport r =
+      guarded_smooth(m, nullptr, {}, {.sweeps = 10, .region_below = 0.5, .region_rings = 1});
+  EXPECT_GT(r.region_hexes, 0);
+  EXPECT_LT(r.region_hexes, m.num_hexes() / 4);
+  EXPECT_GT(r.min_scaled_jacobian_after, worst);
+  EXPECT_DOUBLE_EQ(r.min_scaled_jacobian_after, mesh_min_scaled_jacobian(m));
+  // Nodes of no hex within 2 rings of the poor ones (1 ring, plus the ring
+  // whose nodes are held) did not move.
+  Index far_moved = 0, near_moved = 0;
+  for (Index k = 0; k <= 12; ++k)
+    for (Index j = 0; j <= 12; ++j)
+      for (Index i = 0; i <= 12; ++i) {
+        const Index n = g.node(i, j, k);
+        const bool moved = m.nodes[n] != before[n];
+        const bool far = std::max({std::abs(i - 2), std::abs(j - 2), std::abs(k - 2)}) > 4;
+        (far ? far_moved : near_moved) += moved;
+      }
+  EXPECT_EQ(far_moved, 0);
+  EXPECT_GT(near_moved, 0);
+  // Nothing below the threshold: one pass of checking, no move.
+  const std::vector<Vec3> settled = m.nodes;
+  const GuardedSmoothReport none =
+      guarded_smooth(m, nullptr, {}, {.sweeps = 10, .region_below = r.min_scaled_jacobian_after});
+  EXPECT_EQ(none.region_hexes, 0);
+  EXPECT_EQ(none.moves, 0);
+  EXPECT_EQ(m.nodes, settled);
 }
 
 // The pattern search maximises the worst hex around a node directly: on a

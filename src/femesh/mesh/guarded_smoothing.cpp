@@ -10,8 +10,8 @@
 #include <limits>
 #include <optional>
 
-#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/mesh/hex_submesh.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/node_hex_incidence.hpp"

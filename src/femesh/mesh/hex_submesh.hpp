@@ -22,9 +22,9 @@ namespace femesh {
 
 struct HexSubmesh {
   HexMesh mesh;
-  std::vector<Index> node_of;          // per local node: its index in the whole mesh
-  std::vector<std::uint8_t> fixed;     // per local node: 1 if held (above)
-  std::vector<Index> hex_of;           // per local hex: its index in the whole mesh
+  std::vector<Index> node_of;       // per local node: its index in the whole mesh
+  std::vector<std::uint8_t> fixed;  // per local node: 1 if held (above)
+  std::vector<Index> hex_of;        // per local hex: its index in the whole mesh
 };
 
 // fixed: #N flags or empty.

@@ -67,7 +67,9 @@ struct MeshingOptions {
   // every minimum scaled Jacobian it could (the lunate O-grid's 0.32 -> 0.48)
   // and brought the CT femur's volume from 4.6 % to 1.7 % over; 10 sweeps
   // here and 5 for the search below lose at most 0.014 of the final minima at
-  // half the cost (docs/benchmarks.md).
+  // half the cost (docs/benchmarks.md). Only near the hexes below 0.5 (and
+  // the searches below only near those below 0.6; region_below): the rest of
+  // a mesh costs one pass of checking.
   GuardedSmoothOptions layer_guarded{.sweeps = 10, .region_below = 0.5};
   // Then the worst hexes improved once more with every surface node fixed:
   // the boundary, and so the volume, stay exactly as they are, while the

@@ -381,8 +381,7 @@ OptimizeReport optimize_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
   const Index num_hexes = mesh.num_hexes();
   const bool bounded = options.untangle_rings >= 0 && options.improve_rings >= 0;
   if (!bounded || num_hexes < kRegionFrom) {
-    run_optimizer(mesh, surface, fixed, options, 1.0, report, before, after, sum_before,
-                  sum_after);
+    run_optimizer(mesh, surface, fixed, options, 1.0, report, before, after, sum_before, sum_after);
     return finish(before, after);
   }
   // Only where the damage is: one checking pass over every hex, then the
@@ -412,12 +411,12 @@ OptimizeReport optimize_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
                              options.improve_rings) +
                     2;
   const NodeHexIncidence incidence = node_hex_incidence(mesh.num_nodes(), mesh.hexes);
-  std::vector<Index> region = region_below(all.scaled_jacobian, untangles ? valid : std::vector<std::uint8_t>{},
-                                           below, rings, mesh.hexes, incidence);
+  std::vector<Index> region =
+      region_below(all.scaled_jacobian, untangles ? valid : std::vector<std::uint8_t>{}, below,
+                   rings, mesh.hexes, incidence);
   if (region.empty()) return finish(before, before);
   if (2 * region.size() > static_cast<size_t>(num_hexes)) {
-    run_optimizer(mesh, surface, fixed, options, 1.0, report, before, after, sum_before,
-                  sum_after);
+    run_optimizer(mesh, surface, fixed, options, 1.0, report, before, after, sum_before, sum_after);
     return finish(before, after);
   }
   HexSubmesh sub = extract_hex_submesh(mesh, incidence, region, fixed);

@@ -1,4 +1,5 @@
-// Face and edge structure of a hex mesh by face uses grouped by their smallest node; see check_hex_topology.hpp.
+// Face and edge structure of a hex mesh by face uses grouped by their smallest node; see
+// check_hex_topology.hpp.
 #include "femesh/quality/check_hex_topology.hpp"
 
 #include <tbb/blocked_range.h>
@@ -11,8 +12,8 @@
 #include <functional>
 #include <string>
 
-#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/hex_convention.hpp"
 
 namespace femesh {
 namespace {
@@ -74,12 +75,11 @@ FaceUses sorted_face_uses(const HexMesh& mesh) {
     const auto& k = sorted[u];
     out.uses[fill[k[0]]++] = {{k[1], k[2], k[3]}, static_cast<std::int64_t>(u)};
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, num_nodes, 1024),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t n = r.begin(); n != r.end(); ++n)
-                        std::sort(out.uses.begin() + out.offsets[n],
-                                  out.uses.begin() + out.offsets[n + 1]);
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, num_nodes, 1024), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t n = r.begin(); n != r.end(); ++n)
+          std::sort(out.uses.begin() + out.offsets[n], out.uses.begin() + out.offsets[n + 1]);
+      });
   return out;
 }
 
@@ -105,8 +105,7 @@ std::array<Index, 4> oriented_face(const HexMesh& mesh, std::int64_t hex_face) {
           hex[static_cast<size_t>(corners[2])], hex[static_cast<size_t>(corners[3])]};
 }
 
-std::vector<std::array<Index, 4>> boundary_quads_from_uses(const HexMesh& mesh,
-                                                           const FaceUses& f) {
+std::vector<std::array<Index, 4>> boundary_quads_from_uses(const HexMesh& mesh, const FaceUses& f) {
   std::vector<std::int64_t> boundary;
   for_each_face(f, [&](size_t first, size_t count) {
     if (count == 1) boundary.push_back(f.uses[first].hex_face);
