@@ -17,6 +17,8 @@ packages=(
   pybind11-dev python3-pybind11 python3-dev
   # real tools used by the tests and benchmarks
   calculix-ccx python3-meshio python3-numpy gmsh hyperfine time
+  # the peer of bench/stage_profile.py: OpenFOAM's blockMesh (../shared/peers)
+  openfoam python3-vtk9
   # headless browser: the HTML quality report is opened in it (tests/cli/quality_report_test.py)
   chromium
   # `femesh batch --slurm`: a real single-node Slurm cluster in the tests (scripts/slurm-local.sh)
