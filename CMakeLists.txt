@@ -17,6 +17,19 @@ endif()
 
 option(FEMESH_BUILD_TESTS "Build the test suite" ON)
 option(FEMESH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# `make sanitize` and `make fuzz` (build-sanitize/, clang): AddressSanitizer and
+# UndefinedBehaviorSanitizer on everything, the first UB aborting; with
+# FEMESH_FUZZ the code is also instrumented for libFuzzer and fuzz/ is built.
+option(FEMESH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(FEMESH_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+if(FEMESH_SANITIZE OR FEMESH_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FEMESH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -48,6 +61,9 @@ if(FEMESH_BUILD_TESTS)
 endif()
 if(FEMESH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FEMESH_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 # The editor page, built into ${CMAKE_BINARY_DIR}/web (its CMake files in web-build/).
 add_subdirectory(web ${CMAKE_BINARY_DIR}/web-build)

@@ -3,7 +3,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test bench format clean
+.PHONY: all deps configure build demo test bench format clean sanitize fuzz sanitize-build
 
 all: build
 
@@ -25,6 +25,37 @@ demo: deps build
 test: deps build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
+# `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer (clang, its own
+# build folder), then the unit and integration tests; the browser tests (the
+# editor page's Web.*, Chromium's Cli.QualityReport) are left out. The same
+# build, instrumented for libFuzzer too, holds the fuzz targets: `make fuzz`
+# builds them, makes their seed corpora from ../shared/data and generated
+# files, and runs each for FUZZ_SECONDS (docs/security.md).
+SANITIZE_BUILD ?= build-sanitize
+FUZZ_SECONDS ?= 60
+SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp
+
+$(SANITIZE_BUILD)/build.ninja:
+	@./scripts/install-deps.sh
+	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
+	  -DFEMESH_SANITIZE=ON -DFEMESH_FUZZ=ON -DFEMESH_BUILD_BENCH=OFF -DFEMESH_BUILD_WEB=OFF
+
+sanitize-build: $(SANITIZE_BUILD)/build.ninja
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+sanitize: deps sanitize-build
+	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) --timeout 1800 \
+	  -E '$(SANITIZE_EXCLUDE)'
+
+fuzz: deps $(SANITIZE_BUILD)/build.ninja
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target fuzz_targets femesh
+	./scripts/fuzz-seeds.sh $(SANITIZE_BUILD)
+	$(SANITIZE_ENV) ./scripts/fuzz-run.sh $(SANITIZE_BUILD) $(FUZZ_SECONDS)
+
 bench: deps build
 	./bench/femur_scaling.sh $(BUILD)/femesh
 
@@ -32,4 +63,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)

@@ -2,6 +2,7 @@ add_executable(femesh
   main.cpp
   cli_common.cpp
   mesh_outputs.cpp
+  output_checks.cpp
   option_values.cpp
   cmd_mesh.cpp
   cmd_info.cpp

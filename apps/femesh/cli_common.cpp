@@ -1,5 +1,8 @@
 #include "cli_common.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -23,6 +26,25 @@ std::pair<CLI::Option*, CLI::Option*> add_alignment_flags(CLI::App& app, Alignme
                                       "Align the block with x, y, z (the bounding box)");
   oriented->excludes(aligned);
   return {oriented, aligned};
+}
+
+CLI::Validator element_count_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        std::size_t used = 0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !(value >= 1) || value > 9e15 || value != std::floor(value)) {
+          return "expected a whole number >= 1 (such as 20000000 or 2e7), not \"" + text + "\"";
+        }
+        text = std::to_string(static_cast<std::int64_t>(value));
+        return {};
+      },
+      "COUNT");
 }
 
 PhaseLog make_phase_log(const CommonFlags& flags) {

@@ -40,6 +40,10 @@ std::pair<CLI::Option*, CLI::Option*> add_alignment_flags(CLI::App& app, Alignme
 // A PhaseLog that prints progress on stderr when it is a terminal and not quiet.
 PhaseLog make_phase_log(const CommonFlags& flags);
 
+// For --max-elements: a whole number >= 1, also written as 2e7 (as the README
+// does); the option's text is rewritten to the integer.
+CLI::Validator element_count_validator();
+
 // Warnings always go to stderr (also with --quiet and --json): they name defects.
 void print_warnings(const std::vector<std::string>& warnings);
 

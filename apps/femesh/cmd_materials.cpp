@@ -34,6 +34,7 @@
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/quality_report_html.hpp"
 #include "option_values.hpp"
+#include "output_checks.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -77,6 +78,12 @@ void run_materials(const MaterialsArgs& a) {
     check_writable(o);
   }
   const CtMaterialSettings s = settings_of(a);
+  std::vector<NamedFile> inputs = ends_with(a.input, ".femesh.json")
+                                      ? project_inputs(a.input)
+                                      : std::vector<NamedFile>{{a.input, "the mesh"}};
+  inputs.push_back({a.settings_file, "the settings"});
+  inputs.push_back({s.image, "the CT image"});
+  check_outputs_apart(inputs, named_files(a.outputs, "-o"));
   PhaseLog log = make_phase_log(a.flags);
   std::vector<std::string> warnings;
 

@@ -1,6 +1,8 @@
 // femesh mesh SURFACE -o OUT... : the main job.
 #include <fmt/format.h>
 
+#include <optional>
+
 #include <cmath>
 #include <iostream>
 
@@ -14,6 +16,7 @@
 #include "femesh/surface/read_surface.hpp"
 #include "mesh_outputs.hpp"
 #include "option_values.hpp"
+#include "output_checks.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -23,7 +26,7 @@ struct MeshArgs {
   std::vector<std::string> outputs;
   double scale = 1.0;
   std::string divisions;
-  double element_size = 0;
+  std::optional<double> element_size;  // none: from the default count
   AlignmentFlags alignment;
   double padding = 0;
   int smooth = SmoothOptions{}.iterations;
@@ -47,6 +50,9 @@ struct MeshArgs {
 };
 
 void run_mesh(const MeshArgs& a) {
+  std::vector<NamedFile> outputs = named_files(a.outputs, "-o");
+  for (NamedFile& f : named_files(a.skins, "--skin")) outputs.push_back(std::move(f));
+  check_outputs_apart({{a.surface, "the surface"}}, outputs);
   check_mesh_outputs(a.outputs, a.skins);
   const std::optional<ElementType> element_type = element_type_from_name(a.element_type);
   if (!element_type) {
@@ -61,7 +67,7 @@ void run_mesh(const MeshArgs& a) {
   options.block = {.alignment = a.alignment.value(), .padding = a.padding};
   options.seeds.max_hexes = a.max_elements;
   if (!a.divisions.empty()) options.seeds.divisions = parse_divisions(a.divisions);
-  if (a.element_size != 0) options.seeds.element_size = a.element_size;
+  options.seeds.element_size = a.element_size;  // 0 is refused there, not ignored
   options.meshing.mesh.smooth.iterations = a.smooth;
   options.meshing.mesh.interior.max_iterations = a.interior_smooth;
   const std::optional<InteriorMethod> interior = interior_method_from_name(a.interior);
@@ -211,6 +217,7 @@ void register_mesh(CLI::App& app) {
                   "Leave the faces normal to block axis u, v or w open (a 5-block butterfly)")
       ->needs(ogrid);
   cmd->add_option("--max-elements", args->max_elements, "Refuse meshes with more hexes than this")
+      ->transform(element_count_validator())
       ->capture_default_str();
   add_common_flags(*cmd, args->flags);
   cmd->footer(

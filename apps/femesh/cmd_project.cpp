@@ -1,6 +1,8 @@
 // femesh project new|edit|show|build : a project file (NAME.femesh.json) of a
 // block structure, edited step by step with undo/redo, then meshed.
 #include <fmt/format.h>
+
+#include <optional>
 #include <fmt/ranges.h>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
+#include "output_checks.hpp"
 #include "option_values.hpp"
 
 namespace femesh::cli {
@@ -41,13 +44,14 @@ struct NewArgs {
   AlignmentFlags alignment;
   double padding = 0;
   std::string divisions;
-  double element_size = 0;
+  std::optional<double> element_size;
   std::int64_t max_elements = SeedOptions{}.max_hexes;
   bool force = false;
   CommonFlags flags;
 };
 
 void run_new(const NewArgs& a) {
+  check_outputs_apart({{a.surface, "the surface"}, {a.blocks, "--blocks"}}, {{a.output, "-o"}});
   if (!a.force && fs::exists(a.output)) {
     throw InputError(a.output, "exists; use --force to overwrite it");
   }
@@ -61,7 +65,7 @@ void run_new(const NewArgs& a) {
     SeedOptions seeds;
     seeds.max_hexes = a.max_elements;
     if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
-    if (a.element_size != 0) seeds.element_size = a.element_size;
+    seeds.element_size = a.element_size;
     p = new_project_from_surface(a.surface, a.scale,
                                  {.alignment = a.alignment.value(), .padding = a.padding}, seeds);
   }
@@ -435,6 +439,7 @@ struct BuildArgs {
 };
 
 void run_build(const BuildArgs& a) {
+  check_outputs_apart(project_inputs(a.project), named_files(a.outputs, "-o"));
   if (build_as_model(a.project, a.outputs)) {  // parts and a model: cmd_project_model.cpp
     run_model_build(a.project, a.outputs, a.flags);
     return;
@@ -499,6 +504,7 @@ void register_project(CLI::App& app) {
       ->excludes(div)
       ->excludes(blocks);
   cmd->add_option("--max-elements", na->max_elements, "Refuse more hexes than this")
+      ->transform(element_count_validator())
       ->capture_default_str();
   cmd->add_flag("--force", na->force, "Overwrite an existing project file");
   add_common_flags(*cmd, na->flags);

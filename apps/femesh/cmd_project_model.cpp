@@ -138,7 +138,8 @@ struct ModelArgs {
   int max_increments = 100;
   // parts
   std::string surface_file, divisions, element_type;
-  double scale = 1, padding = 0, element_size = 0;
+  double scale = 1, padding = 0;
+  std::optional<double> element_size;
   AlignmentFlags alignment;
 };
 
@@ -274,7 +275,7 @@ void register_part(CLI::App& project) {
       [](ProjectFile& p, const ModelArgs& a) {
         SeedOptions seeds;
         if (!a.divisions.empty()) seeds.divisions = parse_divisions(a.divisions);
-        if (a.element_size != 0) seeds.element_size = a.element_size;
+        seeds.element_size = a.element_size;
         ProjectFile q = new_project_from_surface(
             a.surface_file, a.scale, {.alignment = a.alignment.value(), .padding = a.padding},
             seeds);

@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "output_checks.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/io/read_hex_mesh.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
@@ -41,6 +42,7 @@ void print_text(const QualityReport& r) {
 
 void run_quality(const QualityArgs& a) {
   // A bad --report path fails before the work, not after it.
+  check_outputs_apart({{a.mesh, "the mesh"}}, {{a.report, "--report"}});
   if (!a.report.empty()) check_writable(a.report);
   PhaseLog log = make_phase_log(a.flags);
   const HexMeshReadResult read =

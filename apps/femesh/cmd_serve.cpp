@@ -7,6 +7,8 @@
 // thread waits for them with sigwait, then stops the server, so the stop runs
 // as ordinary code, not in a signal handler.
 #include <fmt/format.h>
+
+#include <optional>
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
@@ -39,7 +41,7 @@ struct ServeArgs {
   // A new project from a surface:
   double scale = 1.0;
   AlignmentFlags alignment;
-  double element_size = 0;
+  std::optional<double> element_size;
   CommonFlags flags;
 };
 
@@ -57,7 +59,7 @@ fs::path create_project_for_surface(const ServeArgs& a) {
                      "exists; serve it (femesh serve " + project.string() + ") or remove it");
   }
   SeedOptions seeds;
-  if (a.element_size > 0) seeds.element_size = a.element_size;
+  seeds.element_size = a.element_size;
   ProjectFile p =
       new_project_from_surface(surface, a.scale, {.alignment = a.alignment.value()}, seeds);
   p.name = part_name_for_surface(*p.surface);

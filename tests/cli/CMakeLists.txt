@@ -31,3 +31,8 @@ add_test(NAME Cli.Serve
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Serve PROPERTIES TIMEOUT 300)
+
+add_test(NAME Cli.Hardening
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Hardening PROPERTIES TIMEOUT 600)

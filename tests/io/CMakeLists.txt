@@ -3,6 +3,7 @@ femesh_add_test_exe(test_io
   iafemesh_blocks_test.cpp
   project_description_test.cpp
   project_json_test.cpp
+  hostile_project_test.cpp
   project_v2_test.cpp
   read_hex_mesh_test.cpp
   read_inp_test.cpp

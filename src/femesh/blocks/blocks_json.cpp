@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <vector>
@@ -35,6 +36,28 @@ const json* optional_field(const json& j, const std::string& pointer, const char
   if (!j.is_object()) fail(pointer, "expected an object");
   const auto it = j.find(key);
   return it == j.end() || it->is_null() ? nullptr : &*it;
+}
+
+// Refuses keys of an object other than `valid`: a misspelt key ("lockd") would
+// otherwise be dropped without a word.
+void only_keys(const json& j, const std::string& pointer, std::initializer_list<const char*> valid) {
+  if (!j.is_object()) fail(pointer, "expected an object");
+  for (const auto& [key, value] : j.items()) {
+    if (std::none_of(valid.begin(), valid.end(), [&](const char* v) { return key == v; })) {
+      std::string list;
+      for (const char* v : valid) list += (list.empty() ? "" : ", ") + std::string(v);
+      fail(sub(pointer, key), "unknown key; valid: " + list);
+    }
+  }
+}
+
+// Ids index vectors: an id far beyond the number of entries would make a
+// small file allocate gigabytes.
+void check_id_density(std::int64_t id, std::size_t num_entries, const std::string& pointer) {
+  if (static_cast<std::uint64_t>(id) > 64 * static_cast<std::uint64_t>(num_entries) + 4096) {
+    fail(pointer, "id " + std::to_string(id) + " is far beyond the " +
+                      std::to_string(num_entries) + " entries listed");
+  }
 }
 
 double as_double(const json& j, const std::string& pointer) {
@@ -343,7 +366,9 @@ BlockStructure block_structure_from_json(const json& j, const std::string& p) {
   const json& vertices = as_array(field(j, p, "vertices"), pv);
   for (size_t i = 0; i < vertices.size(); ++i) {
     const std::string pi = sub(pv, i);
+    only_keys(vertices[i], pi, {"id", "position", "locked"});
     const VertexId id = as_vertex(field(vertices[i], pi, "id"), sub(pi, "id"));
+    check_id_density(id.value, vertices.size(), sub(pi, "id"));
     if (s.vertices.size() <= static_cast<size_t>(id.value))
       s.vertices.resize(static_cast<size_t>(id.value) + 1);
     auto& slot = s.vertices[static_cast<size_t>(id.value)];
@@ -358,7 +383,9 @@ BlockStructure block_structure_from_json(const json& j, const std::string& p) {
   const json& blocks = as_array(field(j, p, "blocks"), pb);
   for (size_t i = 0; i < blocks.size(); ++i) {
     const std::string pi = sub(pb, i);
+    only_keys(blocks[i], pi, {"id", "vertices"});
     const BlockId id = as_block(field(blocks[i], pi, "id"), sub(pi, "id"));
+    check_id_density(id.value, blocks.size(), sub(pi, "id"));
     if (s.blocks.size() <= static_cast<size_t>(id.value))
       s.blocks.resize(static_cast<size_t>(id.value) + 1);
     auto& slot = s.blocks[static_cast<size_t>(id.value)];
@@ -379,6 +406,7 @@ BlockStructure block_structure_from_json(const json& j, const std::string& p) {
   const json& seeds = as_array(field(j, p, "seeds"), ps);
   for (size_t i = 0; i < seeds.size(); ++i) {
     const std::string pi = sub(ps, i);
+    only_keys(seeds[i], pi, {"edge", "divisions", "grading"});
     const EdgeKey e = as_edge(field(seeds[i], pi, "edge"), sub(pi, "edge"));
     if (!(e.a < e.b)) fail(sub(pi, "edge"), "expected the smaller vertex id first");
     EdgeSeed seed;

@@ -1,5 +1,7 @@
 #include "femesh/blocks/fit_block.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -102,6 +104,16 @@ FittedBlock fit_block(const TriangleSurface& surface, const FitBlockOptions& opt
     }
   }
   block.extent = local.size();
+  // A flat surface (one triangle, a sheet) bounds no volume: say so, rather
+  // than let the seeds fail on a zero-length block edge.
+  const double diagonal = block.extent.norm();
+  if (!(block.extent.minCoeff() > 1e-9 * diagonal)) {
+    throw InputError("surface",
+                     fmt::format("is flat ({} triangles spanning {:.3g} x {:.3g} x {:.3g}): it "
+                                 "encloses no volume to mesh; a closed surface is needed",
+                                 surface.triangles.size(), block.extent[0], block.extent[1],
+                                 block.extent[2]));
+  }
   for (int c = 0; c < 8; ++c) {
     Vec3 p;
     for (int a = 0; a < 3; ++a) p[a] = hex::kCornerUvw[c][a] ? local.max[a] : local.min[a];

@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <new>
 
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/image/image_readers.hpp"
 
 namespace femesh {
@@ -36,19 +38,8 @@ ImageKind kind_of(const std::filesystem::path& path) {
   return ImageKind::unknown;
 }
 
-}  // namespace
-
-bool is_image_path(const std::filesystem::path& path) {
-  return kind_of(path) != ImageKind::unknown;
-}
-
-ImageReadResult read_image_with_report(const std::filesystem::path& path,
-                                       const ImageReadOptions& options) {
+void read_raw(const std::filesystem::path& path, detail::RawImage& raw, ImageReadResult& r) {
   const std::string where = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(where, "no such file or folder");
-  detail::RawImage raw;
-  ImageReadResult r;
   switch (kind_of(path)) {
     case ImageKind::nifti:
       raw = detail::read_nifti(path);
@@ -71,6 +62,28 @@ ImageReadResult read_image_with_report(const std::filesystem::path& path,
                        "unknown image format (valid: .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, or "
                        "a folder of DICOM files)");
   }
+}
+
+}  // namespace
+
+bool is_image_path(const std::filesystem::path& path) {
+  return kind_of(path) != ImageKind::unknown;
+}
+
+ImageReadResult read_image_with_report(const std::filesystem::path& path,
+                                       const ImageReadOptions& options) {
+  const std::string where = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(where, "no such file or folder");
+  if (!std::filesystem::is_directory(path, ec)) check_input_file(path);  // not a FIFO
+  detail::RawImage raw;
+  ImageReadResult r;
+  try {
+    read_raw(path, raw, r);
+  } catch (const std::bad_alloc&) {
+    throw InputError(where, "too large to read: out of memory (its declared size is too big)");
+  }
+  r.file_frame = options.file_frame.value_or(raw.frame_of_file);
   r.file_frame = options.file_frame.value_or(raw.frame_of_file);
   r.image = std::move(raw.image);
   const Mat3 to_lps = frame_change(r.file_frame, Frame::lps);

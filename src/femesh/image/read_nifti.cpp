@@ -11,11 +11,56 @@
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+
 #include "femesh/core/error.hpp"
 #include "femesh/core/vtk_messages.hpp"
 #include "femesh/image/image_readers.hpp"
 
 namespace femesh::detail {
+namespace {
+
+// Refuses dimensions whose voxels the file cannot hold, before VTK allocates
+// them: an uncompressed file must hold them after vox_offset; a gzip file can
+// expand at most about 1032 times (deflate's limit).
+void check_declared_size(const std::filesystem::path& path, vtkNIFTIImageHeader& header) {
+  const std::string where = path.string();
+  long double voxels = 1;
+  std::string dims;
+  const int num_dims = std::clamp(static_cast<int>(header.GetDim(0)), 1, 7);
+  for (int d = 1; d <= num_dims; ++d) {
+    const auto n = header.GetDim(d);
+    if (n < 1) throw InputError(where, "dimension " + std::to_string(d) + " is " + std::to_string(n));
+    voxels *= static_cast<long double>(n);
+    dims += (d > 1 ? "x" : "") + std::to_string(n);
+  }
+  if (voxels > static_cast<long double>(std::numeric_limits<std::int32_t>::max())) {
+    throw InputError(where, "declares " + dims + " voxels, more than 2^31 (a CT image has far fewer)");
+  }
+  const long double bytes = voxels * std::max(1, static_cast<int>(header.GetBitPix())) / 8;
+  std::error_code ec;
+  const auto size = static_cast<long double>(std::filesystem::file_size(path, ec));
+  if (ec) throw InputError(where, "cannot be read: " + ec.message());
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool gzip = name.size() > 3 && name.compare(name.size() - 3, 3, ".gz") == 0;
+  const long double limit = gzip ? size * 1100 : size - static_cast<long double>(header.GetVoxOffset());
+  if (bytes > limit) {
+    throw InputError(where, "declares " + dims + " voxels of " +
+                                std::to_string(header.GetBitPix()) + " bits (" +
+                                std::to_string(static_cast<long long>(bytes)) +
+                                " bytes), more than the file's " +
+                                std::to_string(static_cast<long long>(size)) + " bytes" +
+                                (gzip ? " can expand to" : " hold"));
+  }
+}
+
+}  // namespace
 
 RawImage read_nifti(const std::filesystem::path& path) {
   const std::string where = path.string();
@@ -24,6 +69,9 @@ RawImage read_nifti(const std::filesystem::path& path) {
   vtk_messages.watch(reader);
   if (reader->CanReadFile(path.c_str()) == 0) throw InputError(where, "not a NIfTI file");
   reader->SetFileName(path.c_str());
+  reader->UpdateInformation();  // the header only
+  detail::check_vtk_read(where, vtk_messages, reader->GetErrorCode(), "NIfTI");
+  check_declared_size(path, *reader->GetNIFTIHeader());
   reader->Update();
   detail::check_vtk_read(where, vtk_messages, reader->GetErrorCode(), "NIfTI");
   vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();

@@ -18,6 +18,7 @@
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/atomic_write.hpp"
+#include "femesh/core/check_legacy_vtk.hpp"
 #include "femesh/core/error.hpp"
 
 namespace femesh {
@@ -83,6 +84,7 @@ BlockStructure read_iafemesh_blocks(const std::filesystem::path& path,
                                     const IaFemeshImportOptions& options) {
   const std::string where = path.string();
   if (!std::filesystem::exists(path)) throw InputError(where, "no such file");
+  check_legacy_vtk_file(where);  // every declared size against the bytes present
   const QuietVtk quiet;
   vtkNew<vtkUnstructuredGridReader> reader;
   reader->SetFileName(path.c_str());

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/io/read_inp.hpp"
 #include "femesh/io/read_vtk_hex_mesh.hpp"
 
@@ -17,6 +18,7 @@ HexMeshReadResult read_hex_mesh_with_report(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) throw InputError(where, "file does not exist");
   if (std::filesystem::is_directory(path, ec))
     throw InputError(where, "is a directory, not a file");
+  check_input_file(path);  // a FIFO or device
 
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

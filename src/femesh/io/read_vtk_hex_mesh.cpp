@@ -18,6 +18,7 @@
 #include <cstring>
 #include <string>
 
+#include "femesh/core/check_legacy_vtk.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/core/vtk_messages.hpp"
 
@@ -67,6 +68,7 @@ vtkSmartPointer<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path
     throw_if_failed(where, vtk_messages, reader);
     return reader->GetOutput();
   }
+  check_legacy_vtk_file(where);  // every declared size against the bytes present
   vtkNew<vtkUnstructuredGridReader> reader;
   reader->SetFileName(path.c_str());
   if (reader->IsFileUnstructuredGrid() == 0) {

@@ -190,7 +190,8 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
     throw InputError("seeds",
                      fmt::format("the mesh would have {} hexes ({} in the blocks, {} in the "
                                  "boundary layer), over the limit of {} (about {:.1f} GB of "
-                                 "memory); use --max-elements to raise it, or coarsen the seeds",
+                                 "memory); raise the limit (femesh mesh --max-elements; a project's "
+                                 "meshing \"max_elements\"), or coarsen the seeds",
                                  blocks + layer, blocks, layer, options.max_hexes,
                                  static_cast<double>(blocks + layer) * 250e-9));
   }

@@ -48,13 +48,18 @@ MeshingOptions project_meshing_options(const nlohmann::json& meshing, const std:
         throw InputError(where + "#/meshing/boundary_layer", "expected true or false");
       }
       o.boundary_layer = v.get<bool>();
+    } else if (key == "max_elements") {
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 1) {
+        throw InputError(where + "#/meshing/max_elements", "expected an integer >= 1");
+      }
+      o.max_hexes = v.get<std::int64_t>();
     } else if (key == "optimize") {
       if (!v.is_boolean()) throw InputError(where + "#/meshing/optimize", "expected true or false");
       o.optimize = v.get<bool>();
     } else {
       throw InputError(where + "#/meshing/" + key,
                        "unknown meshing option; valid: smooth, interior, interior_smooth, "
-                       "untangle, guarded_smooth, optimize, boundary_layer");
+                       "untangle, guarded_smooth, optimize, boundary_layer, max_elements");
     }
   }
   return o;

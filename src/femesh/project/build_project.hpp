@@ -19,6 +19,7 @@
 //   "boundary_layer"  bool, pillow the fitted mesh: one layer of hexes along the
 //                     surface, then untangle and optimize again (default true;
 //                     surface only; mesh_block_structure.hpp)
+//   "max_elements"    int >= 1, refuse meshes with more hexes (default 20000000)
 // Unknown keys are refused, naming them and the valid ones.
 //
 // Errors (InputError): a missing or unreadable surface (naming the file), bad

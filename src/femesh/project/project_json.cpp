@@ -9,6 +9,7 @@
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/image/ct_materials_json.hpp"
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
@@ -197,6 +198,8 @@ ProjectFile project_from_json(const json& j, const std::string& where) {
 
 ProjectFile read_project(const std::filesystem::path& path) {
   const std::string where = path.string();
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) check_input_file(path);  // not a FIFO: it would block
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, "cannot open the project file");
   std::stringstream text;

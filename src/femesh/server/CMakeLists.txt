@@ -9,6 +9,6 @@ femesh_layer(server
   web_files.cpp)
 # ... and the HTTP layer over them, a library of its own: only it, the CLI and
 # the server's tests link cpp-httplib.
-add_library(femesh_http STATIC http_server.cpp)
+add_library(femesh_http STATIC http_server.cpp bounded_http_server.cpp)
 target_compile_options(femesh_http PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(femesh_http PUBLIC femesh_server PRIVATE httplib::httplib)

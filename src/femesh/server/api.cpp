@@ -88,7 +88,9 @@ bool body_bool(const json& body, const std::string& key) {
 ApiResponse json_response(const json& j, int status = 200) {
   ApiResponse r;
   r.status = status;
-  r.body = j.dump();
+  // A message may quote a client's bytes that are not UTF-8 (a path, a query
+  // value): they are replaced (U+FFFD) rather than failing the reply.
+  r.body = j.dump(-1, ' ', false, json::error_handler_t::replace);
   return r;
 }
 
@@ -450,15 +452,42 @@ bool is_json_content_type(const std::string& content_type) {
   return t == "application/json";
 }
 
+// Refuses a string (value or key) longer than kMaxStringBytes anywhere in the
+// body: no field of the API needs more (a path is at most PATH_MAX), and an
+// unbounded one (a 15 MiB "gesture") would be saved and rewritten forever.
+void check_string_lengths(const json& j, const std::string& where) {
+  auto too_long = [](const std::string& s) { return s.size() > kMaxStringBytes; };
+  if (j.is_string()) {
+    if (too_long(j.get_ref<const std::string&>())) {
+      throw InputError(where, fmt::format("a string of {} bytes, over the limit of {}",
+                                          j.get_ref<const std::string&>().size(),
+                                          kMaxStringBytes));
+    }
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      if (too_long(key)) {
+        throw InputError(where, fmt::format("a key of {} bytes, over the limit of {}",
+                                            key.size(), kMaxStringBytes));
+      }
+      check_string_lengths(value, where + "/" + key);
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      check_string_lengths(j[i], where + "/" + std::to_string(i));
+    }
+  }
+}
+
 json parse_body(const ApiRequest& r) {
   if (r.body.empty()) return json::object();
   json j;
   try {
     j = json::parse(r.body);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error; out_of_range for 1e999
     throw InputError("body", std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw InputError("body", "expected a JSON object");
+  check_string_lengths(j, "body#");
   return j;
 }
 
@@ -545,6 +574,12 @@ ApiResponse handle_api(EditorSession& session, const ApiRequest& request, const 
         415, "Content-Type: \"" + request.content_type + "\"; expected application/json");
   }
   try {
+    for (const auto& [key, value] : request.query) {
+      if (key.size() > kMaxStringBytes || value.size() > kMaxStringBytes) {
+        throw InputError("query", fmt::format("a parameter over the limit of {} bytes",
+                                              kMaxStringBytes));
+      }
+    }
     const json body = takes_body ? parse_body(request) : json::object();
     if (!takes_body && !request.body.empty()) {
       throw InputError("body", request.method + " takes no body");
@@ -552,6 +587,10 @@ ApiResponse handle_api(EditorSession& session, const ApiRequest& request, const 
     return route->handler(session, request, body);
   } catch (const InputError& e) {
     return error_response(400, e.what());
+  } catch (const json::exception& e) {
+    // A body field of the wrong JSON type or range where a reader asked for
+    // another (a string for a number, 1e300 for an int): the client's error.
+    return error_response(400, std::string("body: ") + e.what());
   } catch (const std::bad_alloc&) {
     return error_response(500, "internal error: out of memory");
   } catch (const std::exception& e) {

@@ -33,7 +33,9 @@
 // (with Allow), 413 for a body over limits.max_body_bytes, 415 for a POST or
 // PUT whose Content-Type is not application/json (a cross-site page cannot
 // send that without the browser asking first, which this server never
-// allows), 500 for a bug (the message says "internal error"). Unknown query
+// allows), 500 for a bug (the message says "internal error"). A string over
+// kMaxStringBytes anywhere in a body or query is a 400; so is a number JSON
+// cannot hold (1e999) or bytes that are not UTF-8. Unknown query
 // parameters and body keys are refused (400), as the project reader does.
 // Thread safety: as EditorSession's; handle_api may run on many threads.
 #pragma once
@@ -47,6 +49,9 @@
 #include "femesh/server/editor_session.hpp"
 
 namespace femesh {
+
+// The longest string (value or key) a JSON body or a query parameter may hold.
+inline constexpr std::size_t kMaxStringBytes = 4096;
 
 struct ApiRequest {
   std::string method;                        // "GET", "POST", "PUT", ...

@@ -5,12 +5,17 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <optional>
+#include <string_view>
 #include <atomic>
 #include <chrono>
 #include <thread>
 
 #include "femesh/core/error.hpp"
 #include "femesh/server/api.hpp"
+#include "femesh/server/bounded_http_server.hpp"
 #include "femesh/server/safe_path.hpp"
 #include "femesh/server/web_files.hpp"
 
@@ -18,20 +23,83 @@ namespace femesh {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+std::string lowercase_ascii(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool all_digits(std::string_view s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+}
+
+// Four decimal octets 0..255, nothing else: "127.0.0.1" yes, "127.0.0.1.evil" no.
+std::optional<std::array<int, 4>> ipv4_octets(std::string_view s) {
+  std::array<int, 4> octets{};
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t dot = k < 3 ? s.find('.') : s.size();
+    if (dot == std::string_view::npos) return std::nullopt;
+    const std::string_view part = s.substr(0, dot);
+    if (!all_digits(part) || part.size() > 3) return std::nullopt;
+    octets[k] = std::stoi(std::string(part));
+    if (octets[k] > 255) return std::nullopt;
+    s = k < 3 ? s.substr(dot + 1) : std::string_view{};
+  }
+  return octets;
+}
+
+// A bracketed IPv6 literal, "[...]" of hex digits, colons and dots only.
+bool is_ipv6_literal(std::string_view s) {
+  if (s.size() < 4 || s.front() != '[' || s.back() != ']') return false;
+  return std::all_of(s.begin() + 1, s.end() - 1, [](unsigned char c) {
+    return std::isxdigit(c) != 0 || c == ':' || c == '.';
+  });
+}
+
+}  // namespace
+
 bool is_loopback_host(const std::string& host) {
-  return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
+  const std::string h = lowercase_ascii(host);
+  if (h == "localhost" || h == "::1" || h == "[::1]") return true;
+  const auto octets = ipv4_octets(h);
+  return octets && (*octets)[0] == 127;
+}
+
+std::optional<std::string> host_header_name(const std::string& header) {
+  std::string name = header;
+  std::string port;
+  if (!name.empty() && name.front() == '[') {
+    const std::size_t close = name.find(']');
+    if (close == std::string::npos) return std::nullopt;
+    port = name.substr(close + 1);
+    name = name.substr(0, close + 1);
+  } else if (const std::size_t colon = name.find(':'); colon != std::string::npos) {
+    port = name.substr(colon);
+    name = name.substr(0, colon);
+  }
+  if (!port.empty() && !(port.front() == ':' && all_digits(std::string_view(port).substr(1)))) {
+    return std::nullopt;
+  }
+  if (name.empty()) return std::nullopt;
+  return lowercase_ascii(name);
+}
+
+bool is_allowed_host_header(const std::string& header, const std::string& bound_host) {
+  const std::optional<std::string> name = host_header_name(header);
+  if (!name) return false;
+  if (is_loopback_host(*name)) return true;
+  const std::string bound = lowercase_ascii(bound_host);
+  if (*name == bound || *name == "[" + bound + "]") return true;
+  // Bound to every address: any IP literal names this machine, and a literal
+  // cannot be rebound (DNS rebinding needs a name). Names are still refused.
+  if (bound == "0.0.0.0" || bound == "::") return ipv4_octets(*name) || is_ipv6_literal(*name);
+  return false;
 }
 
 namespace {
-
-// The host name of a Host header: "localhost:8080" -> "localhost", "[::1]:80" -> "[::1]".
-std::string host_name_of(const std::string& header) {
-  if (!header.empty() && header.front() == '[') {
-    const std::size_t close = header.find(']');
-    return close == std::string::npos ? header : header.substr(0, close + 1);
-  }
-  return header.substr(0, header.find(':'));
-}
 
 // cpp-httplib compresses a reply whose Content-Type is exactly one of a list
 // (text/*, application/json, application/javascript, ...) when the request
@@ -64,13 +132,14 @@ struct HttpServer::Impl {
   EditorSession& session;
   HttpServerOptions options;
   std::optional<fs::path> web_dir;
-  httplib::Server server;
+  BoundedServer server;
   int port = -1;
   std::atomic<bool> stop_requested{false};
   std::atomic<bool> run_entered{false};
   std::atomic<bool> run_finished{false};
 
-  Impl(EditorSession& s, const HttpServerOptions& o) : session(s), options(o) {}
+  Impl(EditorSession& s, const HttpServerOptions& o)
+      : session(s), options(o), server(o.connections) {}
 };
 
 HttpServer::HttpServer(EditorSession& session, const HttpServerOptions& options)
@@ -87,11 +156,12 @@ HttpServer::HttpServer(EditorSession& session, const HttpServerOptions& options)
   });
   s.set_default_headers({{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}});
 
-  const bool loopback = is_loopback_host(options.host);
-  s.set_pre_routing_handler([loopback](const httplib::Request& req, httplib::Response& res) {
-    if (loopback && !is_loopback_host(host_name_of(req.get_header_value("Host")))) {
+  s.set_pre_routing_handler([host = options.host](const httplib::Request& req,
+                                                  httplib::Response& res) {
+    if (!is_allowed_host_header(req.get_header_value("Host"), host)) {
       send(res, error_response(403, "Host: \"" + req.get_header_value("Host") +
-                                        "\" is not this machine's loopback name"));
+                                        "\" is not this server's address (a loopback address, "
+                                        "localhost, or the --host it listens on)"));
       return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;

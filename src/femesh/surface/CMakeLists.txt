@@ -4,6 +4,7 @@ femesh_layer(surface
   closest_point_index.cpp
   diagnose_surface.cpp
   orient_outward.cpp
+  read_ply.cpp
   read_surface.cpp
   sample_phalanx.cpp
   signed_volume.cpp

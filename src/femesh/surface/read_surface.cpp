@@ -8,7 +8,6 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
@@ -23,8 +22,12 @@
 #include <limits>
 #include <string>
 
+#include "femesh/core/check_legacy_vtk.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/core/vtk_messages.hpp"
+#include "femesh/surface/polygon_soup.hpp"
+#include "femesh/surface/read_ply.hpp"
 
 namespace femesh {
 namespace {
@@ -32,11 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kSupported = ".stl, .obj, .ply, .vtk, .vtp";
-
-struct PolygonSoup {
-  std::vector<Vec3> points;
-  std::vector<std::vector<Index>> polygons;
-};
 
 std::string lowercase(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
@@ -213,6 +211,12 @@ PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data) {
   return soup;
 }
 
+std::string read_whole_file(const std::string& where) {
+  std::ifstream in(where, std::ios::binary);
+  if (!in) throw InputError(where, "cannot be opened for reading");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   const std::string where = path.string();
   if (extension == ".stl") return read_stl(where);
@@ -220,16 +224,52 @@ PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   if (extension == ".obj") {
     data = run_reader<vtkOBJReader>(where, "Wavefront OBJ");
   } else if (extension == ".ply") {
-    data = run_reader<vtkPLYReader>(where, "PLY");
+    return read_ply(where, read_whole_file(where));
   } else if (extension == ".vtp") {
     data = run_reader<vtkXMLPolyDataReader>(where, "VTK XML polydata");
   } else if (extension == ".vtk") {
+    check_legacy_vtk_file(where);  // every declared size against the bytes present
     data = run_reader<vtkGenericDataObjectReader>(where, "legacy VTK");
   } else {
     throw InputError(where, "unknown surface format \"" + path.extension().string() +
                                 "\" (supported: " + kSupported + ")");
   }
   return soup_from_dataset(where, data);
+}
+
+// Coordinates so small (or large) that products of three edge lengths, as the
+// quality measures take, under- or overflow double precision: at 1e-30 every
+// scaled Jacobian came out -1 while the report said "invalid 0".
+void check_extent(const std::string& where, const std::vector<Vec3>& points, double scale) {
+  if (points.empty()) return;
+  Vec3 lo = points.front();
+  Vec3 hi = lo;
+  for (const Vec3& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double span = (hi - lo).norm();
+  const double far = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+  if (span < 1e-6 || span > 1e9 || far > 1e12) {
+    throw InputError(where, "its points span " + format_number(span) + " (scale " +
+                                format_number(scale) + "), reaching " + format_number(far) +
+                                " from the origin: outside 1e-6 .. 1e9, which femesh meshes in "
+                                "double precision; use --scale to bring it to millimetres");
+  }
+}
+
+// OBJ counts vertices from 1 (VTK makes index 0 into -1): name the file's index.
+void check_obj_indices(const std::string& where, const PolygonSoup& soup) {
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    for (const Index id : soup.polygons[f]) {
+      if (id < 0 || static_cast<std::size_t>(id) >= soup.points.size()) {
+        throw InputError(where, "face " + std::to_string(f + 1) + " refers to vertex " +
+                                    std::to_string(std::int64_t{id} + 1) +
+                                    ", not one of the " + std::to_string(soup.points.size()) +
+                                    " vertices (OBJ counts them from 1)");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -243,6 +283,7 @@ LoadedSurface read_surface(const fs::path& path, const ReadSurfaceOptions& optio
   const fs::file_status status = fs::status(path, error);
   if (!fs::exists(status)) throw InputError(where, "no such file");
   if (fs::is_directory(status)) throw InputError(where, "is a directory, not a surface file");
+  check_input_file(path);  // a FIFO would block the read forever
   const std::string extension = lowercase(path.extension().string());
   if (extension.empty()) {
     throw InputError(
@@ -250,6 +291,7 @@ LoadedSurface read_surface(const fs::path& path, const ReadSurfaceOptions& optio
   }
 
   PolygonSoup soup = read_soup(path, extension);
+  if (extension == ".obj") check_obj_indices(where, soup);
   for (std::size_t i = 0; i < soup.points.size(); ++i) {
     const Vec3& p = soup.points[i];
     if (!p.allFinite()) {
@@ -265,6 +307,7 @@ LoadedSurface read_surface(const fs::path& path, const ReadSurfaceOptions& optio
   if (options.scale != 1.0) {
     for (auto& p : soup.points) p *= options.scale;
   }
+  check_extent(where, soup.points, options.scale);
 
   CleanedSurface cleaned;
   try {

@@ -4,9 +4,11 @@
 //   .stl  binary (checked and read here: 80-byte header, uint32 count, 50 bytes
 //         a triangle; the size must match exactly) or ASCII ("solid ...", read
 //         by vtkSTLReader);
-//   .obj  Wavefront (vtkOBJReader);   .ply  Stanford (vtkPLYReader);
-//   .vtk  legacy VTK: polydata or any dataset of surface cells, such as an
-//         unstructured grid of triangles (vtkGenericDataObjectReader);
+//   .obj  Wavefront (vtkOBJReader);
+//   .ply  Stanford, ASCII or binary (read_ply.hpp: every count checked first);
+//   .vtk  legacy VTK: polydata or an unstructured grid of surface cells,
+//         checked by check_legacy_vtk (core/) first, then read by
+//         vtkGenericDataObjectReader;
 //   .vtp  VTK XML polydata (vtkXMLPolyDataReader).
 // Triangles, quads, polygons, pixels and triangle strips are read; vertices and
 // lines are ignored; volume cells are an error.

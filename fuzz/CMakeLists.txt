@@ -1,0 +1,29 @@
+# libFuzzer targets (make fuzz): configured only with FEMESH_FUZZ=ON and clang,
+# in build-sanitize/ (the library there is instrumented with
+# -fsanitize=fuzzer-no-link,address,undefined; these link -fsanitize=fuzzer).
+# Each links only the layer it reads with. Seeds: scripts/fuzz-seeds.sh; runs:
+# scripts/fuzz-run.sh; docs/security.md.
+set(femesh_fuzz_targets "")
+# femesh_fuzz(NAME SOURCE LIBRARY [FORMAT]): the target fuzz_NAME.
+function(femesh_fuzz name source library)
+  add_executable(fuzz_${name} ${source})
+  if(ARGC GREATER 3)
+    target_compile_definitions(fuzz_${name} PRIVATE FEMESH_FUZZ_FORMAT="${ARGV3}")
+  endif()
+  target_link_libraries(fuzz_${name} PRIVATE ${library})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set(femesh_fuzz_targets ${femesh_fuzz_targets} fuzz_${name} PARENT_SCOPE)
+endfunction()
+
+foreach(format stl obj ply vtk vtp)
+  femesh_fuzz(${format} fuzz_surface.cpp femesh_surface ${format})
+endforeach()
+femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp femesh_io vtk)
+femesh_fuzz(nii fuzz_image.cpp femesh_image nii)
+femesh_fuzz(mha fuzz_image.cpp femesh_image mha)
+femesh_fuzz(nrrd fuzz_image.cpp femesh_image nrrd)
+femesh_fuzz(dicom fuzz_image.cpp femesh_image dcm)
+femesh_fuzz(project_json fuzz_project_json.cpp femesh_project)
+femesh_fuzz(handle_api fuzz_handle_api.cpp femesh_server)
+target_include_directories(fuzz_handle_api PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_custom_target(fuzz_targets DEPENDS ${femesh_fuzz_targets})

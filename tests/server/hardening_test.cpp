@@ -1,0 +1,199 @@
+// The server against a hostile page and hostile clients (issue 20): DNS
+// rebinding (Host headers that only start like a loopback address), client
+// errors that used to be 500s (1e999, bytes that are not UTF-8), unbounded
+// strings, and slow or idle connections that used to hold every thread.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "femesh/server/api.hpp"
+#include "femesh/server/http_server.hpp"
+#include "server_test_support.hpp"
+
+namespace femesh {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::ServerTempDir;
+using Clock = std::chrono::steady_clock;
+
+TEST(ServerHardening, HostHeadersAreWholeTokens) {
+  for (const char* ok : {"127.0.0.1", "127.0.0.1:8080", "127.1.2.3:1", "localhost",
+                         "LocalHost:80", "[::1]", "[::1]:8080"}) {
+    EXPECT_TRUE(is_allowed_host_header(ok, "127.0.0.1")) << ok;
+  }
+  for (const char* bad :
+       {"127.0.0.1.attacker.example", "127.0.0.1.attacker.example:8080", "127.evil.example",
+        "localhost.attacker.example", "attacker.example", "127.0.0.256", "127.0.0", "127.0.0.1:",
+        "127.0.0.1:80x", "127.0.0.1:80:81", "[::1", "[::1]x", "", ":8080", "10.0.0.1",
+        "127.0.0.01111"}) {
+    EXPECT_FALSE(is_allowed_host_header(bad, "127.0.0.1")) << bad;
+  }
+  // What --host names is accepted; on 0.0.0.0 any IP literal, never a name.
+  EXPECT_TRUE(is_allowed_host_header("femesh-box:8080", "femesh-box"));
+  EXPECT_FALSE(is_allowed_host_header("femesh-box.attacker.example", "femesh-box"));
+  EXPECT_TRUE(is_allowed_host_header("192.168.1.5:8080", "0.0.0.0"));
+  EXPECT_FALSE(is_allowed_host_header("rebind.attacker.example:8080", "0.0.0.0"));
+  EXPECT_FALSE(is_loopback_host("127.0.0.1.attacker.example"));
+  EXPECT_TRUE(is_loopback_host("127.0.0.1"));
+}
+
+// A client error is a 400 with a JSON message, and changes nothing.
+void expect_400(EditorSession& s, const ApiRequest& request, const std::string& where) {
+  const std::string file = test::read_bytes(s.project_path());
+  const std::uint64_t revision = s.revision();
+  const ApiResponse r = handle_api(s, request);
+  EXPECT_EQ(r.status, 400) << request.path << " -> " << r.body;
+  const json j = json::parse(r.body, nullptr, false);
+  ASSERT_TRUE(j.is_object() && j.contains("error")) << r.body;
+  EXPECT_EQ(j["error"].get<std::string>().substr(0, where.size()), where) << r.body;
+  EXPECT_EQ(test::read_bytes(s.project_path()), file);
+  EXPECT_EQ(s.revision(), revision);
+}
+
+TEST(ServerHardening, ClientErrorsAre400NotInternalErrors) {
+  ServerTempDir dir;
+  EditorSession session(test::write_block_project(dir.root()));
+  auto edit = [](const std::string& body) { return make_api_request("POST", "/api/edit", body); };
+  expect_400(session, edit(R"({"type": "move_vertex", "vertex": 0, "by": [1e999, 0, 0]})"),
+             "body: not valid JSON");
+  expect_400(session, edit("{\"type\": \"lock_vertex\", \"vertex\": 0, \"gesture\": \"\xff\xfe\"}"),
+             "body: not valid JSON");
+  expect_400(session, edit(R"({"type": "move_vertex", "vertex": "zero", "by": [1, 0, 0]})"), "");
+  expect_400(session, edit(R"({"type": "move_vertex", "vertex": 1e300, "by": [1, 0, 0]})"), "");
+  // Bytes that are not UTF-8 in a query value or a path: quoted in valid JSON.
+  expect_400(session, make_api_request("GET", "/api/history?part=%ff%fe"), "part");
+  const ApiResponse r = handle_api(session, make_api_request("GET", "/api/no%ffthing"));
+  EXPECT_EQ(r.status, 404);
+  EXPECT_FALSE(json::parse(r.body, nullptr, false).is_discarded()) << r.body;
+}
+
+TEST(ServerHardening, StringFieldsAreBounded) {
+  ServerTempDir dir;
+  EditorSession session(test::write_block_project(dir.root()));
+  const std::string huge(kMaxStringBytes + 1, 'g');
+  expect_400(session,
+             make_api_request("POST", "/api/edit",
+                              json{{"type", "lock_vertex"}, {"vertex", 0}, {"gesture", huge}}.dump()),
+             "body#/gesture");
+  expect_400(session, make_api_request("POST", "/api/save", json{{"path", huge}}.dump()),
+             "body#/path");
+  expect_400(session, make_api_request("PUT", "/api/model", json{{huge, 1}}.dump()), "body#");
+  expect_400(session, make_api_request("GET", "/api/mesh?part=" + huge), "query");
+  // At the limit it is accepted.
+  const std::string fits(kMaxStringBytes, 'g');
+  EXPECT_EQ(test::post(session, "/api/edit",
+                       {{"type", "lock_vertex"}, {"vertex", 0}, {"gesture", fits}})
+                .status,
+            200);
+}
+
+class RunningServer {
+ public:
+  RunningServer(EditorSession& session, const HttpServerOptions& options)
+      : server_(session, options), thread_([this] { server_.run(); }) {
+    const auto give_up = Clock::now() + std::chrono::seconds(10);
+    while (!server_.running() && Clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  ~RunningServer() {
+    server_.stop();
+    thread_.join();
+  }
+  HttpServer& server() { return server_; }
+
+ private:
+  HttpServer server_;
+  std::thread thread_;
+};
+
+TEST(ServerHardening, ARebindingHostIsRefusedOverTheWire) {
+  ServerTempDir dir;
+  const fs::path file = test::write_block_project(dir.root());
+  EditorSession session(file);
+  RunningServer running(session, {.host = "127.0.0.1", .port = 0});
+  const std::string port = std::to_string(running.server().port());
+  const std::string before = test::read_bytes(file);
+  httplib::Client client("127.0.0.1", running.server().port());
+  const httplib::Headers evil = {{"Host", "127.0.0.1.attacker.example:" + port}};
+  auto r = client.Post("/api/edit", evil, R"({"type": "lock_vertex", "vertex": 0})",
+                       "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 403);
+  r = client.Get("/api/export", evil);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 403);
+  EXPECT_EQ(test::read_bytes(file), before);
+  r = client.Get("/api/project", {{"Host", "127.0.0.1:" + port}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
+int connect_to(int port) {
+  const int sock = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(sock, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    ::close(sock);
+    return -1;
+  }
+  return sock;
+}
+
+// True once the server has closed `sock` (a read returns 0 or fails).
+bool closed_by_server(int sock) {
+  char byte = 0;
+  timeval tv{.tv_sec = 0, .tv_usec = 200'000};
+  ::setsockopt(sock, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  const ssize_t n = ::recv(sock, &byte, 1, 0);
+  return n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK);
+}
+
+TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
+  ServerTempDir dir;
+  EditorSession session(test::write_block_project(dir.root()));
+  HttpServerOptions options{.host = "127.0.0.1", .port = 0};
+  options.connections.request_read_deadline = std::chrono::milliseconds(1500);
+  options.connections.idle_timeout = std::chrono::milliseconds(1000);
+  RunningServer running(session, options);
+  const int port = running.server().port();
+
+  // 12 clients that trickle a request one byte at a time, and 20 that are idle.
+  std::vector<int> slow, idle;
+  for (int i = 0; i < 12; ++i) slow.push_back(connect_to(port));
+  for (int i = 0; i < 20; ++i) idle.push_back(connect_to(port));
+  const std::string request = "GET /api/project HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Pad: ";
+  for (int round = 0; round < 3; ++round) {
+    for (int sock : slow) ASSERT_EQ(::send(sock, &request[round], 1, MSG_NOSIGNAL), 1);
+    // Meanwhile an honest client is served at once.
+    const auto start = Clock::now();
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(5, 0);
+    const auto r = client.Get("/api/project");
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    ASSERT_TRUE(r) << httplib::to_string(r.error());
+    EXPECT_EQ(r->status, 200);
+    EXPECT_LT(seconds, 0.5) << "round " << round;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  // Past the deadline (1.5 s for a request, 1 s idle) the server has let them go.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  for (int sock : slow) EXPECT_TRUE(closed_by_server(sock));
+  for (int sock : idle) EXPECT_TRUE(closed_by_server(sock));
+  for (int sock : slow) ::close(sock);
+  for (int sock : idle) ::close(sock);
+}
+
+}  // namespace
+}  // namespace femesh

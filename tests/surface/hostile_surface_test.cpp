@@ -1,0 +1,196 @@
+// Surfaces made to break readers (issue 20): PLY and legacy VTK files whose
+// declared counts exceed their bytes are refused before allocating (VTK's PLY
+// reader used to double-free), and the PLY reader reads every encoding.
+#include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkPLYWriter.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkCellArray.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+#include "femesh/core/error.hpp"
+#include "femesh/surface/diagnose_surface.hpp"
+#include "femesh/surface/read_ply.hpp"
+#include "femesh/surface/read_surface.hpp"
+#include "surface_test_util.hpp"
+
+namespace femesh {
+namespace {
+
+using testing_util::make_cube;
+using testing_util::TempDir;
+
+std::string error_reading(const std::filesystem::path& path) {
+  try {
+    read_surface(path);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), path.string());
+    return e.reason();
+  }
+  ADD_FAILURE() << "read " << path;
+  return {};
+}
+
+std::filesystem::path write(const TempDir& dir, const std::string& name, const std::string& bytes) {
+  const auto path = dir.file(name);
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// The unit cube as PLY in `format`, written here byte by byte.
+std::string cube_ply(const std::string& format) {
+  const TriangleSurface cube = make_cube();
+  std::string s = "ply\nformat " + format + " 1.0\ncomment made by a test\nelement vertex " +
+                  std::to_string(cube.points.size()) +
+                  "\nproperty double x\nproperty double y\nproperty double z\n"
+                  "property uchar red\nelement face " +
+                  std::to_string(cube.triangles.size()) +
+                  "\nproperty list uchar uint vertex_indices\nproperty short flags\nend_header\n";
+  const bool big = format == "binary_big_endian";
+  auto put = [&](const void* p, int n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (int i = 0; i < n; ++i) s += static_cast<char>(b[big ? n - 1 - i : i]);
+  };
+  for (const Vec3& p : cube.points) {
+    if (format == "ascii") {
+      s += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) +
+           " 255\n";
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) put(&p[c], 8);
+    const unsigned char red = 255;
+    put(&red, 1);
+  }
+  for (const Tri& t : cube.triangles) {
+    if (format == "ascii") {
+      s += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+           " -1\n";
+      continue;
+    }
+    const unsigned char three = 3;
+    put(&three, 1);
+    for (Index i : t) {
+      const auto u = static_cast<std::uint32_t>(i);
+      put(&u, 4);
+    }
+    const std::int16_t flags = -1;
+    put(&flags, 2);
+  }
+  return s;
+}
+
+TEST(HostileSurface, PlyIsReadInEveryEncoding) {
+  TempDir dir;
+  for (const char* format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+    const LoadedSurface s = read_surface(write(dir, std::string(format) + ".ply", cube_ply(format)));
+    EXPECT_EQ(s.surface.num_triangles(), 12) << format;
+    const SurfaceDiagnosis d = diagnose_surface(s.surface);
+    EXPECT_TRUE(d.closed()) << format;
+    EXPECT_NEAR(d.signed_volume, 1.0, 1e-9) << format;
+  }
+  // And VTK's own writer's ASCII form.
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPoints> points;
+  const TriangleSurface cube = make_cube();
+  for (const auto& p : cube.points) points->InsertNextPoint(p.data());
+  vtkNew<vtkCellArray> cells;
+  for (const auto& t : cube.triangles) {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    cells->InsertNextCell(3, ids);
+  }
+  data->SetPoints(points);
+  data->SetPolys(cells);
+  vtkNew<vtkPLYWriter> writer;
+  writer->SetFileName(dir.file("vtk_ascii.ply").c_str());
+  writer->SetInputData(data);
+  writer->SetFileTypeToASCII();
+  ASSERT_EQ(writer->Write(), 1);
+  EXPECT_EQ(read_surface(dir.file("vtk_ascii.ply")).surface.num_triangles(), 12);
+}
+
+TEST(HostileSurface, APlyFaceCountBeyondTheFileIsRefused) {
+  TempDir dir;
+  // The file of the issue: 50 faces declared, one present (VTK: double free).
+  const std::string m = error_reading(write(
+      dir, "t.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 50\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_NE(m.find("face"), std::string::npos) << m;
+  // 4e9 vertices in a few bytes: refused before any allocation.
+  const std::string huge = error_reading(write(
+      dir, "huge.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n0123456789ab"));
+  EXPECT_NE(huge.find("declares 4000000000 rows, more than"), std::string::npos) << huge;
+}
+
+TEST(HostileSurface, PlyRowsListsAndIndicesAreChecked) {
+  TempDir dir;
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_NE(error_reading(write(dir, "a.ply", head + "3 0 1 3\n")).find("vertex index 3"),
+            std::string::npos);
+  EXPECT_NE(error_reading(write(dir, "b.ply", head + "3 0 -1 2\n")).find("vertex index -1"),
+            std::string::npos);
+  EXPECT_NE(error_reading(write(dir, "c.ply", head + "200 0 1 2\n")).find("more than the file"),
+            std::string::npos);
+  EXPECT_NE(error_reading(write(dir, "d.ply", head + "3 0 x 2\n")).find("not a number"),
+            std::string::npos);
+  EXPECT_NE(error_reading(write(dir, "e.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                               "property float x\nend_header\n0\n"))
+                .find("no x, y and z"),
+            std::string::npos);
+  EXPECT_NE(error_reading(write(dir, "f.ply", "ply\nformat nonsense 1.0\nend_header\n")), "");
+  EXPECT_NE(error_reading(write(dir, "g.ply", "ply\nelement vertex 1\n")), "");
+  // A truncated binary row.
+  std::string binary = cube_ply("binary_little_endian");
+  binary.resize(binary.size() - 7);
+  EXPECT_NE(error_reading(write(dir, "h.ply", binary)).find("ends before"), std::string::npos);
+}
+
+TEST(HostileSurface, LegacyVtkDeclaringABillionPointsIsRefusedAtOnce) {
+  TempDir dir;
+  std::string f =
+      "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000 float\n";
+  f += std::string(176 - f.size(), '\0');
+  const std::string m = error_reading(write(dir, "big.vtk", f));
+  EXPECT_NE(m.find("POINTS"), std::string::npos) << m;
+  EXPECT_NE(error_reading(write(dir, "big2.vtk",
+                                "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+                                "POINTS 100000000 float\n0 0 0\n")),
+            "");
+}
+
+TEST(HostileSurface, ObjIndexZeroIsNamedAsTheFileWritesIt) {
+  TempDir dir;
+  const std::string m = error_reading(
+      write(dir, "zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 0 1 2\nf 1 2 3\n"));
+  EXPECT_NE(m.find("refers to vertex 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("from 1"), std::string::npos) << m;
+  EXPECT_EQ(m.find("-1"), std::string::npos) << m;
+}
+
+TEST(HostileSurface, ASurfaceTooSmallForDoublePrecisionIsRefused) {
+  TempDir dir;
+  const auto path = write(dir, "cube.ply", cube_ply("ascii"));
+  const std::string m = [&] {
+    try {
+      read_surface(path, {.scale = 1e-30});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(m.find("--scale"), std::string::npos) << m;
+  EXPECT_NO_THROW(read_surface(path, {.scale = 1e-3}));  // a cube of 1 mm in metres is fine
+}
+
+}  // namespace
+}  // namespace femesh
