@@ -19,10 +19,20 @@ foreach(format stl obj ply vtk vtp)
   femesh_fuzz(${format} fuzz_surface.cpp femesh_surface ${format})
 endforeach()
 femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp femesh_io vtk)
-femesh_fuzz(nii fuzz_image.cpp femesh_image nii)
-femesh_fuzz(mha fuzz_image.cpp femesh_image mha)
-femesh_fuzz(nrrd fuzz_image.cpp femesh_image nrrd)
-femesh_fuzz(dicom fuzz_image.cpp femesh_image dcm)
+# The image readers need only core: compiled here on their own, so that the
+# image targets do not wait for the layers between (mesh, blocks, ...).
+set(image_dir ${PROJECT_SOURCE_DIR}/src/femesh/image)
+add_library(fuzz_image_readers STATIC
+  ${image_dir}/ct_image.cpp ${image_dir}/image_frame.cpp ${image_dir}/image_header_fields.cpp
+  ${image_dir}/read_dicom_series.cpp ${image_dir}/read_image.cpp ${image_dir}/read_metaimage.cpp
+  ${image_dir}/read_nifti.cpp ${image_dir}/read_nrrd.cpp)
+target_include_directories(fuzz_image_readers PUBLIC ${PROJECT_BINARY_DIR}/layer-include/image
+                           PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(fuzz_image_readers PUBLIC femesh_core PRIVATE ${VTK_LIBRARIES} gdcmMSFF VTK::zlib)
+femesh_fuzz(nii fuzz_image.cpp fuzz_image_readers nii)
+femesh_fuzz(mha fuzz_image.cpp fuzz_image_readers mha)
+femesh_fuzz(nrrd fuzz_image.cpp fuzz_image_readers nrrd)
+femesh_fuzz(dicom fuzz_image.cpp fuzz_image_readers dcm)
 femesh_fuzz(project_json fuzz_project_json.cpp femesh_project)
 femesh_fuzz(handle_api fuzz_handle_api.cpp femesh_server)
 target_include_directories(fuzz_handle_api PRIVATE ${PROJECT_SOURCE_DIR}/tests)

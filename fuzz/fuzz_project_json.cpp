@@ -1,21 +1,18 @@
-// libFuzzer target: the project file's JSON (project_from_json), from bytes.
-// A malformed project may be refused (InputError, or nlohmann's parse error
-// for text that is not JSON at all, as read_project reports it) and must do
-// nothing else.
-#include <nlohmann/json.hpp>
-
+// libFuzzer target: read_project, the project file reader (JSON text to
+// ProjectFile), on a file of the fuzzer's bytes. A malformed project may be
+// refused (InputError) and must do nothing else; what is read must write back.
 #include <cstddef>
 #include <cstdint>
 
 #include "femesh/core/error.hpp"
 #include "femesh/project/project_json.hpp"
+#include "fuzz_input_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const nlohmann::json j = nlohmann::json::parse(data, data + size, nullptr, false);
-  if (j.is_discarded()) return 0;
   try {
-    const femesh::ProjectFile p = femesh::project_from_json(j, "fuzz");
-    (void)femesh::to_json(p).dump();  // what was read can be written back
+    const femesh::ProjectFile p =
+        femesh::read_project(femesh::fuzz::input_file("input.femesh.json", data, size));
+    (void)femesh::to_json(p).dump();
   } catch (const femesh::InputError&) {
   }
   return 0;

@@ -21,7 +21,8 @@ function(femesh_layer name)
   add_library(femesh_${name} STATIC ${L_UNPARSED_ARGUMENTS})
   target_include_directories(femesh_${name} PUBLIC $<BUILD_INTERFACE:${root}>)
   # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
-  target_compile_options(femesh_${name} PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
+  target_compile_options(femesh_${name} PRIVATE -Wall -Wextra -Wpedantic
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   target_link_libraries(femesh_${name}
     PUBLIC ${femesh_layer_below} Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json TBB::tbb
            ${L_PUBLIC_LIBS}

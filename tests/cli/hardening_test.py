@@ -152,6 +152,20 @@ class OptionValues(TempDirCase):
         self.assertIn("--scale", p.stderr)
         self.assertFalse(os.path.exists(self.path("x.inp")))
 
+    def test_a_tiny_mesh_is_refused_not_reported_valid(self):
+        import meshio
+        import numpy as np
+        corners = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], float)
+        hexes = np.array([[0, 1, 3, 2, 4, 5, 7, 6]])
+        tiny = self.path("tiny.vtu")
+        meshio.write(tiny, meshio.Mesh(corners * 1e-30, [("hexahedron", hexes)]))
+        p = femesh("quality", tiny)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        self.assertIn("span", p.stderr)
+        unit = self.path("unit.vtu")
+        meshio.write(unit, meshio.Mesh(corners, [("hexahedron", hexes)]))
+        self.run_ok("quality", unit)
+
 
 if __name__ == "__main__":
     cli_support.main(globals())

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <cstring>
 #include <string>
 
@@ -88,6 +89,18 @@ TEST(CheckLegacyVtk, ConnectivityThatDoesNotAddUpIsRefused) {
             std::string::npos);
   EXPECT_NE(refusal("# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"), "");
   EXPECT_NE(refusal("not vtk\n"), "");
+}
+
+TEST(CheckLegacyVtk, EverySharedLegacyFilePasses) {
+  const std::filesystem::path data = FEMESH_SHARED_DATA;
+  if (!std::filesystem::is_directory(data)) GTEST_SKIP() << data << " is absent";
+  int checked = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(data)) {
+    if (e.path().extension() != ".vtk") continue;
+    EXPECT_NO_THROW(check_legacy_vtk_file(e.path().string())) << e.path();
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
 }
 
 }  // namespace

@@ -64,5 +64,25 @@ TEST(HugeImage, NiftiDimensionsBeyondTheFileAreRefusedNamingIt) {
   fs::remove_all(dir);
 }
 
+TEST(HugeImage, NrrdSizesBeyondTheFileAreRefusedNamingIt) {
+  const fs::path dir = fs::temp_directory_path() / ("femesh_huge_nrrd_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const char* encoding : {"ascii", "gzip"}) {
+    const fs::path path = dir / (std::string(encoding) + ".nrrd");
+    std::ofstream(path, std::ios::binary)
+        << "NRRD0004\ntype: short\ndimension: 3\nsizes: 1000 1000 1000\nencoding: " << encoding
+        << "\nendian: little\nspace: left-posterior-superior\n"
+           "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\n\n1 2 3\n";
+    try {
+      (void)read_image(path);
+      ADD_FAILURE() << encoding << ": read 10^9 voxels from a few bytes";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), path.string());
+      EXPECT_NE(e.reason().find("can hold"), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace femesh

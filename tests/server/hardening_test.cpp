@@ -88,6 +88,10 @@ TEST(ServerHardening, StringFieldsAreBounded) {
              "body#/path");
   expect_400(session, make_api_request("PUT", "/api/model", json{{huge, 1}}.dump()), "body#");
   expect_400(session, make_api_request("GET", "/api/mesh?part=" + huge), "query");
+  expect_400(session,
+             make_api_request("PUT", "/api/model",
+                              "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}"),
+             "body");
   // At the limit it is accepted.
   const std::string fits(kMaxStringBytes, 'g');
   EXPECT_EQ(test::post(session, "/api/edit",

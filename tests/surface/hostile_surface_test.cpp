@@ -155,6 +155,18 @@ TEST(HostileSurface, PlyRowsListsAndIndicesAreChecked) {
   EXPECT_NE(error_reading(write(dir, "h.ply", binary)).find("ends before"), std::string::npos);
 }
 
+// Found by fuzz_stl: "solid" then a few NUL bytes made vtkSTLReader read the
+// file as binary and allocate the 8e8 triangles that bytes 80..83 spell.
+TEST(HostileSurface, AnAsciiStlWithBytesThatAreNotTextIsRefused) {
+  TempDir dir;
+  std::string f = "solid s\n facet normal 0 0 0\n  outer loop\n   vertex 5 0 0\n   vertex 0 1 0\n"
+                  "   vertex 1 0 0\n  endloop\n endfacet\n facet norm";
+  f += std::string(64, '\0');
+  f += "al 0 0 0\n  outer loop\n   vertex 0 0 0\n  endloop\n endfacet\nendsolid s\n";
+  const std::string m = error_reading(write(dir, "nul.stl", f));
+  EXPECT_NE(m.find("is not text"), std::string::npos) << m;
+}
+
 TEST(HostileSurface, LegacyVtkDeclaringABillionPointsIsRefusedAtOnce) {
   TempDir dir;
   std::string f =

@@ -502,6 +502,20 @@ RawImage read_nrrd(const std::filesystem::path& path) {
     }
     if (byte_skip == -1)
       skip = static_cast<long long>(size - needed - here);  // the data ends the file
+  } else {
+    // gzip expands at most about 1032 times (deflate's limit); ASCII takes
+    // two bytes a value at least ("0 "): a "sizes" the file cannot back is
+    // refused before its voxels are allocated.
+    std::error_code ec;
+    const auto size = static_cast<long double>(std::filesystem::file_size(data_path, ec));
+    const long double most = enc == Encoding::gzip ? size * 1100 : size / 2 + 1;
+    const long double declared = enc == Encoding::gzip ? static_cast<long double>(needed)
+                                                       : static_cast<long double>(image.num_voxels());
+    if (ec || declared > most) {
+      throw InputError(where, "sizes: " + std::to_string(image.num_voxels()) + " voxels, more than " +
+                                  data_name + " (" + std::to_string(static_cast<long long>(size)) +
+                                  " bytes, " + encoding + ") can hold");
+    }
   }
   image.values.assign(static_cast<size_t>(image.num_voxels()), 0.0f);
   switch (enc) {

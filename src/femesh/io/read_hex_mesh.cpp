@@ -1,6 +1,10 @@
 // Choosing the reader of a hex mesh file by its extension; see read_hex_mesh.hpp.
 #include "femesh/io/read_hex_mesh.hpp"
 
+#include <fmt/format.h>
+
+#include <limits>
+
 #include <algorithm>
 #include <string>
 #include <system_error>
@@ -36,6 +40,21 @@ HexMeshReadResult read_hex_mesh_with_report(const std::filesystem::path& path) {
   if (r.mesh.hexes.empty()) {
     throw InputError(where, "contains no hexahedra (" + std::to_string(r.num_skipped_cells) +
                                 " other cells skipped)");
+  }
+  // Quality measures multiply three edge lengths: a mesh spanning 1e-30
+  // underflows (every scaled Jacobian -1 while "invalid 0" was reported).
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  for (const Vec3& p : r.mesh.nodes) {
+    if (!p.allFinite()) throw InputError(where, "a node has a non-finite coordinate");
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double span = r.mesh.nodes.empty() ? 1.0 : (hi - lo).norm();
+  if (span < 1e-9 || span > 1e12) {
+    throw InputError(where, fmt::format("its nodes span {:.3g}", span) +
+                                ": outside 1e-9 .. 1e12, where quality measures in double "
+                                "precision are meaningful; rescale the mesh");
   }
   return r;
 }

@@ -204,10 +204,19 @@ ProjectFile read_project(const std::filesystem::path& path) {
   if (!in) throw InputError(where, "cannot open the project file");
   std::stringstream text;
   text << in.rdbuf();
+  // Nesting is bounded while parsing (the parser is iterative, but copying
+  // and printing a JSON value recurse: a file of 10^5 "[" would overflow the
+  // stack); no project nests more than a dozen levels.
+  constexpr int kMaxDepth = 64;
   json j;
   try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
+    j = json::parse(text.str(), [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxDepth) {
+        throw InputError(where, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
+      return true;
+    });
+  } catch (const json::exception& e) {  // parse_error; out_of_range for 1e999
     throw InputError(where, std::string("is not valid JSON: ") + e.what());
   }
   return project_from_json(j, where);

@@ -455,7 +455,15 @@ bool is_json_content_type(const std::string& content_type) {
 // Refuses a string (value or key) longer than kMaxStringBytes anywhere in the
 // body: no field of the API needs more (a path is at most PATH_MAX), and an
 // unbounded one (a 15 MiB "gesture") would be saved and rewritten forever.
-void check_string_lengths(const json& j, const std::string& where) {
+// Also refuses nesting deeper than kMaxJsonDepth (no body of the API nests
+// more than a few levels; a 16 MiB "[[[[..." would exhaust the stack of any
+// recursive walk over it).
+constexpr int kMaxJsonDepth = 64;
+
+void check_string_lengths(const json& j, const std::string& where, int depth = 0) {
+  if (depth > kMaxJsonDepth) {
+    throw InputError(where, fmt::format("nested deeper than {} levels", kMaxJsonDepth));
+  }
   auto too_long = [](const std::string& s) { return s.size() > kMaxStringBytes; };
   if (j.is_string()) {
     if (too_long(j.get_ref<const std::string&>())) {
@@ -469,11 +477,11 @@ void check_string_lengths(const json& j, const std::string& where) {
         throw InputError(where, fmt::format("a key of {} bytes, over the limit of {}",
                                             key.size(), kMaxStringBytes));
       }
-      check_string_lengths(value, where + "/" + key);
+      check_string_lengths(value, where + "/" + key, depth + 1);
     }
   } else if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i) {
-      check_string_lengths(j[i], where + "/" + std::to_string(i));
+      check_string_lengths(j[i], where + "/" + std::to_string(i), depth + 1);
     }
   }
 }
@@ -482,7 +490,12 @@ json parse_body(const ApiRequest& r) {
   if (r.body.empty()) return json::object();
   json j;
   try {
-    j = json::parse(r.body);
+    j = json::parse(r.body, [](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxJsonDepth) {
+        throw InputError("body", fmt::format("nested deeper than {} levels", kMaxJsonDepth));
+      }
+      return true;
+    });
   } catch (const json::exception& e) {  // parse_error; out_of_range for 1e999
     throw InputError("body", std::string("not valid JSON: ") + e.what());
   }

@@ -13,9 +13,12 @@
 // on `threads` threads.
 #pragma once
 
-#include <httplib.h>
-
+// Before httplib.h: it includes <resolv.h>, whose macro _res breaks Eigen's
+// headers (which http_server.hpp includes) if they come after it.
 #include "femesh/server/http_server.hpp"
+// clang-format off
+#include <httplib.h>
+// clang-format on
 
 namespace femesh {
 

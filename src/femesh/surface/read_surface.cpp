@@ -126,7 +126,20 @@ PolygonSoup read_stl(const std::string& where) {
 
   const std::size_t first = content.find_first_not_of(" \t\r\n");
   const bool solid = first != std::string::npos && lowercase(content.substr(first, 5)) == "solid";
-  if (solid) return read_ascii_stl(where, mismatch);
+  if (solid) {
+    // vtkSTLReader takes a file with any byte that is not text for binary and
+    // allocates the count at bytes 80..83 (found by fuzzing: "solid ..." with
+    // a few NULs asked for 8e8 triangles): an ASCII STL must be all text.
+    const auto not_text = std::find_if(content.begin(), content.end(), [](unsigned char c) {
+      return !(c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || (c >= 32 && c < 127));
+    });
+    if (not_text != content.end()) {
+      throw InputError(where, "starts with \"solid\" but byte " +
+                                  std::to_string(not_text - content.begin()) +
+                                  " is not text, so it is no ASCII STL" + mismatch);
+    }
+    return read_ascii_stl(where, mismatch);
+  }
   throw InputError(
       where, "truncated or corrupt binary STL (not ASCII: no \"solid\" at the start)" + mismatch);
 }
