@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::unique_ptr<femesh::EditorSession> fresh_session() {
-  const fs::path dir = fs::temp_directory_path() / ("femesh-fuzz-api-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("femesh-fuzz-api-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   femesh::ProjectFile p;
@@ -54,8 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // a fuzzed edit can ask for millions of hexes, which is slow, not wrong,
   // and would drown the run in timeouts. Their query parsing is the shared
   // check_query / query_bool that the other endpoints exercise.
-  for (const char* meshing : {"/api/build", "/api/mesh", "/api/quality", "/api/sets",
-                              "/api/export"}) {
+  for (const char* meshing :
+       {"/api/build", "/api/mesh", "/api/quality", "/api/sets", "/api/export"}) {
     if (target.rfind(meshing, 0) == 0 && target.rfind("/api/build/status", 0) != 0) return 0;
   }
   const femesh::ApiResponse r =

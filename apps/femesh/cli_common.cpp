@@ -1,11 +1,10 @@
 #include "cli_common.hpp"
 
-#include <cmath>
-#include <cstdint>
-
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "femesh/quality/quality_format.hpp"

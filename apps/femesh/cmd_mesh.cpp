@@ -1,10 +1,9 @@
 // femesh mesh SURFACE -o OUT... : the main job.
 #include <fmt/format.h>
 
-#include <optional>
-
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "commands.hpp"

@@ -1,8 +1,6 @@
 // femesh project new|edit|show|build : a project file (NAME.femesh.json) of a
 // block structure, edited step by step with undo/redo, then meshed.
 #include <fmt/format.h>
-
-#include <optional>
 #include <fmt/ranges.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
@@ -26,8 +25,8 @@
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/quality/hex_quality.hpp"
 #include "mesh_outputs.hpp"
-#include "output_checks.hpp"
 #include "option_values.hpp"
+#include "output_checks.hpp"
 
 namespace femesh::cli {
 namespace {

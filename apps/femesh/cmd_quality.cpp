@@ -5,13 +5,13 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "output_checks.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/io/read_hex_mesh.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/quality_format.hpp"
 #include "femesh/quality/quality_report.hpp"
 #include "femesh/quality/quality_report_html.hpp"
+#include "output_checks.hpp"
 
 namespace femesh::cli {
 namespace {

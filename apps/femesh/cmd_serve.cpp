@@ -7,8 +7,6 @@
 // thread waits for them with sigwait, then stops the server, so the stop runs
 // as ordinary code, not in a signal handler.
 #include <fmt/format.h>
-
-#include <optional>
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
@@ -16,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "cli_common.hpp"

@@ -8,8 +8,7 @@
 namespace femesh::cli {
 namespace fs = std::filesystem;
 
-std::vector<NamedFile> named_files(const std::vector<std::string>& paths,
-                                   const std::string& role) {
+std::vector<NamedFile> named_files(const std::vector<std::string>& paths, const std::string& role) {
   std::vector<NamedFile> files;
   for (const std::string& p : paths) files.push_back({p, role});
   return files;
@@ -28,7 +27,8 @@ std::vector<NamedFile> project_inputs(const std::string& project) {
   };
   for (Index i = 0; i < p.num_parts(); ++i) {
     const ProjectPart& part = p.part(i);
-    if (part.surface) files.push_back({resolved(*part.surface), "the surface of part " + part.name});
+    if (part.surface)
+      files.push_back({resolved(*part.surface), "the surface of part " + part.name});
     if (part.materials.is_object() && part.materials.contains("image") &&
         part.materials["image"].is_string()) {
       files.push_back({resolved(part.materials["image"].get<std::string>()),

@@ -153,19 +153,29 @@ class OptionValues(TempDirCase):
         self.assertFalse(os.path.exists(self.path("x.inp")))
 
     def test_a_tiny_mesh_is_refused_not_reported_valid(self):
-        import meshio
-        import numpy as np
-        corners = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], float)
-        hexes = np.array([[0, 1, 3, 2, 4, 5, 7, 6]])
+        corners = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+
+        def unit_hex_vtu(path, scale):
+            points = " ".join("%g" % (c * scale) for p in corners for c in p)
+            with open(path, "w") as f:
+                f.write('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="0.1">\n'
+                        '<UnstructuredGrid><Piece NumberOfPoints="8" NumberOfCells="1">\n'
+                        '<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">'
+                        + points + '</DataArray></Points>\n<Cells>\n'
+                        '<DataArray type="Int64" Name="connectivity" format="ascii">'
+                        '0 1 3 2 4 5 7 6</DataArray>\n'
+                        '<DataArray type="Int64" Name="offsets" format="ascii">8</DataArray>\n'
+                        '<DataArray type="UInt8" Name="types" format="ascii">12</DataArray>\n'
+                        '</Cells></Piece></UnstructuredGrid></VTKFile>\n')
+
         tiny = self.path("tiny.vtu")
-        meshio.write(tiny, meshio.Mesh(corners * 1e-30, [("hexahedron", hexes)]))
+        unit_hex_vtu(tiny, 1e-30)
         p = femesh("quality", tiny)
         self.assertNotEqual(p.returncode, 0, p.stdout)
         self.assertIn("span", p.stderr)
         unit = self.path("unit.vtu")
-        meshio.write(unit, meshio.Mesh(corners, [("hexahedron", hexes)]))
+        unit_hex_vtu(unit, 1.0)
         self.run_ok("quality", unit)
-
 
 if __name__ == "__main__":
     cli_support.main(globals())

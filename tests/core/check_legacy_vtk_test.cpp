@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "femesh/core/error.hpp"
@@ -52,14 +52,16 @@ TEST(CheckLegacyVtk, WellFormedFilesPass) {
                     "CONNECTIVITY vtktypeint64\n0 1 2\nCELL_TYPES 1\n5\n"),
             "");
   // Binary: big-endian values after the keyword's line.
-  const std::string binary = "# vtk DataFile Version 3.0\nb\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n" +
-                             big_endian({0, 0, 0, 1, 0, 0, 0, 1, 0}) + "\nPOLYGONS 1 4\n" +
-                             std::string("\0\0\0\3\0\0\0\0\0\0\0\1\0\0\0\2", 16) + "\n";
+  const std::string binary =
+      "# vtk DataFile Version 3.0\nb\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n" +
+      big_endian({0, 0, 0, 1, 0, 0, 0, 1, 0}) + "\nPOLYGONS 1 4\n" +
+      std::string("\0\0\0\3\0\0\0\0\0\0\0\1\0\0\0\2", 16) + "\n";
   EXPECT_EQ(refusal(binary), "");
 }
 
 TEST(CheckLegacyVtk, ABillionPointsInA176ByteFileAreRefused) {
-  std::string f = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000 float\n";
+  std::string f =
+      "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 1000000000 float\n";
   f += std::string(176 - f.size(), '\0');
   ASSERT_EQ(f.size(), 176u);
   const std::string m = refusal(f);

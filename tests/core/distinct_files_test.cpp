@@ -52,7 +52,8 @@ TEST_F(Dir, AnOutputThatIsAnInputIsRefusedByAnyName) {
 }
 
 TEST_F(Dir, TwoOutputsThatAreOneFileAreRefusedBeforeEitherExists) {
-  const std::string m = refusal({}, {{dir_ / "a.inp", "-o"}, {dir_ / "sub" / ".." / "a.inp", "--skin"}});
+  const std::string m =
+      refusal({}, {{dir_ / "a.inp", "-o"}, {dir_ / "sub" / ".." / "a.inp", "--skin"}});
   EXPECT_NE(m.find("--skin is the same file as -o"), std::string::npos) << m;
   EXPECT_FALSE(fs::exists(dir_ / "a.inp"));
   // Through a linked folder too.

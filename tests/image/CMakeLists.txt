@@ -3,6 +3,7 @@ femesh_add_test_exe(test_image
   femur_ct_test.cpp
   read_image_test.cpp
   huge_image_test.cpp
+  image_fuzz_findings_test.cpp
   read_nrrd_dicom_test.cpp
   sample_elements_test.cpp
   voxel_inside_test.cpp)

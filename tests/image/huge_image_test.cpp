@@ -57,6 +57,27 @@ TEST(HugeImage, NiftiDimensionsBeyondTheFileAreRefusedNamingIt) {
     EXPECT_EQ(e.where(), short_file.string());
     EXPECT_NE(e.reason().find("more than the file"), std::string::npos) << e.what();
   }
+  // Found by fuzz_nii: an unknown datatype and garbage in unused dims made
+  // VTK throw from inside its pipeline (std::terminate).
+  {
+    const fs::path odd = dir / "odd.nii";
+    write_nifti(odd, 4, 4, 4, 128);
+    std::fstream f(odd, std::ios::in | std::ios::out | std::ios::binary);
+    const std::int16_t late_dims[2] = {11118, 49};
+    f.seekp(52);
+    f.write(reinterpret_cast<const char*>(late_dims), sizeof late_dims);
+    const std::int16_t type[2] = {-850, -820};
+    f.seekp(70);
+    f.write(reinterpret_cast<const char*>(type), sizeof type);
+    f.close();
+    try {
+      (void)read_image(odd);
+      ADD_FAILURE() << "read datatype -850";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), odd.string());
+      EXPECT_NE(e.reason().find("datatype -850"), std::string::npos) << e.what();
+    }
+  }
   // The same header with its data whole is read.
   const fs::path whole = dir / "whole.nii";
   write_nifti(whole, 4, 3, 2, 4 * 3 * 2 * 2);
@@ -65,7 +86,8 @@ TEST(HugeImage, NiftiDimensionsBeyondTheFileAreRefusedNamingIt) {
 }
 
 TEST(HugeImage, NrrdSizesBeyondTheFileAreRefusedNamingIt) {
-  const fs::path dir = fs::temp_directory_path() / ("femesh_huge_nrrd_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("femesh_huge_nrrd_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (const char* encoding : {"ascii", "gzip"}) {
     const fs::path path = dir / (std::string(encoding) + ".nrrd");

@@ -26,14 +26,14 @@ using test::ServerTempDir;
 using Clock = std::chrono::steady_clock;
 
 TEST(ServerHardening, HostHeadersAreWholeTokens) {
-  for (const char* ok : {"127.0.0.1", "127.0.0.1:8080", "127.1.2.3:1", "localhost",
-                         "LocalHost:80", "[::1]", "[::1]:8080"}) {
+  for (const char* ok : {"127.0.0.1", "127.0.0.1:8080", "127.1.2.3:1", "localhost", "LocalHost:80",
+                         "[::1]", "[::1]:8080"}) {
     EXPECT_TRUE(is_allowed_host_header(ok, "127.0.0.1")) << ok;
   }
   for (const char* bad :
        {"127.0.0.1.attacker.example", "127.0.0.1.attacker.example:8080", "127.evil.example",
-        "localhost.attacker.example", "attacker.example", "127.0.0.256", "127.0.0", "127.0.0.1:",
-        "127.0.0.1:80x", "127.0.0.1:80:81", "[::1", "[::1]x", "", ":8080", "10.0.0.1",
+        "localhost.attacker.example", "attacker.example", "127.0.0.256", "127.0.0",
+        "127.0.0.1:", "127.0.0.1:80x", "127.0.0.1:80:81", "[::1", "[::1]x", "", ":8080", "10.0.0.1",
         "127.0.0.01111"}) {
     EXPECT_FALSE(is_allowed_host_header(bad, "127.0.0.1")) << bad;
   }
@@ -80,24 +80,26 @@ TEST(ServerHardening, StringFieldsAreBounded) {
   ServerTempDir dir;
   EditorSession session(test::write_block_project(dir.root()));
   const std::string huge(kMaxStringBytes + 1, 'g');
-  expect_400(session,
-             make_api_request("POST", "/api/edit",
-                              json{{"type", "lock_vertex"}, {"vertex", 0}, {"gesture", huge}}.dump()),
-             "body#/gesture");
+  expect_400(
+      session,
+      make_api_request("POST", "/api/edit",
+                       json{{"type", "lock_vertex"}, {"vertex", 0}, {"gesture", huge}}.dump()),
+      "body#/gesture");
   expect_400(session, make_api_request("POST", "/api/save", json{{"path", huge}}.dump()),
              "body#/path");
   expect_400(session, make_api_request("PUT", "/api/model", json{{huge, 1}}.dump()), "body#");
   expect_400(session, make_api_request("GET", "/api/mesh?part=" + huge), "query");
-  expect_400(session,
-             make_api_request("PUT", "/api/model",
-                              "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}"),
-             "body");
+  expect_400(
+      session,
+      make_api_request("PUT", "/api/model",
+                       "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}"),
+      "body");
   // At the limit it is accepted.
   const std::string fits(kMaxStringBytes, 'g');
-  EXPECT_EQ(test::post(session, "/api/edit",
-                       {{"type", "lock_vertex"}, {"vertex", 0}, {"gesture", fits}})
-                .status,
-            200);
+  EXPECT_EQ(
+      test::post(session, "/api/edit", {{"type", "lock_vertex"}, {"vertex", 0}, {"gesture", fits}})
+          .status,
+      200);
 }
 
 class RunningServer {
@@ -129,8 +131,8 @@ TEST(ServerHardening, ARebindingHostIsRefusedOverTheWire) {
   const std::string before = test::read_bytes(file);
   httplib::Client client("127.0.0.1", running.server().port());
   const httplib::Headers evil = {{"Host", "127.0.0.1.attacker.example:" + port}};
-  auto r = client.Post("/api/edit", evil, R"({"type": "lock_vertex", "vertex": 0})",
-                       "application/json");
+  auto r =
+      client.Post("/api/edit", evil, R"({"type": "lock_vertex", "vertex": 0})", "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 403);
   r = client.Get("/api/export", evil);

@@ -2,11 +2,11 @@
 // declared counts exceed their bytes are refused before allocating (VTK's PLY
 // reader used to double-free), and the PLY reader reads every encoding.
 #include <gtest/gtest.h>
+#include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkCellArray.h>
 
 #include <cstdint>
 #include <cstring>
@@ -86,7 +86,8 @@ std::string cube_ply(const std::string& format) {
 TEST(HostileSurface, PlyIsReadInEveryEncoding) {
   TempDir dir;
   for (const char* format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
-    const LoadedSurface s = read_surface(write(dir, std::string(format) + ".ply", cube_ply(format)));
+    const LoadedSurface s =
+        read_surface(write(dir, std::string(format) + ".ply", cube_ply(format)));
     EXPECT_EQ(s.surface.num_triangles(), 12) << format;
     const SurfaceDiagnosis d = diagnose_surface(s.surface);
     EXPECT_TRUE(d.closed()) << format;
@@ -122,10 +123,10 @@ TEST(HostileSurface, APlyFaceCountBeyondTheFileIsRefused) {
       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
   EXPECT_NE(m.find("face"), std::string::npos) << m;
   // 4e9 vertices in a few bytes: refused before any allocation.
-  const std::string huge = error_reading(write(
-      dir, "huge.ply",
-      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
-      "property float y\nproperty float z\nend_header\n0123456789ab"));
+  const std::string huge = error_reading(
+      write(dir, "huge.ply",
+            "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+            "property float y\nproperty float z\nend_header\n0123456789ab"));
   EXPECT_NE(huge.find("declares 4000000000 rows, more than"), std::string::npos) << huge;
 }
 
@@ -143,8 +144,9 @@ TEST(HostileSurface, PlyRowsListsAndIndicesAreChecked) {
             std::string::npos);
   EXPECT_NE(error_reading(write(dir, "d.ply", head + "3 0 x 2\n")).find("not a number"),
             std::string::npos);
-  EXPECT_NE(error_reading(write(dir, "e.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
-                                               "property float x\nend_header\n0\n"))
+  EXPECT_NE(error_reading(write(dir, "e.ply",
+                                "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                "property float x\nend_header\n0\n"))
                 .find("no x, y and z"),
             std::string::npos);
   EXPECT_NE(error_reading(write(dir, "f.ply", "ply\nformat nonsense 1.0\nend_header\n")), "");
@@ -152,15 +154,16 @@ TEST(HostileSurface, PlyRowsListsAndIndicesAreChecked) {
   // A truncated binary row.
   std::string binary = cube_ply("binary_little_endian");
   binary.resize(binary.size() - 7);
-  EXPECT_NE(error_reading(write(dir, "h.ply", binary)).find("ends before"), std::string::npos);
+  EXPECT_NE(error_reading(write(dir, "h.ply", binary)).find("face 11"), std::string::npos);
 }
 
 // Found by fuzz_stl: "solid" then a few NUL bytes made vtkSTLReader read the
 // file as binary and allocate the 8e8 triangles that bytes 80..83 spell.
 TEST(HostileSurface, AnAsciiStlWithBytesThatAreNotTextIsRefused) {
   TempDir dir;
-  std::string f = "solid s\n facet normal 0 0 0\n  outer loop\n   vertex 5 0 0\n   vertex 0 1 0\n"
-                  "   vertex 1 0 0\n  endloop\n endfacet\n facet norm";
+  std::string f =
+      "solid s\n facet normal 0 0 0\n  outer loop\n   vertex 5 0 0\n   vertex 0 1 0\n"
+      "   vertex 1 0 0\n  endloop\n endfacet\n facet norm";
   f += std::string(64, '\0');
   f += "al 0 0 0\n  outer loop\n   vertex 0 0 0\n  endloop\n endfacet\nendsolid s\n";
   const std::string m = error_reading(write(dir, "nul.stl", f));

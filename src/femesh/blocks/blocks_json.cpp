@@ -40,7 +40,8 @@ const json* optional_field(const json& j, const std::string& pointer, const char
 
 // Refuses keys of an object other than `valid`: a misspelt key ("lockd") would
 // otherwise be dropped without a word.
-void only_keys(const json& j, const std::string& pointer, std::initializer_list<const char*> valid) {
+void only_keys(const json& j, const std::string& pointer,
+               std::initializer_list<const char*> valid) {
   if (!j.is_object()) fail(pointer, "expected an object");
   for (const auto& [key, value] : j.items()) {
     if (std::none_of(valid.begin(), valid.end(), [&](const char* v) { return key == v; })) {
@@ -55,8 +56,8 @@ void only_keys(const json& j, const std::string& pointer, std::initializer_list<
 // small file allocate gigabytes.
 void check_id_density(std::int64_t id, std::size_t num_entries, const std::string& pointer) {
   if (static_cast<std::uint64_t>(id) > 64 * static_cast<std::uint64_t>(num_entries) + 4096) {
-    fail(pointer, "id " + std::to_string(id) + " is far beyond the " +
-                      std::to_string(num_entries) + " entries listed");
+    fail(pointer, "id " + std::to_string(id) + " is far beyond the " + std::to_string(num_entries) +
+                      " entries listed");
   }
 }
 

@@ -108,11 +108,11 @@ FittedBlock fit_block(const TriangleSurface& surface, const FitBlockOptions& opt
   // than let the seeds fail on a zero-length block edge.
   const double diagonal = block.extent.norm();
   if (!(block.extent.minCoeff() > 1e-9 * diagonal)) {
-    throw InputError("surface",
-                     fmt::format("is flat ({} triangles spanning {:.3g} x {:.3g} x {:.3g}): it "
-                                 "encloses no volume to mesh; a closed surface is needed",
-                                 surface.triangles.size(), block.extent[0], block.extent[1],
-                                 block.extent[2]));
+    throw InputError(
+        "surface",
+        fmt::format("is flat ({} triangles spanning {:.3g} x {:.3g} x {:.3g}): it "
+                    "encloses no volume to mesh; a closed surface is needed",
+                    surface.triangles.size(), block.extent[0], block.extent[1], block.extent[2]));
   }
   for (int c = 0; c < 8; ++c) {
     Vec3 p;

@@ -4,12 +4,11 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
-#include <mutex>
-
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <random>
 
 #include "femesh/core/error.hpp"

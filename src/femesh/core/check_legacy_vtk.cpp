@@ -254,7 +254,7 @@ bool attribute(Walker& w, State& st, const std::string& key) {
     long long components = 1;
     const std::string_view next = w.peek_word();
     if (!next.empty() && std::all_of(next.begin(), next.end(),
-                                       [](unsigned char c) { return std::isdigit(c) != 0; })) {
+                                     [](unsigned char c) { return std::isdigit(c) != 0; })) {
       components = w.count(what);
     }
     if (upper(w.peek_word()) == "LOOKUP_TABLE") {
@@ -295,7 +295,8 @@ LegacyVtkShape check_legacy_vtk(const std::string& where, std::string_view conte
   Walker w(where, content);
   State st;
   const std::string_view first = w.line();
-  if (first.substr(0, 2) != "# " || upper(first).find("VTK DATAFILE VERSION") == std::string::npos) {
+  if (first.substr(0, 2) != "# " ||
+      upper(first).find("VTK DATAFILE VERSION") == std::string::npos) {
     w.fail("not a legacy VTK file (the first line is not \"# vtk DataFile Version N\")");
   }
   {

@@ -12,8 +12,9 @@ void check_input_file(const fs::path& path) {
   if (!fs::exists(status)) throw InputError(where, "no such file");
   if (fs::is_directory(status)) throw InputError(where, "is a directory, not a file");
   if (!fs::is_regular_file(status)) {
-    throw InputError(where, "is not a regular file (a FIFO, socket or device): refused, since "
-                            "reading it could block or never end");
+    throw InputError(where,
+                     "is not a regular file (a FIFO, socket or device): refused, since "
+                     "reading it could block or never end");
   }
 }
 

@@ -33,6 +33,8 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -70,7 +72,52 @@ bool has_value(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   return ds.FindDataElement(tag) && !ds.GetDataElement(tag).IsEmpty();
 }
 
+// The file meta group (0002) checked element by element before GDCM reads
+// the file (found by fuzz_dicom: a malformed group made GDCM fall back to its
+// old-format reader, whose assert() ends the process): the preamble's "DICM"
+// at byte 128, then explicit-VR little-endian elements of group 2, each whole
+// within the file, with a two-letter VR. Files without the preamble (ACR-NEMA)
+// are refused.
+void check_file_meta(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.size() < 132 || head.compare(128, 4, "DICM") != 0) {
+    throw InputError(file, "not a DICOM file (no \"DICM\" at byte 128)");
+  }
+  auto u16 = [&](std::size_t at) {
+    return static_cast<unsigned>(static_cast<unsigned char>(head[at])) |
+           static_cast<unsigned>(static_cast<unsigned char>(head[at + 1])) << 8;
+  };
+  std::size_t at = 132;
+  while (at + 8 <= head.size() && u16(at) == 0x0002) {
+    const char v0 = head[at + 4], v1 = head[at + 5];
+    if (!std::isupper(static_cast<unsigned char>(v0)) ||
+        !std::isupper(static_cast<unsigned char>(v1))) {
+      throw InputError(file, "a malformed DICOM file meta element at byte " + std::to_string(at));
+    }
+    const std::string vr{v0, v1};
+    std::uint64_t length = 0;
+    std::size_t value = at + 8;
+    if (vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
+        vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV") {
+      if (at + 12 > head.size()) break;
+      length = std::uint64_t{u16(at + 8)} | std::uint64_t{u16(at + 10)} << 16;
+      value = at + 12;
+    } else {
+      length = u16(at + 6);
+    }
+    if (length == 0xffffffffu || value + length > head.size()) {
+      throw InputError(file, "a DICOM file meta element at byte " + std::to_string(at) +
+                                 " runs past the file meta information");
+    }
+    at = value + static_cast<std::size_t>(length);
+  }
+}
+
 SliceHeader read_slice_header(const std::string& file) {
+  check_file_meta(file);
   gdcm::Reader reader;
   reader.SetFileName(file.c_str());
   const std::set<gdcm::Tag> no_skip;

@@ -10,8 +10,10 @@
 #include <vtkNIFTIImageHeader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
+#include <vtk_zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -24,24 +26,99 @@
 namespace femesh::detail {
 namespace {
 
+// The NIfTI-1 header's first fields, read here before VTK sees the file
+// (found by fuzz_nii: a header of zero dimensions crashed vtkNIFTIImageReader
+// with SIGBUS while it read the header): the header is whole, sizeof_hdr is
+// 348 (either byte order) or 540 (NIfTI-2, left to VTK), dim[0] is 1..7 and
+// each dimension in use is >= 1.
+void check_header_fields(const std::filesystem::path& path) {
+  const std::string where = path.string();
+  unsigned char h[348] = {};
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) throw InputError(where, "cannot be opened for reading");
+  const int n = gzread(f, h, sizeof h);
+  gzclose(f);
+  auto i32 = [&](int at, bool swap) {
+    std::uint32_t u = 0;
+    for (int b = 0; b < 4; ++b) u |= std::uint32_t{h[at + b]} << (8 * (swap ? 3 - b : b));
+    return static_cast<std::int32_t>(u);
+  };
+  if (n >= 4 && (i32(0, false) == 540 || i32(0, true) == 540)) return;  // NIfTI-2
+  if (n < static_cast<int>(sizeof h)) {
+    throw InputError(where, "the NIfTI header is truncated (" + std::to_string(std::max(n, 0)) +
+                                " of 348 bytes)");
+  }
+  const bool swap = i32(0, false) != 348;
+  if (i32(0, swap) != 348) throw InputError(where, "not a NIfTI-1 file (sizeof_hdr is not 348)");
+  auto i16 = [&](int at) {
+    const unsigned lo = h[at + (swap ? 1 : 0)], hi = h[at + (swap ? 0 : 1)];
+    return static_cast<std::int16_t>(lo | hi << 8);
+  };
+  const int dims = i16(40);
+  if (dims < 1 || dims > 7) throw InputError(where, "dim[0] = " + std::to_string(dims) + ", not 1..7");
+  for (int d = 1; d <= dims; ++d) {
+    if (i16(40 + 2 * d) < 1) {
+      throw InputError(where, "dim[" + std::to_string(d) + "] = " + std::to_string(i16(40 + 2 * d)));
+    }
+  }
+}
+
 // Refuses dimensions whose voxels the file cannot hold, before VTK allocates
 // them: an uncompressed file must hold them after vox_offset; a gzip file can
 // expand at most about 1032 times (deflate's limit).
 void check_declared_size(const std::filesystem::path& path, vtkNIFTIImageHeader& header) {
   const std::string where = path.string();
+  // The scalar types of CT images; VTK trusts any other code (found by
+  // fuzz_nii: datatype -850 made it throw std::length_error from inside its
+  // pipeline, which ends the process).
+  static const std::array<std::pair<int, int>, 10> kTypes = {{{2, 8},
+                                                              {4, 16},
+                                                              {8, 32},
+                                                              {16, 32},
+                                                              {64, 64},
+                                                              {256, 8},
+                                                              {512, 16},
+                                                              {768, 32},
+                                                              {1024, 64},
+                                                              {1280, 64}}};
+  const auto type = std::find_if(kTypes.begin(), kTypes.end(),
+                                 [&](const auto& t) { return t.first == header.GetDataType(); });
+  if (type == kTypes.end()) {
+    throw InputError(where, "datatype " + std::to_string(header.GetDataType()) +
+                                " is not a scalar type of a CT image (integers, float, double)");
+  }
+  if (header.GetBitPix() != type->second) {
+    throw InputError(where, "bitpix " + std::to_string(header.GetBitPix()) + " does not match " +
+                                "datatype " + std::to_string(type->first) + " (" +
+                                std::to_string(type->second) + " bits)");
+  }
+  if (header.GetDim(0) < 1 || header.GetDim(0) > 7) {
+    throw InputError(where, "dim[0] = " + std::to_string(header.GetDim(0)) + ", not 1..7");
+  }
+  for (int d = 4; d <= header.GetDim(0); ++d) {
+    if (header.GetDim(d) > 1) {
+      throw InputError(where, "a " + std::to_string(header.GetDim(0)) +
+                                  "-D image; a CT image has 3 dimensions");
+    }
+  }
+  if (header.GetVoxOffset() < 0) {
+    throw InputError(where, "vox_offset " + std::to_string(header.GetVoxOffset()) + " is negative");
+  }
   long double voxels = 1;
   std::string dims;
   const int num_dims = std::clamp(static_cast<int>(header.GetDim(0)), 1, 7);
   for (int d = 1; d <= num_dims; ++d) {
     const auto n = header.GetDim(d);
-    if (n < 1) throw InputError(where, "dimension " + std::to_string(d) + " is " + std::to_string(n));
+    if (n < 1)
+      throw InputError(where, "dimension " + std::to_string(d) + " is " + std::to_string(n));
     voxels *= static_cast<long double>(n);
     dims += (d > 1 ? "x" : "") + std::to_string(n);
   }
   if (voxels > static_cast<long double>(std::numeric_limits<std::int32_t>::max())) {
-    throw InputError(where, "declares " + dims + " voxels, more than 2^31 (a CT image has far fewer)");
+    throw InputError(where,
+                     "declares " + dims + " voxels, more than 2^31 (a CT image has far fewer)");
   }
-  const long double bytes = voxels * std::max(1, static_cast<int>(header.GetBitPix())) / 8;
+  const long double bytes = voxels * type->second / 8;
   std::error_code ec;
   const auto size = static_cast<long double>(std::filesystem::file_size(path, ec));
   if (ec) throw InputError(where, "cannot be read: " + ec.message());
@@ -49,14 +126,14 @@ void check_declared_size(const std::filesystem::path& path, vtkNIFTIImageHeader&
   std::transform(name.begin(), name.end(), name.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const bool gzip = name.size() > 3 && name.compare(name.size() - 3, 3, ".gz") == 0;
-  const long double limit = gzip ? size * 1100 : size - static_cast<long double>(header.GetVoxOffset());
+  const long double limit =
+      gzip ? size * 1100 : size - static_cast<long double>(header.GetVoxOffset());
   if (bytes > limit) {
-    throw InputError(where, "declares " + dims + " voxels of " +
-                                std::to_string(header.GetBitPix()) + " bits (" +
-                                std::to_string(static_cast<long long>(bytes)) +
-                                " bytes), more than the file's " +
-                                std::to_string(static_cast<long long>(size)) + " bytes" +
-                                (gzip ? " can expand to" : " hold"));
+    throw InputError(
+        where, "declares " + dims + " voxels of " + std::to_string(header.GetBitPix()) + " bits (" +
+                   std::to_string(static_cast<long long>(bytes)) +
+                   " bytes), more than the file's " + std::to_string(static_cast<long long>(size)) +
+                   " bytes" + (gzip ? " can expand to" : " hold"));
   }
 }
 
@@ -68,6 +145,7 @@ RawImage read_nifti(const std::filesystem::path& path) {
   vtkNew<vtkNIFTIImageReader> reader;
   vtk_messages.watch(reader);
   if (reader->CanReadFile(path.c_str()) == 0) throw InputError(where, "not a NIfTI file");
+  check_header_fields(path);
   reader->SetFileName(path.c_str());
   reader->UpdateInformation();  // the header only
   detail::check_vtk_read(where, vtk_messages, reader->GetErrorCode(), "NIfTI");

@@ -509,12 +509,14 @@ RawImage read_nrrd(const std::filesystem::path& path) {
     std::error_code ec;
     const auto size = static_cast<long double>(std::filesystem::file_size(data_path, ec));
     const long double most = enc == Encoding::gzip ? size * 1100 : size / 2 + 1;
-    const long double declared = enc == Encoding::gzip ? static_cast<long double>(needed)
-                                                       : static_cast<long double>(image.num_voxels());
+    const long double declared = enc == Encoding::gzip
+                                     ? static_cast<long double>(needed)
+                                     : static_cast<long double>(image.num_voxels());
     if (ec || declared > most) {
-      throw InputError(where, "sizes: " + std::to_string(image.num_voxels()) + " voxels, more than " +
-                                  data_name + " (" + std::to_string(static_cast<long long>(size)) +
-                                  " bytes, " + encoding + ") can hold");
+      throw InputError(where, "sizes: " + std::to_string(image.num_voxels()) +
+                                  " voxels, more than " + data_name + " (" +
+                                  std::to_string(static_cast<long long>(size)) + " bytes, " +
+                                  encoding + ") can hold");
     }
   }
   image.values.assign(static_cast<size_t>(image.num_voxels()), 0.0f);

@@ -3,9 +3,8 @@
 
 #include <fmt/format.h>
 
-#include <limits>
-
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <system_error>
 

@@ -187,13 +187,13 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   const std::int64_t layer =
       surface != nullptr && options.boundary_layer ? num_boundary_quads(structure) : 0;
   if (blocks + layer > options.max_hexes) {
-    throw InputError("seeds",
-                     fmt::format("the mesh would have {} hexes ({} in the blocks, {} in the "
-                                 "boundary layer), over the limit of {} (about {:.1f} GB of "
-                                 "memory); raise the limit (femesh mesh --max-elements; a project's "
-                                 "meshing \"max_elements\"), or coarsen the seeds",
-                                 blocks + layer, blocks, layer, options.max_hexes,
-                                 static_cast<double>(blocks + layer) * 250e-9));
+    throw InputError(
+        "seeds", fmt::format("the mesh would have {} hexes ({} in the blocks, {} in the "
+                             "boundary layer), over the limit of {} (about {:.1f} GB of "
+                             "memory); raise the limit (femesh mesh --max-elements; a project's "
+                             "meshing \"max_elements\"), or coarsen the seeds",
+                             blocks + layer, blocks, layer, options.max_hexes,
+                             static_cast<double>(blocks + layer) * 250e-9));
   }
   MeshingResult r = mesh_attempt(structure, surface, options, log);
   // Hexes left invalid stand, as a rule, on surface quads that projection

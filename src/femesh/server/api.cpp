@@ -468,14 +468,13 @@ void check_string_lengths(const json& j, const std::string& where, int depth = 0
   if (j.is_string()) {
     if (too_long(j.get_ref<const std::string&>())) {
       throw InputError(where, fmt::format("a string of {} bytes, over the limit of {}",
-                                          j.get_ref<const std::string&>().size(),
-                                          kMaxStringBytes));
+                                          j.get_ref<const std::string&>().size(), kMaxStringBytes));
     }
   } else if (j.is_object()) {
     for (const auto& [key, value] : j.items()) {
       if (too_long(key)) {
-        throw InputError(where, fmt::format("a key of {} bytes, over the limit of {}",
-                                            key.size(), kMaxStringBytes));
+        throw InputError(where, fmt::format("a key of {} bytes, over the limit of {}", key.size(),
+                                            kMaxStringBytes));
       }
       check_string_lengths(value, where + "/" + key, depth + 1);
     }
@@ -589,8 +588,8 @@ ApiResponse handle_api(EditorSession& session, const ApiRequest& request, const 
   try {
     for (const auto& [key, value] : request.query) {
       if (key.size() > kMaxStringBytes || value.size() > kMaxStringBytes) {
-        throw InputError("query", fmt::format("a parameter over the limit of {} bytes",
-                                              kMaxStringBytes));
+        throw InputError("query",
+                         fmt::format("a parameter over the limit of {} bytes", kMaxStringBytes));
       }
     }
     const json body = takes_body ? parse_body(request) : json::object();

@@ -55,9 +55,7 @@ class DeadlineStream final : public httplib::Stream {
   void set_read_deadline(Clock::time_point t) { deadline_ = t; }
   bool has_buffered() const { return begin_ < end_; }
 
-  bool is_readable() const override {
-    return has_buffered() || wait_for(sock_, POLLIN, deadline_);
-  }
+  bool is_readable() const override { return has_buffered() || wait_for(sock_, POLLIN, deadline_); }
   bool is_writable() const override {
     return wait_for(sock_, POLLOUT, Clock::now() + write_timeout_);
   }
@@ -118,8 +116,7 @@ bool BoundedServer::process_and_close_socket(socket_t sock) {
   for (std::size_t served = 0; served < limits_.max_requests_per_connection; ++served) {
     if (svr_sock_ == INVALID_SOCKET) break;  // stopping
     // An idle connection (no request started) is closed after idle_timeout.
-    if (!stream.has_buffered() &&
-        !wait_for(sock, POLLIN, Clock::now() + limits_.idle_timeout)) {
+    if (!stream.has_buffered() && !wait_for(sock, POLLIN, Clock::now() + limits_.idle_timeout)) {
       break;
     }
     stream.set_read_deadline(Clock::now() + limits_.request_read_deadline);

@@ -6,11 +6,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
+#include <chrono>
 #include <optional>
 #include <string_view>
-#include <atomic>
-#include <chrono>
 #include <thread>
 
 #include "femesh/core/error.hpp"
@@ -54,9 +54,8 @@ std::optional<std::array<int, 4>> ipv4_octets(std::string_view s) {
 // A bracketed IPv6 literal, "[...]" of hex digits, colons and dots only.
 bool is_ipv6_literal(std::string_view s) {
   if (s.size() < 4 || s.front() != '[' || s.back() != ']') return false;
-  return std::all_of(s.begin() + 1, s.end() - 1, [](unsigned char c) {
-    return std::isxdigit(c) != 0 || c == ':' || c == '.';
-  });
+  return std::all_of(s.begin() + 1, s.end() - 1,
+                     [](unsigned char c) { return std::isxdigit(c) != 0 || c == ':' || c == '.'; });
 }
 
 }  // namespace
@@ -156,16 +155,16 @@ HttpServer::HttpServer(EditorSession& session, const HttpServerOptions& options)
   });
   s.set_default_headers({{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}});
 
-  s.set_pre_routing_handler([host = options.host](const httplib::Request& req,
-                                                  httplib::Response& res) {
-    if (!is_allowed_host_header(req.get_header_value("Host"), host)) {
-      send(res, error_response(403, "Host: \"" + req.get_header_value("Host") +
-                                        "\" is not this server's address (a loopback address, "
-                                        "localhost, or the --host it listens on)"));
-      return httplib::Server::HandlerResponse::Handled;
-    }
-    return httplib::Server::HandlerResponse::Unhandled;
-  });
+  s.set_pre_routing_handler(
+      [host = options.host](const httplib::Request& req, httplib::Response& res) {
+        if (!is_allowed_host_header(req.get_header_value("Host"), host)) {
+          send(res, error_response(403, "Host: \"" + req.get_header_value("Host") +
+                                            "\" is not this server's address (a loopback address, "
+                                            "localhost, or the --host it listens on)"));
+          return httplib::Server::HandlerResponse::Handled;
+        }
+        return httplib::Server::HandlerResponse::Unhandled;
+      });
 
   const ApiLimits limits{.max_body_bytes = options.max_body_bytes};
   auto api = [&m, limits](const httplib::Request& req, httplib::Response& res) {

@@ -38,7 +38,7 @@ namespace femesh {
 // server's threads (bounded_http_server.hpp says how).
 struct ConnectionLimits {
   std::chrono::milliseconds request_read_deadline{10'000};
-  std::chrono::milliseconds idle_timeout{2'000};  // for a request on an open connection
+  std::chrono::milliseconds idle_timeout{2'000};    // for a request on an open connection
   std::chrono::milliseconds write_timeout{10'000};  // for each write to make progress
   std::size_t max_requests_per_connection = 100;
   std::size_t threads = 64;

@@ -1,6 +1,8 @@
 // See read_ply.hpp.
 #include "femesh/surface/read_ply.hpp"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -8,8 +10,6 @@
 #include <cstring>
 #include <limits>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "femesh/core/error.hpp"
 
@@ -86,7 +86,8 @@ class BodyReader {
     double value = 0;
     const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
     if (ec != std::errc() || ptr != word.data() + word.size()) {
-      throw InputError(where_, what + ": \"" + std::string(word.substr(0, 32)) + "\" is not a number");
+      throw InputError(where_,
+                       what + ": \"" + std::string(word.substr(0, 32)) + "\" is not a number");
     }
     at_ = end;
     return value;
@@ -152,15 +153,18 @@ PolygonSoup read_ply(const std::string& where, std::string_view content) {
     if (w.empty() || w[0] == "ply" || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
       if (w.size() < 2) throw InputError(where, at + ": format without a name");
-      if (w[1] == "ascii") format = Format::ascii;
-      else if (w[1] == "binary_little_endian") format = Format::little_endian;
-      else if (w[1] == "binary_big_endian") format = Format::big_endian;
-      else throw InputError(where, at + ": unknown format \"" + std::string(w[1]) + "\"");
+      if (w[1] == "ascii")
+        format = Format::ascii;
+      else if (w[1] == "binary_little_endian")
+        format = Format::little_endian;
+      else if (w[1] == "binary_big_endian")
+        format = Format::big_endian;
+      else
+        throw InputError(where, at + ": unknown format \"" + std::string(w[1]) + "\"");
     } else if (w[0] == "element") {
       std::uint64_t count = 0;
-      if (w.size() != 3 ||
-          std::from_chars(w[2].data(), w[2].data() + w[2].size(), count).ptr !=
-              w[2].data() + w[2].size()) {
+      if (w.size() != 3 || std::from_chars(w[2].data(), w[2].data() + w[2].size(), count).ptr !=
+                               w[2].data() + w[2].size()) {
         throw InputError(where, at + ": expected \"element NAME COUNT\"");
       }
       elements.push_back({std::string(w[1]), count, {}});

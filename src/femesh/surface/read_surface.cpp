@@ -131,7 +131,8 @@ PolygonSoup read_stl(const std::string& where) {
     // allocates the count at bytes 80..83 (found by fuzzing: "solid ..." with
     // a few NULs asked for 8e8 triangles): an ASCII STL must be all text.
     const auto not_text = std::find_if(content.begin(), content.end(), [](unsigned char c) {
-      return !(c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || (c >= 32 && c < 127));
+      return !(c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' ||
+               (c >= 32 && c < 127));
     });
     if (not_text != content.end()) {
       throw InputError(where, "starts with \"solid\" but byte " +
@@ -277,8 +278,8 @@ void check_obj_indices(const std::string& where, const PolygonSoup& soup) {
     for (const Index id : soup.polygons[f]) {
       if (id < 0 || static_cast<std::size_t>(id) >= soup.points.size()) {
         throw InputError(where, "face " + std::to_string(f + 1) + " refers to vertex " +
-                                    std::to_string(std::int64_t{id} + 1) +
-                                    ", not one of the " + std::to_string(soup.points.size()) +
+                                    std::to_string(std::int64_t{id} + 1) + ", not one of the " +
+                                    std::to_string(soup.points.size()) +
                                     " vertices (OBJ counts them from 1)");
       }
     }
