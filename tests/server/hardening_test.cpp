@@ -4,7 +4,6 @@
 // strings, and slow or idle connections that used to hold every thread.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <httplib.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -16,6 +15,11 @@
 #include "femesh/server/api.hpp"
 #include "femesh/server/http_server.hpp"
 #include "server_test_support.hpp"
+// After the femesh headers: httplib.h brings <resolv.h>, whose macro _res
+// breaks Eigen's headers included after it.
+// clang-format off
+#include <httplib.h>
+// clang-format on
 
 namespace femesh {
 namespace {
