@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 
 #include "femesh/quality/quality_format.hpp"
@@ -14,36 +12,6 @@ namespace femesh::cli {
 void add_common_flags(CLI::App& app, CommonFlags& flags) {
   app.add_flag("--json", flags.json, "Print a machine-readable JSON summary on stdout");
   app.add_flag("-q,--quiet", flags.quiet, "No progress messages on stderr");
-}
-
-std::pair<CLI::Option*, CLI::Option*> add_alignment_flags(CLI::App& app, AlignmentFlags& flags) {
-  CLI::Option* oriented = app.add_flag(
-      "--oriented", flags.oriented,
-      "Align the block with the surface's principal axes (default: whichever of that box and "
-      "the axis-aligned one is tighter)");
-  CLI::Option* aligned = app.add_flag("--axis-aligned", flags.axis_aligned,
-                                      "Align the block with x, y, z (the bounding box)");
-  oriented->excludes(aligned);
-  return {oriented, aligned};
-}
-
-CLI::Validator element_count_validator() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double value = 0;
-        std::size_t used = 0;
-        try {
-          value = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || !(value >= 1) || value > 9e15 || value != std::floor(value)) {
-          return "expected a whole number >= 1 (such as 20000000 or 2e7), not \"" + text + "\"";
-        }
-        text = std::to_string(static_cast<std::int64_t>(value));
-        return {};
-      },
-      "COUNT");
 }
 
 PhaseLog make_phase_log(const CommonFlags& flags) {

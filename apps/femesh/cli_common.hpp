@@ -22,27 +22,8 @@ struct CommonFlags {
 };
 void add_common_flags(CLI::App& app, CommonFlags& flags);
 
-// --oriented / --axis-aligned: which box the automatic block is (neither: the
-// tighter of the two, fit_block.hpp).
-struct AlignmentFlags {
-  bool oriented = false;
-  bool axis_aligned = false;
-  BlockAlignment value() const {
-    return oriented       ? BlockAlignment::principal
-           : axis_aligned ? BlockAlignment::axes
-                          : BlockAlignment::tighter;
-  }
-};
-// Adds both flags (exclusive of each other) and returns them, so that a
-// command can make them exclude its own options.
-std::pair<CLI::Option*, CLI::Option*> add_alignment_flags(CLI::App& app, AlignmentFlags& flags);
-
 // A PhaseLog that prints progress on stderr when it is a terminal and not quiet.
 PhaseLog make_phase_log(const CommonFlags& flags);
-
-// For --max-elements: a whole number >= 1, also written as 2e7 (as the README
-// does); the option's text is rewritten to the integer.
-CLI::Validator element_count_validator();
 
 // Warnings always go to stderr (also with --quiet and --json): they name defects.
 void print_warnings(const std::vector<std::string>& warnings);

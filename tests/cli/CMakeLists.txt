@@ -36,3 +36,8 @@ add_test(NAME Cli.Hardening
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hardening_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Hardening PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.Options
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/options_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Options PROPERTIES TIMEOUT 600)

@@ -115,18 +115,14 @@ class OptionValues(TempDirCase):
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("over the limit of 20", p.stderr)
 
-    def test_project_build_names_a_limit_it_has(self):
+    def test_project_build_names_no_flag_it_lacks(self):
         project = self.path("p.femesh.json")
-        self.run_ok("project", "new", self.stl, "--divisions", "3", "-o", project)
-        import json
-        with open(project) as f:
-            j = json.load(f)
-        j["parts"][0]["meshing"] = {"max_elements": 10}
-        with open(project, "w") as f:
-            json.dump(j, f)
+        self.run_ok("project", "new", self.stl, "--divisions", "2", "-o", project)
+        self.run_ok("project", "edit", project, "divisions", "--all", "--count", "300")
         p = femesh("project", "build", project, "-o", self.path("p.inp"))
         self.assertNotEqual(p.returncode, 0)
-        self.assertIn("max_elements", p.stderr)
+        self.assertIn("over the limit", p.stderr)
+        self.assertIn("coarsen the seeds", p.stderr)
         self.assertNotIn("use --max-elements to raise it", p.stderr)
 
     def test_a_single_triangle_is_refused_as_flat(self):
