@@ -13,6 +13,8 @@
 #include <vtk_zlib.h>
 
 #include <algorithm>
+#include <cstring>
+#include <cmath>
 #include <array>
 #include <cctype>
 #include <cstdint>
@@ -59,6 +61,32 @@ void check_header_fields(const std::filesystem::path& path) {
   for (int d = 1; d <= dims; ++d) {
     if (i16(40 + 2 * d) < 1) {
       throw InputError(where, "dim[" + std::to_string(d) + "] = " + std::to_string(i16(40 + 2 * d)));
+    }
+  }
+  // A single-file NIfTI-1 says so (else VTK reads it as Analyze 7.5, whose
+  // unknown datatypes crashed it: fuzz_nii), with a datatype VTK knows.
+  if (std::memcmp(h + 344, "n+1", 4) != 0) {
+    throw InputError(where, "not a single-file NIfTI-1 (magic is not \"n+1\")");
+  }
+  const int datatype = i16(70);
+  const int bitpix = i16(72);
+  static const int kKnown[][2] = {{2, 8},     {4, 16},   {8, 32},    {16, 32},  {64, 64},
+                                  {256, 8},   {512, 16}, {768, 32},  {1024, 64}, {1280, 64}};
+  bool known = false;
+  for (const auto& t : kKnown) known = known || (t[0] == datatype && t[1] == bitpix);
+  if (!known) {
+    throw InputError(where, "datatype " + std::to_string(datatype) + " with bitpix " +
+                                std::to_string(bitpix) +
+                                " is not a scalar type of a CT image (integers, float, double)");
+  }
+  for (int a = 1; a <= 3; ++a) {
+    float pixdim = 0;
+    unsigned char b[4];
+    for (int k = 0; k < 4; ++k) b[k] = h[76 + 4 * a + (swap ? 3 - k : k)];
+    std::memcpy(&pixdim, b, 4);
+    if (!std::isfinite(pixdim) || pixdim == 0) {
+      throw InputError(where, "pixdim[" + std::to_string(a) + "] = " + std::to_string(pixdim) +
+                                  ": a voxel size must be a finite non-zero length");
     }
   }
 }
