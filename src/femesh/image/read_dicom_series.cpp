@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <iterator>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -80,9 +81,7 @@ bool has_value(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
 // are refused.
 void check_file_meta(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
-  std::string head(65536, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string head{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (head.size() < 132 || head.compare(128, 4, "DICM") != 0) {
     throw InputError(file, "not a DICOM file (no \"DICM\" at byte 128)");
   }
@@ -90,27 +89,60 @@ void check_file_meta(const std::string& file) {
     return static_cast<unsigned>(static_cast<unsigned char>(head[at])) |
            static_cast<unsigned>(static_cast<unsigned char>(head[at + 1])) << 8;
   };
+  auto long_vr = [](const std::string& vr) {
+    return vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
+           vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV";
+  };
   std::size_t at = 132;
-  while (at + 8 <= head.size() && u16(at) == 0x0002) {
-    const char v0 = head[at + 4], v1 = head[at + 5];
-    if (!std::isupper(static_cast<unsigned char>(v0)) ||
-        !std::isupper(static_cast<unsigned char>(v1))) {
-      throw InputError(file, "a malformed DICOM file meta element at byte " + std::to_string(at));
+  std::string transfer_syntax;
+  bool meta = true;
+  // The file meta group (always explicit VR little endian), then the data
+  // set's top-level elements in explicit or implicit VR little endian: each
+  // declared length must fit in the file (GDCM allocates it first: found by
+  // fuzz_dicom, a length of 4 GB). An undefined length (a sequence, the
+  // encapsulated pixels) ends the walk: GDCM reads those item by item.
+  while (at + 8 <= head.size()) {
+    meta = meta && u16(at) == 0x0002;
+    const bool implicit = !meta && transfer_syntax == "1.2.840.10008.1.2";
+    if (!meta && transfer_syntax != "1.2.840.10008.1.2" &&
+        transfer_syntax.rfind("1.2.840.10008.1.2.1", 0) != 0 &&
+        transfer_syntax.rfind("1.2.840.10008.1.2.4", 0) != 0 &&
+        transfer_syntax.rfind("1.2.840.10008.1.2.5", 0) != 0) {
+      break;  // big endian or another syntax: left to GDCM
     }
-    const std::string vr{v0, v1};
     std::uint64_t length = 0;
     std::size_t value = at + 8;
-    if (vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
-        vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV") {
-      if (at + 12 > head.size()) break;
-      length = std::uint64_t{u16(at + 8)} | std::uint64_t{u16(at + 10)} << 16;
-      value = at + 12;
+    if (implicit) {
+      length = std::uint64_t{u16(at + 4)} | std::uint64_t{u16(at + 6)} << 16;
     } else {
-      length = u16(at + 6);
+      const char v0 = head[at + 4], v1 = head[at + 5];
+      if (!std::isupper(static_cast<unsigned char>(v0)) ||
+          !std::isupper(static_cast<unsigned char>(v1))) {
+        throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) +
+                                   " (its VR is not two letters)");
+      }
+      if (long_vr(std::string{v0, v1})) {
+        if (at + 12 > head.size()) break;
+        length = std::uint64_t{u16(at + 8)} | std::uint64_t{u16(at + 10)} << 16;
+        value = at + 12;
+      } else {
+        length = u16(at + 6);
+      }
     }
-    if (length == 0xffffffffu || value + length > head.size()) {
-      throw InputError(file, "a DICOM file meta element at byte " + std::to_string(at) +
-                                 " runs past the file meta information");
+    if (length == 0xffffffffu) {
+      if (meta) throw InputError(file, "a DICOM file meta element of undefined length");
+      break;
+    }
+    if (value + length > head.size()) {
+      throw InputError(file, "a DICOM element at byte " + std::to_string(at) + " declares " +
+                                 std::to_string(length) + " bytes, more than the file holds");
+    }
+    if (meta && u16(at + 2) == 0x0010) {
+      transfer_syntax = head.substr(value, static_cast<std::size_t>(length));
+      while (!transfer_syntax.empty() &&
+             (transfer_syntax.back() == '\0' || transfer_syntax.back() == ' ')) {
+        transfer_syntax.pop_back();
+      }
     }
     at = value + static_cast<std::size_t>(length);
   }
