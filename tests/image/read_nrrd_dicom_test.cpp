@@ -536,6 +536,42 @@ TEST(ReadDicomSeries, CompressedSeriesAndNrrdMatchTheMetaImageCopy) {
   }
 }
 
+// Rows x Columns are allocated before the pixels are read: a slice declaring
+// 65535 x 65535 in a few kilobytes is refused, not allocated (issue 20).
+TEST(ReadDicomSeries, DeclaredSizesBeyondTheFileAreRefused) {
+  TempDir dir;
+  write_dicom_series(dir.path / "huge", test_volume(rotated_direction()));
+  for (const auto& e : fs::directory_iterator(dir.path / "huge")) {
+    std::string bytes;
+    {
+      std::ifstream in(e.path(), std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    int patched = 0;
+    for (const char element : {'\x10', '\x11'}) {  // (0028,0010) Rows, (0028,0011) Columns
+      for (const std::string tag : {std::string("\x28\x00", 2) + element + std::string("\x00US\x02\x00", 5),
+                                    std::string("\x28\x00", 2) + element +
+                                        std::string("\x00\x02\x00\x00\x00", 5)}) {
+        const std::size_t at = bytes.find(tag);
+        if (at == std::string::npos) continue;
+        bytes[at + tag.size()] = '\xff';
+        bytes[at + tag.size() + 1] = '\xff';
+        ++patched;
+        break;
+      }
+    }
+    ASSERT_EQ(patched, 2) << e.path();
+    std::ofstream(e.path(), std::ios::binary) << bytes;
+  }
+  try {
+    read_image(dir.path / "huge");
+    ADD_FAILURE() << "allocated 65535 x 65535 slices";
+  } catch (const InputError& e) {
+    EXPECT_EQ(fs::path(e.where()).parent_path(), dir.path / "huge") << e.what();  // the slice
+    EXPECT_CONTAINS(e.reason(), "65535 x 65535");
+  }
+}
+
 TEST(ReadDicomSeries, BadFoldersGiveAClearError) {
   TempDir dir;
   const CtImage im = test_volume(rotated_direction());

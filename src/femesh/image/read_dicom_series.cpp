@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <array>
@@ -167,6 +168,18 @@ SliceHeader read_slice_header(const std::string& file) {
   h.columns = dims.size() > 0 ? dims[0] : 0;
   h.rows = dims.size() > 1 ? dims[1] : 0;
   h.frames = dims.size() > 2 ? dims[2] : 1;
+  // Rows x Columns x frames are allocated before the pixels are read: refuse
+  // more than 2^31 voxels, or more than even a compressed file could hold
+  // (1100 voxels a byte, beyond what JPEG or RLE reach on CT).
+  const long double voxels = static_cast<long double>(h.columns) * h.rows * h.frames;
+  std::error_code size_error;
+  const auto bytes = static_cast<long double>(std::filesystem::file_size(file, size_error));
+  if (voxels > 2147483647.0L || (!size_error && voxels > 1100 * bytes)) {
+    throw InputError(file, "declares " + std::to_string(h.columns) + " x " +
+                               std::to_string(h.rows) + " x " + std::to_string(h.frames) +
+                               " voxels, more than a file of " +
+                               std::to_string(static_cast<long long>(bytes)) + " bytes can hold");
+  }
   h.has_position = has_value(ds, gdcm::Tag(0x0020, 0x0032));
   h.has_orientation = has_value(ds, gdcm::Tag(0x0020, 0x0037));
   const std::vector<double> o = gdcm::ImageHelper::GetOriginValue(f);
