@@ -162,6 +162,28 @@ SliceHeader read_slice_header(const std::string& file) {
   if (!has_value(ds, gdcm::Tag(0x0028, 0x0010)) || !has_value(ds, gdcm::Tag(0x0028, 0x0011))) {
     throw InputError(file, "not a DICOM image (no Rows / Columns)");
   }
+  // GDCM assert()s on pixel formats outside DICOM's (found by fuzz_dicom:
+  // SamplesPerPixel), ending the process: a CT slice is one sample of 8, 16
+  // or 32 bits, checked here first.
+  auto us_value = [&](std::uint16_t element) -> long {
+    const gdcm::Tag tag(0x0028, element);
+    if (!ds.FindDataElement(tag)) return -1;
+    const gdcm::ByteValue* bv = ds.GetDataElement(tag).GetByteValue();
+    if (bv == nullptr || bv->GetLength() < 2) return -2;
+    const auto* b = reinterpret_cast<const unsigned char*>(bv->GetPointer());
+    return long{b[0]} | long{b[1]} << 8;
+  };
+  const long samples = us_value(0x0002), allocated = us_value(0x0100);
+  const long stored = us_value(0x0101), high = us_value(0x0102), sign = us_value(0x0103);
+  if ((samples != -1 && samples != 1) || (allocated != 8 && allocated != 16 && allocated != 32) ||
+      (stored != -1 && (stored < 1 || stored > allocated)) ||
+      (high != -1 && (high < 0 || high >= allocated)) || (sign != -1 && sign != 0 && sign != 1)) {
+    throw InputError(file, "not a CT slice's pixel format (samples per pixel " +
+                               std::to_string(samples) + ", bits allocated " +
+                               std::to_string(allocated) + ", stored " + std::to_string(stored) +
+                               ", high bit " + std::to_string(high) + ", representation " +
+                               std::to_string(sign) + ")");
+  }
   SliceHeader h;
   h.file = file;
   const std::vector<unsigned> dims = gdcm::ImageHelper::GetDimensionsValue(f);
