@@ -102,8 +102,16 @@ void check_file_meta(const std::string& file) {
   // declared length must fit in the file (GDCM allocates it first: found by
   // fuzz_dicom, a length of 4 GB). An undefined length (a sequence, the
   // encapsulated pixels) ends the walk: GDCM reads those item by item.
+  std::size_t meta_end = 0;  // from the group length (0002,0000), if given
   while (at + 8 <= head.size()) {
-    meta = meta && u16(at) == 0x0002;
+    if (meta && u16(at) != 0x0002) {
+      // The meta group ends: where its group length says, with a transfer
+      // syntax (GDCM reads on from its own idea of both otherwise).
+      if ((meta_end != 0 && at != meta_end) || transfer_syntax.empty()) {
+        throw InputError(file, "a malformed DICOM file meta group (its length or transfer syntax)");
+      }
+      meta = false;
+    }
     const bool implicit = !meta && transfer_syntax == "1.2.840.10008.1.2";
     if (!meta && transfer_syntax != "1.2.840.10008.1.2" &&
         transfer_syntax.rfind("1.2.840.10008.1.2.1", 0) != 0 &&
@@ -137,6 +145,10 @@ void check_file_meta(const std::string& file) {
     if (value + length > head.size()) {
       throw InputError(file, "a DICOM element at byte " + std::to_string(at) + " declares " +
                                  std::to_string(length) + " bytes, more than the file holds");
+    }
+    if (meta && u16(at + 2) == 0x0000 && length == 4) {
+      meta_end = value + 4 +
+                 (std::size_t{u16(value)} | std::size_t{u16(value + 2)} << 16);
     }
     if (meta && u16(at + 2) == 0x0010) {
       transfer_syntax = head.substr(value, static_cast<std::size_t>(length));
