@@ -113,6 +113,7 @@ void check_file_meta(const std::string& file) {
       meta = false;
     }
     const bool implicit = !meta && transfer_syntax == "1.2.840.10008.1.2";
+    if (!meta && transfer_syntax == "1.2.840.10008.1.2.1.99") break;  // deflated: GDCM's
     if (!meta && transfer_syntax != "1.2.840.10008.1.2" &&
         transfer_syntax.rfind("1.2.840.10008.1.2.1", 0) != 0 &&
         transfer_syntax.rfind("1.2.840.10008.1.2.4", 0) != 0 &&
