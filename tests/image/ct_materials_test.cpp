@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "femesh/core/error.hpp"
-#include "femesh/model/ct_material_sections.hpp"
 #include "femesh/image/ct_materials_json.hpp"
 #include "femesh/image/density_modulus.hpp"
 #include "femesh/image/material_bins.hpp"
+#include "femesh/model/ct_material_sections.hpp"
 
 namespace femesh {
 namespace {

@@ -549,9 +549,9 @@ TEST(ReadDicomSeries, DeclaredSizesBeyondTheFileAreRefused) {
     }
     int patched = 0;
     for (const char element : {'\x10', '\x11'}) {  // (0028,0010) Rows, (0028,0011) Columns
-      for (const std::string tag : {std::string("\x28\x00", 2) + element + std::string("\x00US\x02\x00", 5),
-                                    std::string("\x28\x00", 2) + element +
-                                        std::string("\x00\x02\x00\x00\x00", 5)}) {
+      for (const std::string tag :
+           {std::string("\x28\x00", 2) + element + std::string("\x00US\x02\x00", 5),
+            std::string("\x28\x00", 2) + element + std::string("\x00\x02\x00\x00\x00", 5)}) {
         const std::size_t at = bytes.find(tag);
         if (at == std::string::npos) continue;
         bytes[at + tag.size()] = '\xff';

@@ -33,14 +33,14 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
-#include <cctype>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 #include <set>
 
@@ -126,10 +126,17 @@ void check_file_meta(const std::string& file) {
       length = std::uint64_t{u16(at + 4)} | std::uint64_t{u16(at + 6)} << 16;
     } else {
       const char v0 = head[at + 4], v1 = head[at + 5];
+      // A VR GDCM does not know sends it to its old-format reader, whose
+      // assert() ends the process (fuzz_dicom: "EL").
+      static const std::string kVrs =
+          "AE AS AT CS DA DS DT FL FD IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM UC UI "
+          "UL UN UR US UT UV";
+      const std::string vr{v0, v1};
       if (!std::isupper(static_cast<unsigned char>(v0)) ||
-          !std::isupper(static_cast<unsigned char>(v1))) {
+          !std::isupper(static_cast<unsigned char>(v1)) ||
+          kVrs.find(vr + " ") == std::string::npos && kVrs.substr(kVrs.size() - 2) != vr) {
         throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) +
-                                   " (its VR is not two letters)");
+                                   " (VR \"" + vr + "\" is not one of DICOM's)");
       }
       if (long_vr(std::string{v0, v1})) {
         if (at + 12 > head.size()) break;
@@ -148,8 +155,7 @@ void check_file_meta(const std::string& file) {
                                  std::to_string(length) + " bytes, more than the file holds");
     }
     if (meta && u16(at + 2) == 0x0000 && length == 4) {
-      meta_end = value + 4 +
-                 (std::size_t{u16(value)} | std::size_t{u16(value + 2)} << 16);
+      meta_end = value + 4 + (std::size_t{u16(value)} | std::size_t{u16(value + 2)} << 16);
     }
     if (meta && u16(at + 2) == 0x0010) {
       transfer_syntax = head.substr(value, static_cast<std::size_t>(length));

@@ -13,11 +13,11 @@
 #include <vtk_zlib.h>
 
 #include <algorithm>
-#include <cstring>
-#include <cmath>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -57,10 +57,12 @@ void check_header_fields(const std::filesystem::path& path) {
     return static_cast<std::int16_t>(lo | hi << 8);
   };
   const int dims = i16(40);
-  if (dims < 1 || dims > 7) throw InputError(where, "dim[0] = " + std::to_string(dims) + ", not 1..7");
+  if (dims < 1 || dims > 7)
+    throw InputError(where, "dim[0] = " + std::to_string(dims) + ", not 1..7");
   for (int d = 1; d <= dims; ++d) {
     if (i16(40 + 2 * d) < 1) {
-      throw InputError(where, "dim[" + std::to_string(d) + "] = " + std::to_string(i16(40 + 2 * d)));
+      throw InputError(where,
+                       "dim[" + std::to_string(d) + "] = " + std::to_string(i16(40 + 2 * d)));
     }
   }
   // A single-file NIfTI-1 says so (else VTK reads it as Analyze 7.5, whose
@@ -70,8 +72,8 @@ void check_header_fields(const std::filesystem::path& path) {
   }
   const int datatype = i16(70);
   const int bitpix = i16(72);
-  static const int kKnown[][2] = {{2, 8},     {4, 16},   {8, 32},    {16, 32},  {64, 64},
-                                  {256, 8},   {512, 16}, {768, 32},  {1024, 64}, {1280, 64}};
+  static const int kKnown[][2] = {{2, 8},   {4, 16},   {8, 32},   {16, 32},   {64, 64},
+                                  {256, 8}, {512, 16}, {768, 32}, {1024, 64}, {1280, 64}};
   bool known = false;
   for (const auto& t : kKnown) known = known || (t[0] == datatype && t[1] == bitpix);
   if (!known) {
@@ -125,8 +127,8 @@ void check_declared_size(const std::filesystem::path& path, vtkNIFTIImageHeader&
   }
   for (int d = 4; d <= header.GetDim(0); ++d) {
     if (header.GetDim(d) > 1) {
-      throw InputError(where, "a " + std::to_string(header.GetDim(0)) +
-                                  "-D image; a CT image has 3 dimensions");
+      throw InputError(
+          where, "a " + std::to_string(header.GetDim(0)) + "-D image; a CT image has 3 dimensions");
     }
   }
   if (header.GetVoxOffset() < 0) {
