@@ -134,7 +134,7 @@ void check_file_meta(const std::string& file) {
       const std::string vr{v0, v1};
       if (!std::isupper(static_cast<unsigned char>(v0)) ||
           !std::isupper(static_cast<unsigned char>(v1)) ||
-          kVrs.find(vr + " ") == std::string::npos && kVrs.substr(kVrs.size() - 2) != vr) {
+          (kVrs.find(vr + " ") == std::string::npos && kVrs.substr(kVrs.size() - 2) != vr)) {
         throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) +
                                    " (VR \"" + vr + "\" is not one of DICOM's)");
       }
