@@ -30,6 +30,8 @@ endif()
 if(FEMESH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# `import femesh`: the pybind11 module in python/, for Debian's /usr/bin/python3.
+option(FEMESH_BUILD_PYTHON "Build the Python module (python/, pybind11)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -54,6 +56,9 @@ endif()
 
 add_subdirectory(src/femesh)
 add_subdirectory(apps/femesh)
+if(FEMESH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(FEMESH_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,7 @@ femesh_layer(project
   build_project_model.cpp
   ct_cell_arrays.cpp
   export_project.cpp
+  meshing_keywords.cpp
   meshing_option_table.cpp
   project_description.cpp
   project_json.cpp)
