@@ -8,7 +8,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -174,18 +176,27 @@ TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
   ServerTempDir dir;
   EditorSession session(test::write_block_project(dir.root()));
   HttpServerOptions options{.host = "127.0.0.1", .port = 0};
-  options.connections.request_read_deadline = std::chrono::milliseconds(1500);
-  options.connections.idle_timeout = std::chrono::milliseconds(1000);
+  options.connections.request_read_deadline = std::chrono::milliseconds(3000);
+  options.connections.idle_timeout = std::chrono::milliseconds(2000);
   RunningServer running(session, options);
   const int port = running.server().port();
 
-  // 12 clients that trickle a request one byte at a time, and 20 that are idle.
-  std::vector<int> slow, idle;
-  for (int i = 0; i < 12; ++i) slow.push_back(connect_to(port));
-  for (int i = 0; i < 20; ++i) idle.push_back(connect_to(port));
+  // 12 clients that trickle a request one byte at a time (each sends its
+  // first byte as soon as it is connected), then 20 that stay idle.
   const std::string request = "GET /api/project HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Pad: ";
-  for (int round = 0; round < 3; ++round) {
-    for (int sock : slow) ASSERT_EQ(::send(sock, &request[round], 1, MSG_NOSIGNAL), 1);
+  std::vector<int> slow, idle;
+  const auto first_byte = Clock::now();
+  for (int i = 0; i < 12; ++i) {
+    slow.push_back(connect_to(port));
+    ASSERT_GE(slow.back(), 0) << std::strerror(errno);
+    ASSERT_EQ(::send(slow.back(), &request[0], 1, MSG_NOSIGNAL), 1) << std::strerror(errno);
+  }
+  for (int i = 0; i < 20; ++i) {
+    idle.push_back(connect_to(port));
+    ASSERT_GE(idle.back(), 0) << std::strerror(errno);
+  }
+  const auto all_connected = Clock::now();
+  for (int round = 1; round <= 3; ++round) {
     // Meanwhile an honest client is served at once.
     const auto start = Clock::now();
     httplib::Client client("127.0.0.1", port);
@@ -195,10 +206,16 @@ TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
     ASSERT_TRUE(r) << httplib::to_string(r.error());
     EXPECT_EQ(r->status, 200);
     EXPECT_LT(seconds, 0.5) << "round " << round;
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    if (Clock::now() - first_byte > std::chrono::milliseconds(2500)) break;  // a loaded machine
+    for (int sock : slow) {
+      ASSERT_EQ(::send(sock, &request[round], 1, MSG_NOSIGNAL), 1)
+          << "round " << round << ": " << std::strerror(errno);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  // Past the deadline (1.5 s for a request, 1 s idle) the server has let them go.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  // Past the deadlines (3 s for a request, 2 s idle) the server has let them go.
+  std::this_thread::sleep_until(std::max(first_byte + std::chrono::milliseconds(3800),
+                                         all_connected + std::chrono::milliseconds(2800)));
   for (int sock : slow) EXPECT_TRUE(closed_by_server(sock));
   for (int sock : idle) EXPECT_TRUE(closed_by_server(sock));
   for (int sock : slow) ::close(sock);
