@@ -163,13 +163,17 @@ int connect_to(int port) {
   return sock;
 }
 
-// True once the server has closed `sock` (a read returns 0 or fails).
+// True once the server has closed `sock`: reads (an error reply, if any) up
+// to the end of the stream, which must come within 200 ms.
 bool closed_by_server(int sock) {
-  char byte = 0;
+  char buffer[512];
   timeval tv{.tv_sec = 0, .tv_usec = 200'000};
   ::setsockopt(sock, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  const ssize_t n = ::recv(sock, &byte, 1, 0);
-  return n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK);
+  for (;;) {
+    const ssize_t n = ::recv(sock, buffer, sizeof buffer, 0);
+    if (n == 0) return true;
+    if (n < 0) return errno != EAGAIN && errno != EWOULDBLOCK;
+  }
 }
 
 TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
