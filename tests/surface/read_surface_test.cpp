@@ -341,7 +341,10 @@ TEST(SurfaceReadError, TruncatedVtkFilesAreReaderErrorsWithoutVtkNoise) {
   for (const auto& path : {legacy, xml}) {
     std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
     const std::string message = read_error(path);
-    EXPECT_NE(message.find("cannot be read"), std::string::npos) << message;
+    // Legacy VTK: check_legacy_vtk names the section the bytes cannot hold.
+    const bool named = message.find("cannot be read") != std::string::npos ||
+                       message.find("more than the rest of the file") != std::string::npos;
+    EXPECT_TRUE(named) << message;
     EXPECT_EQ(message.find("0x"), std::string::npos) << "VTK's pointers left in: " << message;
     EXPECT_EQ(message.find(".cxx"), std::string::npos) << "VTK's sources left in: " << message;
   }
