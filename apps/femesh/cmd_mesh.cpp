@@ -16,6 +16,7 @@
 #include "femesh/surface/read_surface.hpp"
 #include "label_map_cli.hpp"
 #include "mesh_outputs.hpp"
+#include "output_checks.hpp"
 #include "meshing_flags.hpp"
 
 namespace femesh::cli {
@@ -36,6 +37,9 @@ struct MeshArgs {
 };
 
 void run_mesh(const MeshArgs& a) {
+  std::vector<NamedFile> outputs = named_files(a.outputs, "-o");
+  for (NamedFile& f : named_files(a.skins, "--skin")) outputs.push_back(std::move(f));
+  check_outputs_apart({{a.surface, "the surface"}}, outputs);
   check_mesh_outputs(a.outputs, a.skins);
   const std::optional<ElementType> element_type = element_type_from_name(a.element_type);
   if (!element_type) {

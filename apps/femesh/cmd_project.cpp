@@ -27,6 +27,7 @@
 #include "femesh/quality/hex_quality.hpp"
 #include "label_map_cli.hpp"
 #include "mesh_outputs.hpp"
+#include "output_checks.hpp"
 #include "meshing_flags.hpp"
 #include "option_values.hpp"
 
@@ -50,6 +51,8 @@ struct NewArgs {
 };
 
 void run_new(const NewArgs& args) {
+  check_outputs_apart({{args.surface, "the surface"}, {args.blocks, "--blocks"}},
+                      {{args.output, "-o"}});
   if (!args.force && fs::exists(args.output)) {
     throw InputError(args.output, "exists; use --force to overwrite it");
   }
@@ -468,6 +471,7 @@ struct BuildArgs {
 };
 
 void run_build(const BuildArgs& a) {
+  check_outputs_apart(project_inputs(a.project), named_files(a.outputs, "-o"));
   if (build_as_model(a.project, a.outputs)) {  // parts and a model: cmd_project_model.cpp
     run_model_build(a.project, a.outputs, a.flags);
     return;

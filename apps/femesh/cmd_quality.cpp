@@ -11,6 +11,7 @@
 #include "femesh/quality/quality_format.hpp"
 #include "femesh/quality/quality_report.hpp"
 #include "femesh/quality/quality_report_html.hpp"
+#include "output_checks.hpp"
 
 namespace femesh::cli {
 namespace {
@@ -41,6 +42,7 @@ void print_text(const QualityReport& r) {
 
 void run_quality(const QualityArgs& a) {
   // A bad --report path fails before the work, not after it.
+  check_outputs_apart({{a.mesh, "the mesh"}}, {{a.report, "--report"}});
   if (!a.report.empty()) check_writable(a.report);
   PhaseLog log = make_phase_log(a.flags);
   const HexMeshReadResult read =

@@ -19,7 +19,7 @@ ProjectFile sample_project() {
   ProjectFile p;
   p.surface = "bones/phalanx.vtp";
   p.scale = 1000;
-  p.meshing = {{"smoothing", {{"iterations", 5}}}};
+  p.meshing = {{"smooth", 5}, {"fallback", false}};
   p.history = History(s);
   if (s.num_blocks() > 0) {
     p.history.apply(SplitBlock{BlockId{0}, 0, {}, 0.5});
@@ -37,7 +37,7 @@ TEST(IoProject, WriteReadRoundTrip) {
   const ProjectFile back = read_project(dir / "p.femesh.json");
   EXPECT_EQ(back, p);
   EXPECT_EQ(back.history.cursor(), p.history.cursor());
-  EXPECT_EQ(back.meshing["smoothing"]["iterations"], 5);
+  EXPECT_EQ(back.meshing["smooth"], 5);
   // Written twice, byte-identical.
   const std::string first = test::read_text(dir / "p.femesh.json");
   write_project(dir / "p.femesh.json", back);

@@ -3,6 +3,7 @@ femesh_add_test_exe(test_surface
   closest_point_index_test.cpp
   diagnose_surface_test.cpp
   read_surface_test.cpp
+  hostile_surface_test.cpp
   sample_phalanx_test.cpp
   sample_shapes_test.cpp
   register_surfaces_test.cpp)

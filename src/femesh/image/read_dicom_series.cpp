@@ -34,9 +34,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 #include <set>
 
@@ -70,7 +74,102 @@ bool has_value(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   return ds.FindDataElement(tag) && !ds.GetDataElement(tag).IsEmpty();
 }
 
+// The file meta group (0002) checked element by element before GDCM reads
+// the file (found by fuzz_dicom: a malformed group made GDCM fall back to its
+// old-format reader, whose assert() ends the process): the preamble's "DICM"
+// at byte 128, then explicit-VR little-endian elements of group 2, each whole
+// within the file, with a two-letter VR. Files without the preamble (ACR-NEMA)
+// are refused.
+void check_file_meta(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string head{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (head.size() < 132 || head.compare(128, 4, "DICM") != 0) {
+    throw InputError(file, "not a DICOM file (no \"DICM\" at byte 128)");
+  }
+  auto u16 = [&](std::size_t at) {
+    return static_cast<unsigned>(static_cast<unsigned char>(head[at])) |
+           static_cast<unsigned>(static_cast<unsigned char>(head[at + 1])) << 8;
+  };
+  auto long_vr = [](const std::string& vr) {
+    return vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
+           vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV";
+  };
+  std::size_t at = 132;
+  std::string transfer_syntax;
+  bool meta = true;
+  // The file meta group (always explicit VR little endian), then the data
+  // set's top-level elements in explicit or implicit VR little endian: each
+  // declared length must fit in the file (GDCM allocates it first: found by
+  // fuzz_dicom, a length of 4 GB). An undefined length (a sequence, the
+  // encapsulated pixels) ends the walk: GDCM reads those item by item.
+  std::size_t meta_end = 0;  // from the group length (0002,0000), if given
+  while (at + 8 <= head.size()) {
+    if (meta && u16(at) != 0x0002) {
+      // The meta group ends: where its group length says, with a transfer
+      // syntax (GDCM reads on from its own idea of both otherwise).
+      if ((meta_end != 0 && at != meta_end) || transfer_syntax.empty()) {
+        throw InputError(file, "a malformed DICOM file meta group (its length or transfer syntax)");
+      }
+      meta = false;
+    }
+    const bool implicit = !meta && transfer_syntax == "1.2.840.10008.1.2";
+    if (!meta && transfer_syntax == "1.2.840.10008.1.2.1.99") break;  // deflated: GDCM's
+    if (!meta && transfer_syntax != "1.2.840.10008.1.2" &&
+        transfer_syntax.rfind("1.2.840.10008.1.2.1", 0) != 0 &&
+        transfer_syntax.rfind("1.2.840.10008.1.2.4", 0) != 0 &&
+        transfer_syntax.rfind("1.2.840.10008.1.2.5", 0) != 0) {
+      break;  // big endian or another syntax: left to GDCM
+    }
+    std::uint64_t length = 0;
+    std::size_t value = at + 8;
+    if (implicit) {
+      length = std::uint64_t{u16(at + 4)} | std::uint64_t{u16(at + 6)} << 16;
+    } else {
+      const char v0 = head[at + 4], v1 = head[at + 5];
+      // A VR GDCM does not know sends it to its old-format reader, whose
+      // assert() ends the process (fuzz_dicom: "EL").
+      static const std::string kVrs =
+          "AE AS AT CS DA DS DT FL FD IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM UC UI "
+          "UL UN UR US UT UV";
+      const std::string vr{v0, v1};
+      if (!std::isupper(static_cast<unsigned char>(v0)) ||
+          !std::isupper(static_cast<unsigned char>(v1)) ||
+          (kVrs.find(vr + " ") == std::string::npos && kVrs.substr(kVrs.size() - 2) != vr)) {
+        throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) +
+                                   " (VR \"" + vr + "\" is not one of DICOM's)");
+      }
+      if (long_vr(std::string{v0, v1})) {
+        if (at + 12 > head.size()) break;
+        length = std::uint64_t{u16(at + 8)} | std::uint64_t{u16(at + 10)} << 16;
+        value = at + 12;
+      } else {
+        length = u16(at + 6);
+      }
+    }
+    if (length == 0xffffffffu) {
+      if (meta) throw InputError(file, "a DICOM file meta element of undefined length");
+      break;
+    }
+    if (value + length > head.size()) {
+      throw InputError(file, "a DICOM element at byte " + std::to_string(at) + " declares " +
+                                 std::to_string(length) + " bytes, more than the file holds");
+    }
+    if (meta && u16(at + 2) == 0x0000 && length == 4) {
+      meta_end = value + 4 + (std::size_t{u16(value)} | std::size_t{u16(value + 2)} << 16);
+    }
+    if (meta && u16(at + 2) == 0x0010) {
+      transfer_syntax = head.substr(value, static_cast<std::size_t>(length));
+      while (!transfer_syntax.empty() &&
+             (transfer_syntax.back() == '\0' || transfer_syntax.back() == ' ')) {
+        transfer_syntax.pop_back();
+      }
+    }
+    at = value + static_cast<std::size_t>(length);
+  }
+}
+
 SliceHeader read_slice_header(const std::string& file) {
+  check_file_meta(file);
   gdcm::Reader reader;
   reader.SetFileName(file.c_str());
   const std::set<gdcm::Tag> no_skip;
@@ -82,12 +181,46 @@ SliceHeader read_slice_header(const std::string& file) {
   if (!has_value(ds, gdcm::Tag(0x0028, 0x0010)) || !has_value(ds, gdcm::Tag(0x0028, 0x0011))) {
     throw InputError(file, "not a DICOM image (no Rows / Columns)");
   }
+  // GDCM assert()s on pixel formats outside DICOM's (found by fuzz_dicom:
+  // SamplesPerPixel), ending the process: a CT slice is one sample of 8, 16
+  // or 32 bits, checked here first.
+  auto us_value = [&](std::uint16_t element) -> long {
+    const gdcm::Tag tag(0x0028, element);
+    if (!ds.FindDataElement(tag)) return -1;
+    const gdcm::ByteValue* bv = ds.GetDataElement(tag).GetByteValue();
+    if (bv == nullptr || bv->GetLength() < 2) return -2;
+    const auto* b = reinterpret_cast<const unsigned char*>(bv->GetPointer());
+    return long{b[0]} | long{b[1]} << 8;
+  };
+  const long samples = us_value(0x0002), allocated = us_value(0x0100);
+  const long stored = us_value(0x0101), high = us_value(0x0102), sign = us_value(0x0103);
+  if ((samples != -1 && samples != 1) || (allocated != 8 && allocated != 16 && allocated != 32) ||
+      (stored != -1 && (stored < 1 || stored > allocated)) ||
+      (high != -1 && (high < 0 || high >= allocated)) || (sign != -1 && sign != 0 && sign != 1)) {
+    throw InputError(file, "not a CT slice's pixel format (samples per pixel " +
+                               std::to_string(samples) + ", bits allocated " +
+                               std::to_string(allocated) + ", stored " + std::to_string(stored) +
+                               ", high bit " + std::to_string(high) + ", representation " +
+                               std::to_string(sign) + ")");
+  }
   SliceHeader h;
   h.file = file;
   const std::vector<unsigned> dims = gdcm::ImageHelper::GetDimensionsValue(f);
   h.columns = dims.size() > 0 ? dims[0] : 0;
   h.rows = dims.size() > 1 ? dims[1] : 0;
   h.frames = dims.size() > 2 ? dims[2] : 1;
+  // Rows x Columns x frames are allocated before the pixels are read: refuse
+  // more than 2^31 voxels, or more than even a compressed file could hold
+  // (1100 voxels a byte, beyond what JPEG or RLE reach on CT).
+  const long double voxels = static_cast<long double>(h.columns) * h.rows * h.frames;
+  std::error_code size_error;
+  const auto bytes = static_cast<long double>(std::filesystem::file_size(file, size_error));
+  if (voxels > 2147483647.0L || (!size_error && voxels > 1100 * bytes)) {
+    throw InputError(file, "declares " + std::to_string(h.columns) + " x " +
+                               std::to_string(h.rows) + " x " + std::to_string(h.frames) +
+                               " voxels, more than a file of " +
+                               std::to_string(static_cast<long long>(bytes)) + " bytes can hold");
+  }
   h.has_position = has_value(ds, gdcm::Tag(0x0020, 0x0032));
   h.has_orientation = has_value(ds, gdcm::Tag(0x0020, 0x0037));
   const std::vector<double> o = gdcm::ImageHelper::GetOriginValue(f);

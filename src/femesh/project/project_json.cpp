@@ -9,6 +9,7 @@
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/image/ct_materials_json.hpp"
 #include "femesh/model/check_fe_model.hpp"
 #include "femesh/model/check_model_definition.hpp"
@@ -209,14 +210,25 @@ ProjectFile project_from_json(const json& j, const std::string& where) {
 
 ProjectFile read_project(const std::filesystem::path& path) {
   const std::string where = path.string();
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) check_input_file(path);  // not a FIFO: it would block
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, "cannot open the project file");
   std::stringstream text;
   text << in.rdbuf();
+  // Nesting is bounded while parsing (the parser is iterative, but copying
+  // and printing a JSON value recurse: a file of 10^5 "[" would overflow the
+  // stack); no project nests more than a dozen levels.
+  constexpr int kMaxDepth = 64;
   json j;
   try {
-    j = json::parse(text.str());
-  } catch (const json::parse_error& e) {
+    j = json::parse(text.str(), [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxDepth) {
+        throw InputError(where, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
+      return true;
+    });
+  } catch (const json::exception& e) {  // parse_error; out_of_range for 1e999
     throw InputError(where, std::string("is not valid JSON: ") + e.what());
   }
   return project_from_json(j, where);
