@@ -153,7 +153,7 @@ int run_only(const BatchArgs& a, const BatchManifest& m, const BatchMeshOptions&
                r.status == SubjectStatus::failed ? "" : fmt::format(", {} hexes", r.hexes),
                r.message.empty() ? "" : ": " + r.message);
   }
-  return r.status == SubjectStatus::failed        ? 1
+  return r.status == SubjectStatus::failed    ? 1
          : r.status == SubjectStatus::invalid ? kExitUnacceptableMesh
                                               : 0;
 }

@@ -16,8 +16,8 @@
 #include "femesh/surface/read_surface.hpp"
 #include "label_map_cli.hpp"
 #include "mesh_outputs.hpp"
-#include "output_checks.hpp"
 #include "meshing_flags.hpp"
+#include "output_checks.hpp"
 
 namespace femesh::cli {
 namespace {

@@ -267,7 +267,9 @@ class GoodInput(unittest.TestCase):
             self.assertNotIn("elements are invalid", p.stderr)
             p = femesh("mesh", surface, "--scale", "1000", *old, "--no-fallback", "--json", "-q",
                        "-o", os.path.join(d, "o.vtu"))
-            self.assertEqual(p.returncode, 0, p.stderr)
+            # Left invalid: written for inspection, but never a success (exit status 4).
+            self.assertEqual(p.returncode, 4, p.stderr)
+            self.assertTrue(os.path.exists(os.path.join(d, "o.vtu")))
             j = json.loads(p.stdout)
             self.assertFalse(j["fallback"]["ran"])
             self.assertGreater(j["quality"]["num_invalid"], 0)

@@ -97,6 +97,8 @@ const std::vector<MeshingOption>& rows() {
            [](MeshSurfaceOptions& o, const json& v) {
              if (v.get<bool>()) {
                if (!o.ogrid) o.ogrid = OGrid{};
+               // --ogrid is --method ogrid (a later method row may still say otherwise).
+               if (o.method != MeshMethod::grid) o.method = MeshMethod::ogrid;
              } else {
                o.ogrid.reset();
              }
