@@ -114,6 +114,13 @@ void run_mesh(const MeshArgs& a) {
           "grid: element size {:.4g} ({}); {} cells inside, {} added for a manifold "
           "boundary\n",
           r.grid->element_size, r.grid->size_reason, r.grid->cells_inside, r.grid->repair.added);
+      if (const double thin = r.grid->thinness.thinnest(); thin > 0) {
+        const Vec3 at = r.grid->thinness.thinnest_at();
+        fmt::print(
+            "thinnest part: {:.3g} across at ({:.4g}, {:.4g}, {:.4g}), {:.2g} elements ({})\n",
+            thin, at[0], at[1], at[2], r.grid->elements_across_thinnest(),
+            r.grid->thin_part_resolved() ? "resolved" : "NOT resolved: under 2");
+      }
     }
     fmt::print("topology: Euler characteristic of the surface {}, of the mesh boundary {} ({})\n",
                r.topology.surface_euler, r.topology.boundary_euler,

@@ -7,7 +7,8 @@ femesh_add_test_exe(test_image
   image_fuzz_findings_test.cpp
   read_nrrd_dicom_test.cpp
   sample_elements_test.cpp
-  voxel_inside_test.cpp)
+  voxel_inside_test.cpp
+  vertebra_label_test.cpp)
 # read_nrrd_dicom_test writes its DICOM series with GDCM.
 target_link_libraries(test_image PRIVATE gdcmMSFF)
 # label_map_test writes its NIfTI label maps with VTK's writer.

@@ -10,6 +10,7 @@
 // layer's promise (every hex touching the surface has exactly one face on
 // it), and that `auto` explains its choice.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "femesh/core/element_faces.hpp"
 #include "femesh/mesh/manifold_voxels.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
+#include "femesh/mesh/mesh_surface_grid.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/cap_holes.hpp"
@@ -225,6 +227,59 @@ TEST(ManifoldVoxels, MendsEdgeVertexAndNeckDefects) {
     EXPECT_GT(r.thin_defects, 0);
     EXPECT_EQ(count_voxel_defects(n, keep), 0);
   }
+}
+
+}  // namespace
+}  // namespace femesh
+
+namespace femesh {
+namespace {
+
+// The default size gives the thinnest part 2 elements across however thin it
+// is (no floor tied to the default count), unless --max-elements forbids it,
+// and then says so.
+TEST(GridElementSize, ThinnestPartTwoAcrossWithinTheElementLimit) {
+  // A 0.4 mm wall on a ring of 20 mm: the 8000-cell size would be about 0.6.
+  const TriangleSurface ring = make_thin_ring(20.0, 0.4, 20.0, 160);
+  GridMeshOptions options;
+  Thinness thin;
+  std::string reason;
+  const double h = default_grid_element_size(ring, options, thin, reason);
+  EXPECT_NEAR(thin.thickness, 0.4, 0.04);
+  EXPECT_LE(h, thin.thinnest() / 2 * (1 + 1e-12)) << reason;
+  EXPECT_NE(reason.find("thinnest part"), std::string::npos) << reason;
+  // Where it is: in the wall (radius 20 +- 0.2, |z| <= 10).
+  const Vec3 at = thin.thinnest_at();
+  EXPECT_NEAR(std::hypot(at[0], at[1]), 20.0, 0.3) << at.transpose();
+  EXPECT_LE(std::abs(at[2]), 10.0);
+
+  options.max_hexes = 20000;
+  std::string limited;
+  const double coarse = default_grid_element_size(ring, options, thin, limited);
+  EXPECT_GT(coarse, h);
+  EXPECT_NE(limited.find("--max-elements"), std::string::npos) << limited;
+}
+
+// A given size too coarse for the wall: the mesh is made, and the report and
+// the warning say the thinnest part is under 2 elements across, and where.
+TEST(GridElementSize, ReportsWhereAGivenSizeLeavesAPartUnresolved) {
+  const TriangleSurface ring = make_thin_ring();  // 2.5 mm wall
+  PhaseLog log;
+  MeshSurfaceOptions options;
+  options.method = MeshMethod::grid;
+  options.grid_element_size = 1.6;
+  const MeshSurfaceResult r = mesh_surface(ring, options, log);
+  ASSERT_TRUE(r.grid);
+  EXPECT_NEAR(r.grid->thinness.thinnest(), 2.5, 0.2);
+  EXPECT_FALSE(r.grid->thin_part_resolved());
+  EXPECT_LT(r.grid->elements_across_thinnest(), 2.0);
+  const Vec3 at = r.grid->thinness.thinnest_at();
+  EXPECT_NEAR(std::hypot(at[0], at[1]), 20.0, 1.3) << at.transpose();
+  bool warned = false;
+  for (const std::string& w : r.warnings)
+    warned = warned || (w.find("under 2") != std::string::npos &&
+                        w.find("--element-size 1.2") != std::string::npos);
+  EXPECT_TRUE(warned) << fmt::format("{}", fmt::join(r.warnings, "\n"));
 }
 
 }  // namespace

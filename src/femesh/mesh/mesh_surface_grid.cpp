@@ -40,13 +40,8 @@ double default_grid_element_size(const TriangleSurface& surface, const GridMeshO
   double h = by_count;
   reason = fmt::format("about {} cells inside the surface", options.default_num_hexes);
   if (thin > 0 && thin / 2 < h) {
-    h = std::max(thin / 2, by_count / 3);
-    reason = h > thin / 2
-                 ? fmt::format(
-                       "a third of the size for {} cells (the thinnest part, "
-                       "{:.3g}, would ask for {:.3g})",
-                       options.default_num_hexes, thin, thin / 2)
-                 : fmt::format("the thinnest part ({:.3g} across) 2 elements across", thin);
+    h = thin / 2;
+    reason = fmt::format("the thinnest part ({:.3g} across) 2 elements across", thin);
   }
   // Within the element limit: the box bounds the volume, its faces the area.
   const double area = 2 * (box.extent[0] * box.extent[1] + box.extent[1] * box.extent[2] +
@@ -76,6 +71,7 @@ GridMesh mesh_surface_grid(const TriangleSurface& open_surface,
   if (options.element_size > 0) {
     g.element_size = options.element_size;
     g.size_reason = "given";
+    g.thinness = log.run("thinnest part", [&] { return thinnest_part(surface); });
   } else {
     g.element_size = log.run("element size", [&] {
       return default_grid_element_size(surface, options, g.thinness, g.size_reason);
@@ -130,12 +126,15 @@ GridMesh mesh_surface_grid(const TriangleSurface& open_surface,
   PostMeshOptions post = options.post;
   const auto quads = boundary_quads(mesh.hexes);
   out.post = run_post_mesh_stages(mesh, constraint, roles, quads, post, log);
-  const double thin = g.thinness.thinnest();
-  if (thin > 0 && g.element_size > thin / 2 * (1 + 1e-9)) {
+  if (!g.thin_part_resolved()) {
+    const Vec3 at = g.thinness.thinnest_at();
     out.post.warnings.push_back(fmt::format(
-        "the thinnest part or narrowest gap ({:.3g}) is under 2 elements of {:.3g} across; give "
-        "--element-size {:.3g} to resolve it",
-        thin, g.element_size, thin / 2));
+        "the thinnest part or narrowest gap ({:.3g} across, at {:.4g}, {:.4g}, {:.4g}) is {:.2g} "
+        "elements of {:.3g} across, under 2; give --element-size {:.3g}{} to resolve it",
+        g.thinness.thinnest(), at[0], at[1], at[2], g.elements_across_thinnest(), g.element_size,
+        g.thinness.thinnest() / 2,
+        g.size_reason.find("--max-elements") != std::string::npos ? " and a larger --max-elements"
+                                                                  : ""));
   }
   if (g.repair.left > 0) {
     out.post.warnings.push_back(fmt::format(

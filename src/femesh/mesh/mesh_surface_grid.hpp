@@ -16,8 +16,10 @@
 // The default element size (element_size 0) is the smaller of the size that
 // gives SeedOptions' default count in the surface's box and half its
 // thinnest part or narrowest gap (thinnest_part.hpp), so that every wall and
-// every hole is at least two elements across; never below a third of the
-// first, and raised until the mesh fits max_hexes.
+// every hole is at least two elements across; raised only until the mesh fits
+// max_hexes. Where the size used (given, or raised) leaves the thinnest part
+// under 2 elements across, the report says so and where, and a warning
+// names the size that would resolve it.
 #pragma once
 
 #include <string>
@@ -43,13 +45,23 @@ struct GridMeshOptions {
 struct GridMeshReport {
   double element_size = 0;
   std::string size_reason;  // how the size was chosen
-  Thinness thinness;        // measured only for the default size
+  Thinness thinness;        // of the surface meshed (capped if it was open)
   OverlayGrid grid;
   Index cells_inside = 0;  // before the repair
   VoxelRepairReport repair;
   Index curve_nodes = 0;   // boundary nodes on a sharp edge of the surface
   Index pinned_nodes = 0;  // ... at a corner of sharp edges
   Index holes_capped = 0;  // an open surface's boundary loops closed before meshing
+  // Elements of element_size across the thinnest part or gap (0: none measured).
+  double elements_across_thinnest() const {
+    const double t = thinness.thinnest();
+    return t > 0 && element_size > 0 ? t / element_size : 0;
+  }
+  // At least 2 across (a tolerance for the size being exactly half).
+  bool thin_part_resolved() const {
+    const double n = elements_across_thinnest();
+    return n == 0 || n >= 2 * (1 - 1e-9);
+  }
 };
 
 struct GridMesh {

@@ -4,18 +4,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "femesh/mesh/ray_surface_index.hpp"
 
 namespace femesh {
 namespace {
 
-double percentile_of(std::vector<double> v, double p) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !(x > 0); }), v.end());
-  if (v.empty()) return 0;
-  const size_t at = std::min(v.size() - 1, static_cast<size_t>(p * double(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(at), v.end());
-  return v[at];
+// The p-th percentile of the positive values, and the sample that has it
+// (-1 if none is positive).
+std::pair<double, std::ptrdiff_t> percentile_of(const std::vector<double>& v, double p) {
+  std::vector<std::ptrdiff_t> order;
+  order.reserve(v.size());
+  for (size_t q = 0; q < v.size(); ++q)
+    if (v[q] > 0) order.push_back(static_cast<std::ptrdiff_t>(q));
+  if (order.empty()) return {0.0, -1};
+  const size_t at = std::min(order.size() - 1, static_cast<size_t>(p * double(order.size())));
+  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(at), order.end(),
+                   [&](std::ptrdiff_t a, std::ptrdiff_t b) { return v[a] < v[b]; });
+  return {v[order[at]], order[at]};
 }
 
 }  // namespace
@@ -33,6 +40,7 @@ Thinness thinnest_part(const TriangleSurface& s, double percentile, int max_samp
   const size_t stride = std::max<size_t>(1, s.points.size() / std::max(1, max_samples));
   const size_t samples = (s.points.size() + stride - 1) / stride;
   std::vector<double> inward(samples, 0), outward(samples, 0);
+  std::vector<Vec3> inward_mid(samples, Vec3::Zero()), outward_mid(samples, Vec3::Zero());
   tbb::parallel_for(size_t{0}, samples, [&](size_t q) {
     const size_t p = q * stride;
     const double len = normal[p].norm();
@@ -41,13 +49,21 @@ Thinness thinnest_part(const TriangleSurface& s, double percentile, int max_samp
     // Start a hair off the surface so the ray does not hit its own triangles.
     const double eps = 1e-6 * diagonal;
     const Vec3& x = s.points[p];
-    if (auto hit = rays.first_hit(x - eps * n, x - 2 * diagonal * n))
+    if (auto hit = rays.first_hit(x - eps * n, x - 2 * diagonal * n)) {
       inward[q] = (hit->point - x).norm();
-    if (auto hit = rays.first_hit(x + eps * n, x + 2 * diagonal * n))
+      inward_mid[q] = 0.5 * (hit->point + x);
+    }
+    if (auto hit = rays.first_hit(x + eps * n, x + 2 * diagonal * n)) {
       outward[q] = (hit->point - x).norm();
+      outward_mid[q] = 0.5 * (hit->point + x);
+    }
   });
-  t.thickness = percentile_of(inward, percentile);
-  t.gap = percentile_of(outward, percentile);
+  const auto [thickness, thick_sample] = percentile_of(inward, percentile);
+  const auto [gap, gap_sample] = percentile_of(outward, percentile);
+  t.thickness = thickness;
+  t.gap = gap;
+  if (thick_sample >= 0) t.thickness_at = inward_mid[thick_sample];
+  if (gap_sample >= 0) t.gap_at = outward_mid[gap_sample];
   return t;
 }
 

@@ -6,7 +6,8 @@
 // counter-clockwise surface) to the first crossing of the surface gives the
 // local thickness; the same outwards, the gap to the next sheet (none on a
 // convex stretch). The `percentile` of each (a low one: a few rays that graze
-// a crease should not decide) is reported. Cost: O(samples log #T), parallel.
+// a crease should not decide) is reported, with the midpoint of the ray that
+// gave it (where that part or gap is). Cost: O(samples log #T), parallel.
 #pragma once
 
 #include "femesh/surface/triangle_surface.hpp"
@@ -14,12 +15,19 @@
 namespace femesh {
 
 struct Thinness {
-  double thickness = 0;  // 0 if no inward ray hit (an open or inside-out surface)
-  double gap = 0;        // 0 if no outward ray hit (a convex shape)
+  double thickness = 0;              // 0 if no inward ray hit (an open or inside-out surface)
+  double gap = 0;                    // 0 if no outward ray hit (a convex shape)
+  Vec3 thickness_at = Vec3::Zero();  // the midpoint of the ray that gave each
+  Vec3 gap_at = Vec3::Zero();
   // The smaller of the two that exists (0: neither).
   double thinnest() const {
     if (thickness > 0 && gap > 0) return std::min(thickness, gap);
     return thickness > 0 ? thickness : gap;
+  }
+  // Where the thinnest() is.
+  Vec3 thinnest_at() const {
+    if (thickness > 0 && gap > 0) return thickness <= gap ? thickness_at : gap_at;
+    return thickness > 0 ? thickness_at : gap_at;
   }
 };
 
