@@ -82,20 +82,15 @@ Counts count(const std::vector<SubjectResult>& rs) {
   return c;
 }
 
+// The stored fields, and whether this run skipped the subject.
 nlohmann::json result_row(const SubjectResult& r) {
-  return {{"id", r.id},
-          {"status", subject_status_name(r.status)},
-          {"hexes", r.hexes},
-          {"invalid", r.invalid},
-          {"min_scaled_jacobian", r.min_scaled_jacobian},
-          {"volume_ratio", r.volume_ratio},
-          {"seconds", r.seconds},
-          {"message", r.message},
-          {"skipped", r.skipped}};
+  nlohmann::json j = to_json(r);
+  j["skipped"] = r.skipped;
+  return j;
 }
 
 // Writes the summary and report, prints, and gives the exit status: 1 if a
-// subject failed, else 2 if a mesh is invalid, else 0.
+// subject failed, else 4 (kExitUnacceptableMesh) if a mesh is invalid, else 0.
 int finish(const BatchArgs& a, const BatchManifest& m, const std::vector<SubjectResult>& rs,
            double seconds, nlohmann::json extra = nlohmann::json::object()) {
   write_batch_summary(m, rs, a.out);

@@ -11,6 +11,7 @@
 #include "femesh/quality/hex_metric.hpp"
 #include "femesh/quality/histogram_svg.hpp"
 #include "femesh/quality/quality_histogram.hpp"
+#include "femesh/quality/report_page.hpp"
 
 namespace femesh {
 
@@ -48,33 +49,18 @@ Histogram histogram_from_json(const nlohmann::json& j) {
   return h;
 }
 
-constexpr const char* kStyle = R"css(
-body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif;
-       margin: 2em auto; max-width: 1300px; padding: 0 1em; color: #222; }
-h1 { font-size: 1.6em; margin-bottom: 0.2em; }
-h2 { font-size: 1.25em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
+// What only this page has; report_page.hpp has the rest.
+constexpr std::string_view kStyle = R"css(
+th, td { padding: 0.3em 0.6em; vertical-align: middle; }
 .counts span { display: inline-block; margin-right: 1em; padding: 0.3em 0.7em; border-radius: 4px; font-weight: 600; }
 .ok { background: #e3f4e1; color: #1d5e1a; }
 .invalid { background: #fdecd9; color: #8a4a11; }
 .failed { background: #fbe3df; color: #8a1f11; }
-table { border-collapse: collapse; font-size: 0.9em; }
-th, td { padding: 0.3em 0.6em; border-bottom: 1px solid #e4e4e4; text-align: right; vertical-align: middle; }
-th { background: #f4f4f4; }
 td.id, td.msg { text-align: left; font-family: ui-monospace, Menlo, Consolas, monospace; }
 td.msg { max-width: 24em; word-break: break-word; font-size: 0.85em; }
 td.pic { width: 230px; text-align: center; }
 td.hist { width: 260px; }
-.grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(360px, 1fr)); gap: 1em; }
-figure { margin: 0; border: 1px solid #e4e4e4; border-radius: 4px; padding: 0.5em; }
-figcaption { font-weight: 600; }
 svg.thumbnail { max-width: 220px; height: auto; }
-svg.histogram { width: 100%; height: auto; }
-svg.histogram rect.acceptable { fill: #e3f4e1; }
-svg.histogram rect.bar { fill: #3f77b5; }
-svg.histogram rect.bar.outside { fill: #e07b39; }
-svg.histogram line.axis { stroke: #555; stroke-width: 1; }
-svg.histogram text { font-size: 10px; fill: #444; }
-svg.histogram text.tail { fill: #a33; }
 )css";
 
 }  // namespace
@@ -115,9 +101,7 @@ std::string batch_report_html(const BatchManifest& manifest,
     }
   }
   const HexMetricInfo& sj_info = metric_info(HexMetric::scaled_jacobian);
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
-  h += "<title>femesh batch: " + html_escape(manifest.path.filename().string()) + "</title>";
-  h += "<style>" + std::string(kStyle) + "</style></head><body>\n";
+  std::string h = report_page_head("femesh batch: " + manifest.path.filename().string(), kStyle);
   h += "<h1>Cohort " + html_escape(manifest.path.string()) + "</h1>\n";
   h += fmt::format(
       "<p class=\"counts\"><span>{} subjects</span><span class=\"ok\">{} ok</span>"

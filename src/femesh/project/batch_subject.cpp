@@ -134,15 +134,9 @@ SubjectResult result_from_json(const nlohmann::json& j, const std::string& id) {
 }
 
 nlohmann::json result_head(const SubjectResult& r) {
-  return {{"command", "batch"},
-          {"id", r.id},
-          {"status", subject_status_name(r.status)},
-          {"hexes", r.hexes},
-          {"invalid", r.invalid},
-          {"min_scaled_jacobian", r.min_scaled_jacobian},
-          {"volume_ratio", r.volume_ratio},
-          {"seconds", r.seconds},
-          {"message", r.message}};
+  nlohmann::json j = {{"command", "batch"}};
+  j.update(to_json(r));
+  return j;
 }
 
 // The subject's project: a template re-fitted to its surface, or one block
@@ -343,6 +337,17 @@ SubjectResult run_batch_subject(const BatchSubject& s, const BatchMeshOptions& o
   }
   log_event(out, fmt::format("done {} {} {:.3f}", s.id, subject_status_name(r.status), r.seconds));
   return r;
+}
+
+nlohmann::json to_json(const SubjectResult& r) {
+  return {{"id", r.id},
+          {"status", subject_status_name(r.status)},
+          {"hexes", r.hexes},
+          {"invalid", r.invalid},
+          {"min_scaled_jacobian", r.min_scaled_jacobian},
+          {"volume_ratio", r.volume_ratio},
+          {"seconds", r.seconds},
+          {"message", r.message}};
 }
 
 }  // namespace femesh

@@ -54,6 +54,10 @@ struct SubjectResult {
   bool skipped = false;  // up to date: not meshed by this run
 };
 
+// The result's fields as in <id>.json and summary.csv (not `skipped`, which
+// belongs to one run).
+nlohmann::json to_json(const SubjectResult& r);
+
 std::filesystem::path subject_dir(const std::filesystem::path& out, const std::string& id);
 // OUT/<id>/<id><suffix>, suffix ".inp", ".json", ...
 std::filesystem::path subject_file(const std::filesystem::path& out, const std::string& id,

@@ -86,6 +86,7 @@ const std::vector<MeshingOption>& rows() {
        .value_name = "P",
        .min = 0,
        .max = kInf,
+       .min_allowed = true,
        .set = [](MeshSurfaceOptions& o, const json& v) { o.block.padding = v.get<double>(); },
        .get = [](const MeshSurfaceOptions& o) -> json { return o.block.padding; }},
       {.key = "ogrid",
@@ -277,8 +278,9 @@ std::string type_name(const MeshingOption& r) {
       return fmt::format("an integer in {}..{}", static_cast<std::int64_t>(r.min),
                          static_cast<std::int64_t>(r.max));
     case OptionType::number:
-      return r.max == kInf ? fmt::format("a number > {}", r.min)
-                           : fmt::format("a number in ({}, {})", r.min, r.max);
+      return r.max == kInf
+                 ? fmt::format("a number {} {}", r.min_allowed ? ">=" : ">", r.min)
+                 : fmt::format("a number in {}{}, {})", r.min_allowed ? "[" : "(", r.min, r.max);
     case OptionType::choice: {
       std::string s = "one of";
       for (std::string_view c : r.choices) s += fmt::format(" {}", c);
@@ -292,8 +294,7 @@ std::string type_name(const MeshingOption& r) {
 
 // Whether `v` has the row's type and lies within its bounds. Integers may be
 // written as exact floating-point numbers ("2e7", as the README writes them).
-// Numbers are open intervals, except that 0 is allowed where min is 0 and the
-// row is not a size (padding).
+// Numbers are open intervals, closed at min where the row allows it.
 bool value_fits(const MeshingOption& r, const json& v) {
   switch (r.type) {
     case OptionType::boolean:
@@ -306,8 +307,7 @@ bool value_fits(const MeshingOption& r, const json& v) {
     case OptionType::number: {
       if (!v.is_number()) return false;
       const double d = v.get<double>();
-      const bool closed_at_zero = r.key == "padding";
-      return std::isfinite(d) && (d > r.min || (closed_at_zero && d == r.min)) && d < r.max;
+      return std::isfinite(d) && (d > r.min || (r.min_allowed && d == r.min)) && d < r.max;
     }
     case OptionType::choice:
       return v.is_string() && std::ranges::find(r.choices, v.get<std::string>()) != r.choices.end();

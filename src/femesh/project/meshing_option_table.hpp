@@ -38,7 +38,10 @@ struct MeshingOption {
   std::string_view help;
   std::string_view value_name = {};         // for --help: N, H, "N or I,J,K"
   std::vector<std::string_view> choices{};  // OptionType::choice
-  double min = 0, max = 0;                  // integer and number rows, inclusive
+  // Bounds: inclusive for integer rows; open for number rows (a size must be
+  // > 0), except min itself where min_allowed (a padding of 0).
+  double min = 0, max = 0;
+  bool min_allowed = false;
   std::vector<std::string_view> aliases{};  // more CLI flags: "--pillow"
   // Sets the option from a value already checked against type and bounds.
   void (*set)(MeshSurfaceOptions&, const nlohmann::json&) = nullptr;

@@ -6,38 +6,24 @@
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/quality/histogram_svg.hpp"
 #include "femesh/quality/quality_format.hpp"
+#include "femesh/quality/report_page.hpp"
 
 namespace femesh {
 namespace {
 
-// Inline, so that the page needs nothing but itself.
-constexpr const char* kStyle = R"css(
-body { font-family: system-ui, -apple-system, "Segoe UI", Helvetica, Arial, sans-serif;
-       margin: 2em auto; max-width: 1200px; padding: 0 1em; color: #222; }
-h1 { font-size: 1.6em; margin-bottom: 0.2em; }
-h2 { font-size: 1.25em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
+// What only this page has; report_page.hpp has the rest (all inline, so that
+// the page needs nothing but itself).
+constexpr std::string_view kStyle = R"css(
+body { max-width: 1200px; }
 .file { font-family: ui-monospace, Menlo, Consolas, monospace; word-break: break-all; }
 .verdict { font-size: 1.15em; font-weight: 600; padding: 0.6em 0.9em; border-radius: 4px; }
 .verdict.valid { background: #e3f4e1; color: #1d5e1a; }
 .verdict.invalid { background: #fbe3df; color: #8a1f11; }
-table { border-collapse: collapse; font-size: 0.9em; }
-th, td { padding: 0.25em 0.6em; border-bottom: 1px solid #e4e4e4; text-align: right; }
-th { background: #f4f4f4; }
 td.name, th.name { text-align: left; font-family: ui-monospace, Menlo, Consolas, monospace; }
 td.warn { background: #fdecd9; font-weight: 600; }
 td.bad { background: #fbe3df; font-weight: 600; }
-.grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(360px, 1fr)); gap: 1em; }
-figure { margin: 0; border: 1px solid #e4e4e4; border-radius: 4px; padding: 0.5em; }
-figcaption { font-family: ui-monospace, Menlo, Consolas, monospace; font-weight: 600; }
+figcaption { font-family: ui-monospace, Menlo, Consolas, monospace; }
 figure p { margin: 0.2em 0; font-size: 0.8em; color: #555; }
-svg.histogram { width: 100%; height: auto; }
-svg.histogram rect.acceptable { fill: #e3f4e1; }
-svg.histogram rect.bar { fill: #3f77b5; }
-svg.histogram rect.bar.outside { fill: #e07b39; }
-svg.histogram line.axis { stroke: #555; stroke-width: 1; }
-svg.histogram text { font-size: 10px; fill: #444; }
-svg.histogram text.tail { fill: #a33; }
-.note { font-size: 0.85em; color: #555; }
 )css";
 
 std::string td(const std::string& text, const char* cls = nullptr) {
@@ -227,10 +213,7 @@ std::string materials_html(const ReportMaterials& m, Index num_hexes) {
 }  // namespace
 
 std::string quality_report_html(const QualityReport& r) {
-  std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
-  page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">";
-  page += "<title>femesh quality: " + html_escape(r.file) + "</title>";
-  page += std::string("<style>") + kStyle + "</style></head><body>";
+  std::string page = report_page_head("femesh quality: " + r.file, kStyle);
   page += header_html(r);
   page += summary_html(r);
   page += histograms_html(r);
