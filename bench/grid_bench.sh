@@ -12,7 +12,7 @@
 #   cells, hex share, hexes with scaled Jacobian <= 0 (VTK's, on foamToVTK's
 #   cells), volume over the surface's, its boundary's Euler characteristic,
 #   wall time (blockMesh + surfaceFeatureExtract + snappyHexMesh), peak RSS.
-#   Then the grid at about 10^5 and 10^6 hexes (bench/grid_scaling.sh).
+#   The 10^5 and 10^6 hex timings are bench/grid_scaling.sh.
 set -u
 BUILD=${1:-build}
 WORK=${2:-$(mktemp -d)}
