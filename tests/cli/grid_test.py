@@ -10,45 +10,28 @@ BC, load and step build into a deck that CalculiX solves with the reaction
 balancing the load.
 """
 import json
-import math
 import os
-import re
 import shutil
 import signal
 import subprocess
+import sys
 import urllib.error
 import urllib.request
 
 import cli_support
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from fe_testing import write_torus_stl  # noqa: E402
 from cli_support import femesh
 
 FEMESH = None
 DATA = None
 
 
-def write_torus_stl(path, R=20.0, r=7.0, n=40):
-    def point(a, t):
-        phi, theta = 2 * math.pi * a / (2 * n), 2 * math.pi * t / n
-        rho = R + r * math.cos(theta)
-        return (rho * math.cos(phi), rho * math.sin(phi), r * math.sin(theta))
-    with open(path, "w") as f:
-        f.write("solid torus\n")
-        for a in range(2 * n):
-            for t in range(n):
-                p00, p10 = point(a, t), point(a + 1, t)
-                p01, p11 = point(a, t + 1), point(a + 1, t + 1)
-                for tri in ((p00, p11, p01), (p00, p10, p11)):
-                    f.write(" facet normal 0 0 0\n  outer loop\n")
-                    for v in tri:
-                        f.write("   vertex %.9g %.9g %.9g\n" % v)
-                    f.write("  endloop\n endfacet\n")
-        f.write("endsolid torus\n")
-
-
 class GridCase(cli_support.TempDirCase):
     def torus(self):
         path = self.path("torus.stl")
-        write_torus_stl(path)
+        write_torus_stl(path, n=40)
         return path
 
     def test_auto_takes_the_grid_for_a_torus_and_says_why(self):

@@ -12,32 +12,13 @@ import argparse
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from fe_testing import read_inp, run  # noqa: E402
+
 SKIP = 77
-
-
-def run(cmd, cwd=None):
-    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}\n{p.stdout}\n{p.stderr}")
-    return p
-
-
-def read_nodes(inp):
-    """Node id -> (x, y, z) from the *NODE block of a femesh .inp."""
-    nodes, in_nodes = {}, False
-    with open(inp) as f:
-        for line in f:
-            if line.startswith("*"):
-                in_nodes = line.upper().startswith("*NODE") and "PRINT" not in line.upper()
-                continue
-            if in_nodes and line.strip():
-                v = line.split(",")
-                nodes[int(v[0])] = tuple(float(x) for x in v[1:4])
-    return nodes
 
 
 def nset(name, ids):
@@ -87,7 +68,7 @@ def box_case(femesh, tmp):
         f.write("endsolid box\n")
     mesh = os.path.join(work, "box_mesh.inp")
     run([femesh, "mesh", os.path.join(work, "box.stl"), "--divisions", "3,3,6", "-o", mesh, "--quiet"])
-    nodes = read_nodes(mesh)
+    nodes, _ = read_inp(mesh)
     tol = 1e-9
     sets = (nset("BOTTOM", [n for n, p in nodes.items() if abs(p[2]) < tol]) +
             nset("TOP", [n for n, p in nodes.items() if abs(p[2] - lz) < tol]) +
@@ -112,7 +93,7 @@ def phalanx_case(femesh, data, tmp):
     os.makedirs(work)
     mesh = os.path.join(work, "phalanx.inp")
     run([femesh, "mesh", surface, "--scale", "1000", "--oriented", "--element-size", "1", "-o", mesh, "--quiet"])
-    nodes = read_nodes(mesh)
+    nodes, _ = read_inp(mesh)
     # The long axis and the 5 % of nodes at each end along it.
     extents = [max(p[a] for p in nodes.values()) - min(p[a] for p in nodes.values()) for a in range(3)]
     axis = extents.index(max(extents))

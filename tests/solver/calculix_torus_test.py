@@ -10,62 +10,16 @@ stress (to 1e-6 relative). CalculiX also refuses elements whose Jacobian is not
 positive: a deck it solves has none. Exit 77 (skipped) when ccx is absent.
 """
 import argparse
-import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from fe_testing import read_inp, run, write_torus_stl  # noqa: E402
+
 SKIP = 77
-
-
-def run(cmd, cwd=None):
-    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}\n{p.stdout}\n{p.stderr}")
-    return p
-
-
-def write_torus_stl(path, R=20.0, r=7.0, n=48):
-    """A ring torus about z, triangles counter-clockwise seen from outside."""
-    def point(a, t):
-        phi, theta = 2 * math.pi * a / (2 * n), 2 * math.pi * t / n
-        rho = R + r * math.cos(theta)
-        return (rho * math.cos(phi), rho * math.sin(phi), r * math.sin(theta))
-    with open(path, "w") as f:
-        f.write("solid torus\n")
-        for a in range(2 * n):
-            for t in range(n):
-                p00, p10 = point(a, t), point(a + 1, t)
-                p01, p11 = point(a, t + 1), point(a + 1, t + 1)
-                for tri in ((p00, p11, p01), (p00, p10, p11)):
-                    f.write(" facet normal 0 0 0\n  outer loop\n")
-                    for v in tri:
-                        f.write("   vertex %.9g %.9g %.9g\n" % v)
-                    f.write("  endloop\n endfacet\n")
-        f.write("endsolid torus\n")
-
-
-def read_inp(inp):
-    """Nodes (id -> xyz) and the NSURF node ids of a femesh .inp."""
-    nodes, nsurf, block = {}, [], None
-    with open(inp) as f:
-        for line in f:
-            if line.startswith("*"):
-                u = line.upper().replace(" ", "")
-                block = ("node" if u.startswith("*NODE") and "PRINT" not in u else
-                         "nsurf" if u.startswith("*NSET,NSET=NSURF") else None)
-                continue
-            if not line.strip():
-                continue
-            if block == "node":
-                v = line.split(",")
-                nodes[int(v[0])] = tuple(float(x) for x in v[1:4])
-            elif block == "nsurf":
-                nsurf += [int(x) for x in line.split(",") if x.strip()]
-    return nodes, nsurf
 
 
 def main():
@@ -80,7 +34,7 @@ def main():
         write_torus_stl(stl)
         mesh = os.path.join(work, "torus_mesh.inp")
         run([args.femesh, "mesh", stl, "--method", "grid", "-o", mesh, "--quiet"])
-        nodes, nsurf = read_inp(mesh)
+        nodes, nsurf = read_inp(mesh, nset="NSURF")
         if not nsurf:
             sys.exit("FAIL: no NSURF node set in the mesh")
         e_modulus, nu, eps = 1000.0, 0.3, 1e-3

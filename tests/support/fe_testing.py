@@ -1,0 +1,60 @@
+"""Helpers the Python tests share: running a command, a generated torus, and
+reading the nodes and node sets of a femesh .inp (tests/solver, tests/cli).
+
+Import from a test in another folder with
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
+"""
+import math
+import subprocess
+import sys
+
+
+def run(cmd, cwd=None):
+    """Runs `cmd`; a non-zero exit ends the test with its output."""
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def write_torus_stl(path, R=20.0, r=7.0, n=48):
+    """A ring torus about z (genus 1) as ASCII STL, 2n x n quads split in two,
+    triangles counter-clockwise seen from outside."""
+    def point(a, t):
+        phi, theta = 2 * math.pi * a / (2 * n), 2 * math.pi * t / n
+        rho = R + r * math.cos(theta)
+        return (rho * math.cos(phi), rho * math.sin(phi), r * math.sin(theta))
+    with open(path, "w") as f:
+        f.write("solid torus\n")
+        for a in range(2 * n):
+            for t in range(n):
+                p00, p10 = point(a, t), point(a + 1, t)
+                p01, p11 = point(a, t + 1), point(a + 1, t + 1)
+                for tri in ((p00, p11, p01), (p00, p10, p11)):
+                    f.write(" facet normal 0 0 0\n  outer loop\n")
+                    for v in tri:
+                        f.write("   vertex %.9g %.9g %.9g\n" % v)
+                    f.write("  endloop\n endfacet\n")
+        f.write("endsolid torus\n")
+
+
+def read_inp(inp, nset=None):
+    """Nodes (id -> (x, y, z)) of a femesh .inp's *NODE block and, if `nset`
+    names one, that *NSET's node ids (a list)."""
+    nodes, ids, block = {}, [], None
+    wanted = None if nset is None else "*NSET,NSET=" + nset.upper()
+    with open(inp) as f:
+        for line in f:
+            if line.startswith("*"):
+                u = line.upper().replace(" ", "").rstrip()
+                block = ("node" if u.startswith("*NODE") and "PRINT" not in u else
+                         "nset" if wanted is not None and (u == wanted or u.startswith(wanted + ",")) else None)
+                continue
+            if not line.strip():
+                continue
+            if block == "node":
+                v = line.split(",")
+                nodes[int(v[0])] = tuple(float(x) for x in v[1:4])
+            elif block == "nset":
+                ids += [int(x) for x in line.split(",") if x.strip()]
+    return nodes, ids
