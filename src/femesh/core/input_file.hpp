@@ -1,7 +1,8 @@
-// Checking an input path before a reader opens it.
+// Checking an input path before a reader opens it, and reading one whole.
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace femesh {
 
@@ -10,5 +11,9 @@ namespace femesh {
 // file" for a FIFO, socket or device, which a reader would block on forever
 // (a FIFO with no writer) or read without end (/dev/zero).
 void check_input_file(const std::filesystem::path& path);
+
+// The bytes of `path`, after check_input_file; InputError(path, "cannot read:
+// <reason>") if it cannot be read.
+std::string read_input_file(const std::filesystem::path& path);
 
 }  // namespace femesh

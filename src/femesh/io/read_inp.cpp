@@ -16,23 +16,10 @@
 #include <vector>
 
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 
 namespace femesh {
 namespace {
-
-std::string read_whole_file(const std::filesystem::path& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr)
-    throw InputError(path.string(), std::string("cannot read: ") + std::strerror(errno));
-  std::string text;
-  char buf[1 << 16];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) text.append(buf, n);
-  const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
-  if (failed) throw InputError(path.string(), "cannot read: I/O error");
-  return text;
-}
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
 
@@ -375,7 +362,7 @@ class InpParser {
 }  // namespace
 
 HexMeshReadResult read_inp(const std::filesystem::path& path) {
-  return InpParser(path, read_whole_file(path)).parse();
+  return InpParser(path, read_input_file(path)).parse();
 }
 
 }  // namespace femesh

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "femesh/core/atomic_write.hpp"
+#include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/quality/hex_metric.hpp"
 #include "femesh/quality/histogram_svg.hpp"
 #include "femesh/quality/quality_histogram.hpp"
@@ -29,12 +31,14 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+// The file's text, or "" where it is missing or unreadable (a subject not yet
+// meshed).
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_input_file(p);
+  } catch (const InputError&) {
+    return "";
+  }
 }
 
 Histogram histogram_from_json(const nlohmann::json& j) {

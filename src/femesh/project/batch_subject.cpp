@@ -14,6 +14,7 @@
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/mesh/surface_fit.hpp"
 #include "femesh/project/build_project.hpp"
@@ -75,12 +76,14 @@ struct Fnv64 {
   }
 };
 
+// The file's text, or "" where it is missing or unreadable (a subject not yet
+// meshed).
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_input_file(p);
+  } catch (const InputError&) {
+    return "";
+  }
 }
 
 // Appends one line to OUT/batch.log: O_APPEND makes each short write atomic,

@@ -225,12 +225,6 @@ PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data) {
   return soup;
 }
 
-std::string read_whole_file(const std::string& where) {
-  std::ifstream in(where, std::ios::binary);
-  if (!in) throw InputError(where, "cannot be opened for reading");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   const std::string where = path.string();
   if (extension == ".stl") return read_stl(where);
@@ -238,7 +232,7 @@ PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   if (extension == ".obj") {
     data = run_reader<vtkOBJReader>(where, "Wavefront OBJ");
   } else if (extension == ".ply") {
-    return read_ply(where, read_whole_file(where));
+    return read_ply(where, read_input_file(path));
   } else if (extension == ".vtp") {
     data = run_reader<vtkXMLPolyDataReader>(where, "VTK XML polydata");
   } else if (extension == ".vtk") {
