@@ -9,8 +9,9 @@ import { launchBrowser, openEditor, startServer, screenshot } from "./lib.mjs";
 import { tests as base } from "./tests.mjs";
 import { tests as rulesQualityKeys } from "../../tests/web/editor_rules_quality_keys.mjs";
 import { tests as modelTabs } from "../../tests/web/editor_model_tabs.mjs";
+import { tests as modelItems } from "../../tests/web/editor_model_items.mjs";
 
-const tests = { ...base, ...rulesQualityKeys, ...modelTabs };
+const tests = { ...base, ...rulesQualityKeys, ...modelTabs, ...modelItems };
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,

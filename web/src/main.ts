@@ -9,6 +9,7 @@ import { ExportPanel } from "./panels/exportSave";
 import { HelpPanel } from "./panels/help";
 import { HistoryPanel } from "./panels/history";
 import { MaterialsPanel } from "./panels/materials";
+import { ModelEditor } from "./panels/modelEditor";
 import { QualityPanel } from "./panels/quality";
 import { SetsPanel } from "./panels/sets";
 import { ViewPanel } from "./panels/view";
@@ -33,6 +34,7 @@ input.app = app;
 
 const quality = new QualityPanel(app, $("panel-quality"), input);
 const sets = new SetsPanel(app, $("panel-sets"));
+new ModelEditor(app, sets, $("panel-sets"));
 new ViewPanel(app, $("panel-view"));
 const build = new BuildPanel(app, $("panel-build"));
 new HistoryPanel(app, $("panel-history"), $("undo"), $("redo"));

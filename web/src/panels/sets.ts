@@ -114,6 +114,8 @@ export class SetsPanel {
   nodesOf = new Map<string, number[]>();
   private refreshing = 0;
   glyphs: ModelGlyphs;
+  /** Called after every render (the model editor's selects follow the model). */
+  afterRender: () => void = () => {};
   /** The item the forms edit (its Add button saves it in place), or null: Add appends. */
   editing: { kind: "bc" | "load" | "pressure"; step: number; index: number } | null = null;
   private materials: THREE.PointsMaterial[] = [];
@@ -155,7 +157,7 @@ export class SetsPanel {
     this.glyphs = new ModelGlyphs(app.viewer.scene);
     root.addEventListener("click", (ev) => {
       const b = (ev.target as HTMLElement).closest("button[data-kind]") as HTMLButtonElement | null;
-      if (!b) return;
+      if (!b || b.classList.contains("tree-edit")) return; // the tree's ✎: the model editor's (modelEditor.ts)
       const d = b.dataset;
       if (b.classList.contains("edit")) this.startEditing(d.kind as "bc" | "load" | "pressure", Number(d.step), Number(d.index));
       else void this.removeItem(d.kind!, d.name ?? "", Number(d.step), Number(d.index));
@@ -259,7 +261,8 @@ export class SetsPanel {
     for (let i = 1; ; i++) if (!taken.has(`${prefix}${i}`)) return `${prefix}${i}`;
   }
 
-  private async put(model: ModelDef, what: string): Promise<boolean> {
+  /** Writes the model definition (an undo step of the page) and refreshes; false when the server refused it (said on the status line). */
+  async put(model: ModelDef, what: string): Promise<boolean> {
     try {
       const before = structuredClone(this.model);
       this.app.revision = (await api.putModel(model)).revision;
@@ -464,6 +467,7 @@ export class SetsPanel {
       return `<div class="mat-row item-row"><span>${x.name}: E = ${x.E} MPa, ν = ${x.nu}</span>${buttons("material", -1, -1, x.name, false)}</div>`;
     }).join("") || `<div class="hint">none (a solver deck needs one)</div>`;
     this.renderTree();
+    this.afterRender();
     (this.root.querySelector(".sets-errors") as HTMLElement).textContent =
       (this.evaluated?.errors ?? []).map((e) => `${e.set}: ${e.message}`).join("\n") +
       (this.serverSets ? "" : sets.some((s) => !this.nodesOf.has(s.name)) ? "(this server has no /api/sets: some rules are shown without nodes)" : "");
@@ -480,17 +484,27 @@ export class SetsPanel {
       return e?.count !== undefined ? ` · ${e.count}` : "";
     };
     const del = (kind: string, name: string, step = -1, index = -1) =>
+      `<button class="tree-edit" data-kind="${kind}" data-step="${step}" data-index="${index}" title="edit ${name || kind} (its JSON, docs/model.md)">✎</button>` +
       `<button class="del" data-kind="${kind}" data-name="${name}" data-step="${step}" data-index="${index}" title="delete ${name || kind}">×</button>`;
     const group = (title: string, items: string[]) => `<details open class="tree-group"><summary>${title} (${items.length})</summary>${items.join("") || `<div class="hint">none</div>`}</details>`;
     const row = (kind: string, label: string, buttons: string) => `<div class="tree-row item-row" data-kind="${kind}"><span>${label}</span>${buttons}</div>`;
     const ruleText = (s: Record<string, unknown>) => Object.keys(s).filter((k) => k !== "name" && k !== "part").join(", ");
+    const dofs = (d: [number, number]) => (d[0] === d[1] ? "xyz"[d[0] - 1] : `${"xyz"[d[0] - 1]}–${"xyz"[d[1] - 1]}`);
+    const inStep = (s: number) => (s >= 0 ? ` <span class="rule">(${m.steps[s].name})</span>` : "");
+    const bcs = [...m.boundaries.map((b, i) => ({ b, s: -1, i })), ...m.steps.flatMap((st, s) => (st.boundaries ?? []).map((b, i) => ({ b, s, i })))];
+    const loads = m.steps.flatMap((st, s) => [
+      ...(st.forces ?? []).map((f, i) => row("load", `${f.node_set}: F (${f.total.join(", ")}) N${inStep(s)}`, del("load", f.node_set, s, i))),
+      ...((st.pressures ?? []) as { surface: string; value: number }[]).map((p, i) => row("pressure", `${p.surface}: p ${p.value} MPa${inStep(s)}`, del("pressure", p.surface, s, i))),
+    ]);
     const parts = [
-      group("Node sets", m.node_sets.map((s) => row("nset", `${s.name} <span class="rule">${ruleText(s as unknown as Record<string, unknown>)}${count("node_sets", s.name)}</span>`, del("nset", s.name)))),
-      group("Surfaces", ((m.surfaces ?? []) as Record<string, unknown>[]).map((s) => row("surface", `${s.name} <span class="rule">${ruleText(s)}${count("surfaces", String(s.name))}</span>`, del("surface", String(s.name))))),
-      group("Element sets", ((m.element_sets ?? []) as Record<string, unknown>[]).map((s) => row("elset", `${s.name} <span class="rule">${ruleText(s)}${count("element_sets", String(s.name))}</span>`, del("elset", String(s.name))))),
-      group("Materials", (m.materials as { name: string; E: number; nu: number }[]).map((x) => row("material", `${x.name} <span class="rule">E ${x.E} MPa, ν ${x.nu}</span>`, del("material", x.name)))),
+      group("Node sets", m.node_sets.map((s, i) => row("nset", `${s.name} <span class="rule">${ruleText(s as unknown as Record<string, unknown>)}${count("node_sets", s.name)}</span>`, del("nset", s.name, -1, i)))),
+      group("Surfaces", ((m.surfaces ?? []) as Record<string, unknown>[]).map((s, i) => row("surface", `${s.name} <span class="rule">${ruleText(s)}${count("surfaces", String(s.name))}</span>`, del("surface", String(s.name), -1, i)))),
+      group("Element sets", ((m.element_sets ?? []) as Record<string, unknown>[]).map((s, i) => row("elset", `${s.name} <span class="rule">${ruleText(s)}${count("element_sets", String(s.name))}</span>`, del("elset", String(s.name), -1, i)))),
+      group("Materials", (m.materials as { name: string; E: number; nu: number }[]).map((x, i) => row("material", `${x.name} <span class="rule">E ${x.E} MPa, ν ${x.nu}</span>`, del("material", x.name, -1, i)))),
       group("Sections", ((m.sections ?? []) as { element_set: string; material: string }[]).map((s, i) => row("section", `${s.element_set} → ${s.material}`, del("section", s.element_set, -1, i)))),
-      group("Steps", m.steps.map((st, i) => row("step", `${st.name} <span class="rule">${(st.boundaries ?? []).length} BCs, ${(st.forces ?? []).length} loads, ${(st.pressures ?? []).length} pressures</span>`, del("step", st.name, i)))),
+      group("Boundary conditions", bcs.map(({ b, s, i }) => row("bc", `${b.node_set}: ${dofs(b.dofs)} = ${b.value ?? 0} mm${inStep(s)}`, del("bc", b.node_set, s, i)))),
+      group("Loads and pressures", loads),
+      group("Steps", m.steps.map((st, i) => row("step", `${st.name} <span class="rule">${(st.boundaries ?? []).length} BCs, ${(st.forces ?? []).length} loads, ${(st.pressures ?? []).length} pressures${st.nlgeom ? ", nlgeom" : ""}</span>`, del("step", st.name, i, i)))),
     ];
     el.innerHTML = parts.join("");
   }
