@@ -5,7 +5,7 @@
 //  1. edit -> rebuilt mesh on screen: a vertex moved by a new amount each run
 //     (never a cached structure), POST /api/edit, POST /api/build, GET /api/mesh,
 //     parse, geometry, until the frame after the new mesh is drawn; at about
-//     10^4, 10^5 and 10^6 hexes (set_divisions all --element_size), draft and full.
+//     1.5 10^4, 10^5 and 10^6 hexes (set_divisions all --element_size), draft and full.
 //  2. frames per second while orbiting 10^5 hexes.
 // Medians of --runs runs. Prints a table and writes JSON (--json FILE).
 //   node bench/web/editor_bench.mjs --femesh build/femesh --web build/web [--sizes 1e4,1e5,1e6] [--runs 5]
@@ -17,7 +17,7 @@ import { launchBrowser, openEditor, startServer } from "../../web/e2e/lib.mjs";
 
 const { values } = parseArgs({ options: {
   femesh: { type: "string", default: "build/femesh" }, web: { type: "string", default: "build/web" },
-  sizes: { type: "string", default: "1e4,1e5,1e6" }, runs: { type: "string", default: "5" },
+  sizes: { type: "string", default: "1.5e4,1e5,1e6" }, runs: { type: "string", default: "5" },
   "full-runs-1e6": { type: "string", default: "2" }, builds: { type: "string", default: "draft,full" }, json: { type: "string" }, "orbit-ms": { type: "string", default: "4000" },
 } });
 const runs = Number(values.runs);
@@ -44,7 +44,8 @@ try {
       for (let i = 0; i < k; i++) {
         step++;
         // Vertex 6 (a corner) moved by a new small amount each time: a structure not in the cache.
-        const r = await bench({ type: "move_vertex", vertex: 6, by: [0.001 * (step % 2 ? 1 : -1) * (1 + step / 100), 0, 0] }, draft);
+        // (0.01 mm steps: the project file's precision keeps every position apart.)
+        const r = await bench({ type: "move_vertex", vertex: 6, by: [0.01 * (step % 2 ? 1 : -1) * (1 + step / 10), 0, 0] }, draft);
         if (r.cached) throw new Error("a cached build: the benchmark must build each time");
         samples.push(r);
         process.stderr.write(`${set.hexes} hexes ${draft ? "draft" : "full"} run ${i + 1}/${k}: ${r.t.total.toFixed(0)} ms\n`);

@@ -2,8 +2,11 @@
 // sets, sections and steps made from the forms, and node sets, materials and
 // BCs edited from the model tree (a rename carries over to the loads; a bad
 // edit is refused and changes nothing), undone by Ctrl+Z, and the exported
-// deck holding them. Real mouse and keys in Chromium.
-import { camera, check, parseMesh, projectWith, screenshot, sleep } from "../../web/e2e/lib.mjs";
+// deck holding them. Item 3: an export of the current mesh without a rebuild,
+// and with the server's progress when the mesh is not current. Real mouse and
+// keys in Chromium.
+import { readFileSync } from "node:fs";
+import { camera, check, parseMesh, projectWith, screenshot, sleep, waitIdle } from "../../web/e2e/lib.mjs";
 
 const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
 
@@ -131,5 +134,55 @@ export const tests = {
     await page.waitForSelector(".model-tree .tree-row[data-kind='nset']:has-text('tip')");
     m = await model(api);
     check(m.steps.find((s) => s.name === "press").forces[0].node_set === "tip", "undo: the rename and its load's reference undone together");
+  },
+
+  /**
+   * With the full mesh on screen an .inp download writes its deck without a
+   * build; after an edit not yet built (live rebuild off) the download shows
+   * the server's build phase and time, then holds the new mesh.
+   */
+  async export_without_rebuild({ page, api }) {
+    const clickExport = async () => {
+      const [download] = await Promise.all([page.waitForEvent("download", { timeout: 90000 }), page.click("#panel-export a[href$='format=inp']")]);
+      return { text: readFileSync(await download.path(), "utf8"), name: download.suggestedFilename(), last: await page.evaluate(() => window.femesh.lastExport()) };
+    };
+    const nodesIn = (inp) => { const a = inp.indexOf("*NODE"); const b = inp.indexOf("*", a + 1); return inp.slice(a, b).trim().split("\n").length - 1; };
+    const full = await api.json("/api/build", "POST", {});
+    check(full.cached && !full.draft, "the page's live build made the full mesh");
+    const e1 = await clickExport();
+    check(e1.name.endsWith(".inp") && e1.last.build === "current", `export of the current mesh: ${JSON.stringify(e1.last)}`);
+    check(/no rebuild/.test(await page.textContent("#status")), `the status line says no rebuild: ${await page.textContent("#status")}`);
+    check(nodesIn(e1.text) === full.mesh.nodes, `the deck has the mesh's ${full.mesh.nodes} nodes: ${nodesIn(e1.text)}`);
+
+    // Live rebuild off, the divisions of a chain changed with the Density tool: the mesh is not current.
+    await page.locator("#panel-build .b-live").uncheck();
+    const d = await api.blocks();
+    const cam = await camera(page), r = await page.evaluate(() => window.femesh.canvasRect());
+    const pos = new Map(d.vertices.map((v) => [v.id, v.position]));
+    const edges = await page.evaluate(() => window.femesh.edges());
+    const mid = (e) => [0, 1, 2].map((k) => (pos.get(e[0])[k] + pos.get(e[1])[k]) / 2);
+    const e = edges.map((e) => ({ e, s: projectWith(cam, r, mid(e)) })).sort((a, b) => a.s.z - b.s.z)[0];
+    await page.mouse.move(5, 400);
+    await page.locator("#view canvas").focus();
+    await page.keyboard.press("g");
+    await page.mouse.move(e.s.x, e.s.y);
+    await sleep(150);
+    await page.mouse.click(e.s.x, e.s.y);
+    const count = page.locator(".density-count");
+    await count.fill(String(Number(await count.inputValue()) + 3));
+    const rev0 = (await page.evaluate(() => window.femesh.stats())).revision;
+    await page.click(".density-count-go");
+    await page.waitForFunction((rev) => window.femesh.stats().revision > rev && window.femesh.idle(), rev0);
+    check((await page.evaluate(() => window.femesh.stats().mesh.hexes)) === full.mesh.hexes, "live rebuild off: the old mesh is still drawn");
+    // The status line follows the server's build while the export waits for it.
+    const seen = page.waitForFunction(() => /building the full model: .* s on the server/.test(document.querySelector("#status").textContent), null, { timeout: 60000, polling: 50 });
+    const e2 = clickExport();
+    await seen;
+    const got = await e2;
+    check(got.last.build === "built" && got.last.buildSeconds > 0, `the export built the model now: ${JSON.stringify(got.last)}`);
+    const built = await api.json("/api/build", "POST", {});
+    check(built.cached && built.mesh.nodes !== full.mesh.nodes && nodesIn(got.text) === built.mesh.nodes,
+      `the deck has the new mesh's ${built.mesh.nodes} nodes (was ${full.mesh.nodes}): ${nodesIn(got.text)}`);
+    check(/built now \(\d+\.\d+ s on the server\)/.test(await page.textContent("#status")), `the status line gives the server's build time: ${await page.textContent("#status")}`);
   },
 };

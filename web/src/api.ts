@@ -173,5 +173,5 @@ export const api = {
   putMaterials: (materials: Record<string, unknown> | null) =>
     sendJson<Change & { summary?: unknown }>("PUT", "/api/materials", withPart({ materials })),
   save: (path: string) => sendJson<{ saved: string }>("POST", "/api/save", { path }),
-  exportTo: (path: string) => sendJson<{ exported: string }>("POST", "/api/export", { path }),
+  exportTo: (path: string) => sendJson<{ exported: string; build?: "none" | "current" | "built"; build_seconds: number }>("POST", "/api/export", { path }),
 };

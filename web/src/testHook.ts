@@ -4,6 +4,7 @@
 import * as THREE from "three";
 import { api, parseMesh, query, type BuildReply } from "./api";
 import type { App } from "./app";
+import { lastExport } from "./panels/exportSave";
 import type { QualityPanel } from "./panels/quality";
 import type { SetsPanel } from "./panels/sets";
 
@@ -37,6 +38,8 @@ export function installTestHook(app: App, quality: QualityPanel, sets: SetsPanel
     /** What has the keyboard focus: "view" (the canvas) or the element's tag.class. */
     focused: () => { const a = document.activeElement as HTMLElement | null; return a ? (a === v.canvas ? "view" : a.tagName.toLowerCase() + (a.className ? "." + a.className : "")) : null; },
     nextFrame: () => v.nextFrame(),
+    /** The last export download: its name, bytes, and "current" (no rebuild) / "built" / "none". */
+    lastExport: () => ({ ...lastExport }),
     /** The parts drawn greyed (not edited). */
     otherParts: () => app.others.children.map((o) => o.name),
     /** The boundary-condition and load glyphs drawn: cones, arrows, hatched faces; and the arrows' lengths. */

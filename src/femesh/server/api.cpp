@@ -13,9 +13,9 @@
 
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/error.hpp"
-#include "femesh/project/project_description.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/model/model_json.hpp"
+#include "femesh/project/project_description.hpp"
 #include "femesh/server/evaluated_sets.hpp"
 #include "femesh/server/quality_arrays.hpp"
 #include "femesh/server/safe_path.hpp"
@@ -384,17 +384,29 @@ ApiResponse get_export(EditorSession& s, const ApiRequest& r, const json&) {
   const ExportFormat f = export_format_from_name(query_string(r, "format", "inp"));
   ApiResponse out;
   out.content_type = export_content_type(f);
-  out.body = s.export_bytes(f);
+  ExportBuild how;
+  out.body = s.export_bytes(f, &how);
   const std::string stem = s.project_path().stem().stem().string();
   out.headers.emplace_back("Content-Disposition",
                            "attachment; filename=\"" + stem + "." + export_format_name(f) + "\"");
+  // Whether the export rebuilt the mesh ("built"), found it current
+  // ("current") or needed none ("none"), for the page's status line.
+  out.headers.emplace_back("X-Femesh-Export-Build", !how.needed  ? "none"
+                                                    : how.cached ? "current"
+                                                                 : "built");
+  out.headers.emplace_back("X-Femesh-Build-Seconds", std::to_string(how.seconds));
   return out;
 }
 
 ApiResponse post_export(EditorSession& s, const ApiRequest&, const json& body) {
   check_keys(body, {"path"});
-  const fs::path path = s.export_to(body_string(body, "path", true));
-  return json_response({{"exported", relative_to_root(s.root(), path)}});
+  ExportBuild how;
+  const fs::path path = s.export_to(body_string(body, "path", true), &how);
+  return json_response({{"exported", relative_to_root(s.root(), path)},
+                        {"build", !how.needed  ? "none"
+                                  : how.cached ? "current"
+                                               : "built"},
+                        {"build_seconds", how.seconds}});
 }
 
 using Handler = ApiResponse (*)(EditorSession&, const ApiRequest&, const json&);

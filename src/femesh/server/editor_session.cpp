@@ -500,22 +500,26 @@ std::pair<ProjectFile, fs::path> EditorSession::snapshot() const {
   return {project_, project_path_};
 }
 
-std::string EditorSession::export_bytes(ExportFormat format) {
+std::string EditorSession::export_bytes(ExportFormat format, ExportBuild* how) {
   const auto [p, path] = snapshot();
   std::shared_ptr<const SessionBuild> b;
   return project_export_bytes(format, p, path, [&]() -> const MeshingResult& {
-    b = build({}).build;
+    const BuildOutcome o = build({});
+    b = o.build;
+    if (how) *how = {true, o.cached, b->seconds};
     return b->result;
   });
 }
 
-fs::path EditorSession::export_to(const std::string& relative) {
+fs::path EditorSession::export_to(const std::string& relative, ExportBuild* how) {
   const fs::path out = resolve_under_root(root_, relative, "path");
   const ExportFormat format = export_format_of_path(out);
   const auto [p, path] = snapshot();
   std::shared_ptr<const SessionBuild> b;
   write_project_export(out, format, p, path, [&]() -> const MeshingResult& {
-    b = build({}).build;
+    const BuildOutcome o = build({});
+    b = o.build;
+    if (how) *how = {true, o.cached, b->seconds};
     return b->result;
   });
   return out;

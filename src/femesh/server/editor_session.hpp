@@ -54,9 +54,9 @@
 #include "femesh/blocks/check_block_structure.hpp"
 #include "femesh/blocks/edits.hpp"
 #include "femesh/image/ct_materials.hpp"
-#include "femesh/project/project_json.hpp"
 #include "femesh/project/build_project.hpp"
 #include "femesh/project/export_project.hpp"
+#include "femesh/project/project_json.hpp"
 #include "femesh/server/mesh_buffers.hpp"
 
 namespace femesh {
@@ -103,6 +103,14 @@ struct BuildStatus {
   std::vector<std::string> phases;  // the phases running, outermost first
   double elapsed = 0.0;             // seconds since the build started
   std::uint64_t revision = 0;       // the revision it meshes
+};
+
+// How an export got its mesh: the full build it needed was found (the mesh is
+// current: nothing rebuilt) or made now, and how long that build took.
+struct ExportBuild {
+  bool needed = false;   // the format needs a mesh (the model decks, .vtu)
+  bool cached = false;   // the full build was already there
+  double seconds = 0.0;  // its build time (when made now: the wait it caused)
 };
 
 // A part's CT materials on a build's mesh (image/ct_materials.hpp).
@@ -170,9 +178,10 @@ class EditorSession {
   std::shared_ptr<const ProjectSurface> surface(const std::string& part = {});
 
   // The project exported (export_project.hpp), from the full build of the
-  // first part when the format is its mesh.
-  std::string export_bytes(ExportFormat format);
-  std::filesystem::path export_to(const std::string& relative);
+  // first part when the format is its mesh. `how`, when given, says whether
+  // that took a build now or found the current one (the page says which).
+  std::string export_bytes(ExportFormat format, ExportBuild* how = nullptr);
+  std::filesystem::path export_to(const std::string& relative, ExportBuild* how = nullptr);
 
  private:
   struct Caches;
