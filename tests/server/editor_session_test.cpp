@@ -194,6 +194,33 @@ TEST(ServerSession, BuildsAreCachedByStructure) {
   EXPECT_THROW(session.build({.part = "femur"}), InputError);
 }
 
+TEST(ServerSession, ALockFindsTheMeshBuilt) {
+  ServerTempDir dir;
+  const fs::path file = test::write_block_project(dir.root());
+  EditorSession session(file);
+  const BuildOutcome a = session.build();
+  // Locking a vertex changes the structure, not its mesh: no rebuild, and
+  // the export of the current mesh needs none either.
+  session.apply(json{{"type", "lock_vertex"}, {"vertex", 0}});
+  ASSERT_TRUE(session.project().part(0).blocks().vertex(VertexId{0}).locked);
+  const BuildOutcome locked = session.build();
+  EXPECT_TRUE(locked.cached);
+  EXPECT_EQ(locked.build, a.build);
+  ExportBuild how;
+  const std::string vtu = session.export_bytes(export_format_from_name("vtu"), &how);
+  EXPECT_TRUE(how.needed);
+  EXPECT_TRUE(how.cached);
+  EXPECT_FALSE(vtu.empty());
+  // A move of another vertex does change the mesh: built now, and said so.
+  session.apply(json{{"type", "move_vertex"}, {"vertex", 1}, {"by", {0.1, 0.0, 0.0}}});
+  (void)session.export_bytes(export_format_from_name("vtu"), &how);
+  EXPECT_TRUE(how.needed);
+  EXPECT_FALSE(how.cached);
+  EXPECT_GT(how.seconds, 0.0);
+  EXPECT_TRUE(session.build().cached);
+  EXPECT_NE(session.build().build, a.build);
+}
+
 TEST(ServerSession, ABuildWithASurfaceMatchesBuildProject) {
   ServerTempDir dir;
   const fs::path file = test::write_phalanx_project(dir.root());

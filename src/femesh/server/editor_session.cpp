@@ -36,6 +36,13 @@ struct BuildKey {
   bool operator==(const BuildKey&) const = default;
 };
 
+// The structure as far as the mesh depends on it: a vertex lock only refuses
+// moves, so locking or unlocking finds the mesh already built.
+BlockStructure without_locks(BlockStructure s) {
+  for (const VertexId v : s.vertex_ids()) s.vertex(v).locked = false;
+  return s;
+}
+
 // What a loaded surface depends on: the file (as it is now) and the scale.
 struct SurfaceKey {
   fs::path path;
@@ -325,8 +332,8 @@ BuildOutcome EditorSession::build(const BuildRequest& request) {
     project_path = project_path_;
     revision = revision_;
   }
-  BuildKey key{project_surface_path(one, project_path), one.scale, one.meshing, one.blocks(),
-               false};
+  BuildKey key{project_surface_path(one, project_path), one.scale, one.meshing,
+               without_locks(one.blocks()), false};
   if (auto full = caches_->builds.find(key)) return {full, true};  // a full build serves drafts too
   key.draft = request.draft;
   if (request.draft) {

@@ -20,7 +20,8 @@
 //
 // build() meshes a part (build_project on that part alone, as `femesh project
 // build` does) and caches the result by what it depends on (the block
-// structure, the surface file, scale, meshing options, draft or not), so the
+// structure without its vertex locks, which only refuse moves; the surface
+// file, scale, meshing options, draft or not), so the
 // mesh, quality and export requests after one build cost nothing, and undoing
 // to an earlier structure finds its mesh again. The surface is read and
 // indexed once per file (and re-read if the file changes). A draft build skips

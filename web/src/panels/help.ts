@@ -16,7 +16,7 @@ export class HelpPanel {
         <li><b>Split</b> (S) an edge, or <b>Extrude</b> (E) a face, to follow the shape with more blocks; <b>O-grid</b> (K) wraps blocks in a layer for round sections.</li>
         <li><b>Density</b> (G): click an edge chain and set its divisions or element size.</li>
         <li>Check the <b>Quality</b> panel: the worst elements (click one to fly to it), the histogram, colour by a metric.</li>
-        <li><b>Nodes</b> (N): drag a rubber band or click a block face to make a node set; add a boundary condition and a load on it, and a material.</li>
+        <li><b>Nodes</b> (N): drag a rubber band or click a block face to make a node set; add a boundary condition and a load on it, and a material. Element sets, sections and steps have their forms under the <b>model tree</b>, where ✎ edits any item (as JSON; a rename follows its references) and × deletes it.</li>
         <li><b>Export</b>: download the .inp deck and run <code>ccx</code>. The project is saved after every edit.</li>
       </ol>
       <h4>Tools</h4><table>${tools}</table>
