@@ -18,7 +18,8 @@ add_executable(femesh
   cmd_batch.cpp
   cmd_project_refit.cpp
   meshing_flags.cpp
-  cmd_options.cpp)
+  cmd_options.cpp
+  cmd_stages.cpp)
 target_compile_options(femesh PRIVATE -Wall -Wextra -Wpedantic)
 # femesh_http: `femesh serve`'s HTTP server (cpp-httplib), on top of femesh_lib.
 target_link_libraries(femesh PRIVATE femesh_lib femesh_http CLI11::CLI11)

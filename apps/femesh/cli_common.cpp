@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "femesh/mesh/pipeline_stages.hpp"
 #include "femesh/quality/quality_format.hpp"
 
 namespace femesh::cli {
@@ -28,6 +29,35 @@ nlohmann::json phases_json(const PhaseLog& log) {
   for (const PhaseTime& p : log.phases()) j[p.name] = j.value(p.name, 0.0) + p.seconds;
   j["total"] = log.total_seconds();
   return j;
+}
+
+nlohmann::json stages_json(const PhaseLog& log) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const StageTime& t : stage_times(log)) {
+    const PipelineStage* s = nullptr;
+    for (const PipelineStage& row : pipeline_stages())
+      if (row.name == t.name) s = &row;
+    nlohmann::json report = nlohmann::json::array();
+    if (s != nullptr)
+      for (std::string_view r : s->report) report.push_back(r);
+    j.push_back({{"stage", t.name},
+                 {"seconds", t.seconds},
+                 {"runs", t.runs},
+                 {"in_table", s != nullptr},
+                 {"report", report}});
+  }
+  return j;
+}
+
+std::string stages_line(const PhaseLog& log) {
+  std::string out = "time by stage:";
+  const std::vector<StageTime> times = stage_times(log);
+  for (size_t i = 0; i < times.size(); ++i) {
+    const StageTime& t = times[i];
+    out += fmt::format("{} {} {:.2f} s", i ? "," : "", t.name, t.seconds);
+    if (t.runs > 1) out += fmt::format(" ({} runs)", t.runs);
+  }
+  return out + "\n";
 }
 
 nlohmann::json clean_json(const SurfaceCleanReport& c) {
@@ -83,7 +113,7 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
   }
   if (r.retry) {
     out += fmt::format("  then optimized again: invalid {} -> {} ({})\n", r.retry->invalid_before(),
-                       r.retry->invalid_after(), r.retry_kept ? "kept" : "not kept: no fewer");
+                       r.retry->invalid_after(), r.retry_kept ? "kept" : "not kept: no better");
   }
   if (r.interior) {
     out += fmt::format("  then, surface fixed: min scaled Jacobian {:.3f} -> {:.3f} ({:.2f} s)\n",
@@ -107,9 +137,10 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
 std::string fallback_line(const FallbackReport& f) {
   if (!f.ran) return "";
   return fmt::format(
-      "{} invalid: meshed again with the surface quads' worst angles opened first: {} invalid "
-      "({})\n",
-      f.invalid_first, f.invalid_after, f.kept ? "kept" : "not kept: the first is the result");
+      "{} invalid, worst scaled Jacobian {:.3f}: meshed again with the surface quads' worst "
+      "angles opened first: {} invalid, worst {:.3f} ({})\n",
+      f.invalid_first, f.min_first, f.invalid_after, f.min_after,
+      f.kept ? "kept" : "not kept: the first is the result");
 }
 
 std::string interior_fallback_line(const InteriorFallbackReport& f) {

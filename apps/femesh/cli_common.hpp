@@ -29,6 +29,11 @@ PhaseLog make_phase_log(const CommonFlags& flags);
 void print_warnings(const std::vector<std::string>& warnings);
 
 nlohmann::json phases_json(const PhaseLog& log);
+// The time of each stage of the pipeline table (mesh/pipeline_stages.hpp), in
+// its order, then the phases no stage claims: as --json `stages`, and as the
+// summary's "time by stage" line.
+nlohmann::json stages_json(const PhaseLog& log);
+std::string stages_line(const PhaseLog& log);
 
 nlohmann::json clean_json(const SurfaceCleanReport& c);
 

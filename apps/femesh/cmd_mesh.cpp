@@ -100,6 +100,7 @@ void run_mesh(const MeshArgs& a) {
     j["options"] = meshing_options_json(options, kAllScopes);
     j["outputs"] = a.outputs;
     j["phases"] = phases_json(log);
+    j["stages"] = stages_json(log);
     std::cout << j.dump(2) << "\n";
   } else {
     const bool grid = r.method == MeshMethod::grid;
@@ -129,6 +130,7 @@ void run_mesh(const MeshArgs& a) {
     fmt::print("{}", fallback_line(r.fallback));
     fmt::print("{}", interior_fallback_line(r.interior_fallback));
     fmt::print("{}", quality_table(r.summary));
+    fmt::print("{}", stages_line(log));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }
   if (!r.acceptable() && !a.allow_invalid) {

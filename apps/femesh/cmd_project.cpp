@@ -497,6 +497,7 @@ void run_build(const BuildArgs& a) {
     j.update(meshing_json(r));
     j["outputs"] = a.outputs;
     j["phases"] = phases_json(log);
+    j["stages"] = stages_json(log);
     std::cout << j.dump(2) << "\n";
   } else {
     fmt::print("{}: {} blocks, {} nodes, {} hexes, {:.2f} s\n", a.project, p.blocks().num_blocks(),
@@ -506,6 +507,7 @@ void run_build(const BuildArgs& a) {
     fmt::print("{}", fallback_line(r.fallback));
     fmt::print("{}", interior_fallback_line(r.interior_fallback));
     fmt::print("{}", quality_table(r.summary));
+    fmt::print("{}", stages_line(log));
     for (const std::string& o : a.outputs) fmt::print("wrote {}\n", o);
   }
 }

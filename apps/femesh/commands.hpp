@@ -25,9 +25,10 @@ void register_quality(CLI::App& app);    // femesh quality MESH
 void register_demo(CLI::App& app);       // femesh demo [-o DIR]
 void register_project(CLI::App& app);    // femesh project new|edit|show|build
 void register_materials(CLI::App& app);  // femesh materials MESH --image CT -o OUT...
-void register_serve(CLI::App& app);    // femesh serve [PROJECT | SURFACE]
-void register_options(CLI::App& app);  // femesh options [--json | --markdown]
-void register_batch(CLI::App& app);    // femesh batch MANIFEST.csv -o OUT
+void register_serve(CLI::App& app);      // femesh serve [PROJECT | SURFACE]
+void register_options(CLI::App& app);    // femesh options [--json | --markdown]
+void register_stages(CLI::App& app);     // femesh stages [--json | --markdown]
+void register_batch(CLI::App& app);      // femesh batch MANIFEST.csv -o OUT
 
 // Thrown by a command whose work is done but whose exit status is not 0 (a
 // batch with failed subjects): main returns `code` without another message.

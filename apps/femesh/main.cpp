@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   femesh::cli::register_serve(app);
   femesh::cli::register_batch(app);
   femesh::cli::register_options(app);
+  femesh::cli::register_stages(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

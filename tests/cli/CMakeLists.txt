@@ -67,3 +67,7 @@ add_test(NAME Cli.BatchSlurm
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch_slurm_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.BatchSlurm PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME Cli.Stages
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stages_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.Stages PROPERTIES TIMEOUT 600)

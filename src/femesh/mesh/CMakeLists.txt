@@ -18,6 +18,7 @@ femesh_layer(mesh
   mesh_fidelity.cpp
   mesh_surface_grid.cpp
   overlay_grid.cpp
+  pipeline_stages.cpp
   post_mesh_stages.cpp
   mesh_surface.cpp
   minimize_lbfgs.cpp

@@ -212,6 +212,340 @@ void fill_coons(std::vector<Vec3>& x, const std::vector<double>& pu,
   }
 }
 
+// The shared faces: each between at most two blocks.
+BlockTopology checked_topology(const BlockStructure& s) {
+  if (s.num_blocks() == 0) throw InputError("block structure", "has no blocks");
+  BlockTopology topo = block_topology(s);
+  for (const TopologyFace& f : topo.faces) {
+    if (f.uses.size() > 2) {
+      throw InputError("block structure",
+                       fmt::format("a face is shared by {} blocks", f.uses.size()));
+    }
+  }
+  return topo;
+}
+
+// Every block's grid, graded parameters, orientation and global node numbers.
+std::vector<BlockLayout> lay_out_blocks(const BlockStructure& s, Numbering& numbering) {
+  std::vector<BlockLayout> layouts;
+  for (BlockId b : s.block_ids()) {
+    BlockLayout L;
+    L.id = b;
+    L.block = s.block(b);
+    Divisions d{};
+    for (int a = 0; a < 3; ++a) d[a] = numbering.divisions(block_edge(L.block, 4 * a));
+    L.grid = BlockGrid{d};
+    const BlockSeeds seeds = block_seeds(s, b);
+    for (int a = 0; a < 3; ++a) L.params[a] = graded_parameters(d[a], seeds.grading[a]);
+    const double orientation = block_orientation(s.corners(b));
+    if (!(orientation != 0)) throw InputError(item_name(b), "is degenerate (zero volume)");
+    L.flip = orientation < 0;
+    numbering.number_block(L);
+    layouts.push_back(std::move(L));
+  }
+  return layouts;
+}
+
+// Every node where its block's trilinear map puts it.
+void place_trilinear_nodes(const BlockStructure& s, const std::vector<BlockLayout>& layouts,
+                           std::vector<Vec3>& nodes) {
+  for (const BlockLayout& L : layouts) {
+    const BlockCorners c = s.corners(L.id);
+    const Divisions& D = L.grid.div;
+    for (Index k = 0; k <= D[2]; ++k)
+      for (Index j = 0; j <= D[1]; ++j)
+        for (Index i = 0; i <= D[0]; ++i)
+          nodes[L.global[L.grid.node(i, j, k)]] =
+              trilinear_point(c, L.params[0][i], L.params[1][j], L.params[2][k]);
+  }
+}
+
+// The structure's outside: exterior faces, their nodes and outward quads, the
+// blocks whose exterior faces meet at each exterior edge (one block twice: a
+// feature edge; two blocks: a seam).
+struct Exterior {
+  std::vector<std::uint8_t> node;  // 1 on an exterior face
+  // Where each exterior node's projection line points (summed over its faces):
+  // the node of the opposite face on the same grid line when that face is
+  // inside the structure (an O-grid's layer: the radial line), else the
+  // block's centre.
+  std::vector<Vec3> towards;
+  std::vector<int> towards_count;
+  std::vector<std::array<Index, 4>> quads;
+  std::map<EdgeKey, std::vector<BlockId>> edge_faces;
+};
+
+Exterior collect_exterior(const BlockStructure& s, const BlockTopology& topo,
+                          const std::vector<BlockLayout>& layouts,
+                          const MultiblockMeshOptions& options, MultiblockMesh& out) {
+  const HexMesh& mesh = out.mesh;
+  Exterior ext;
+  ext.node.assign(mesh.nodes.size(), 0);
+  ext.towards.assign(mesh.nodes.size(), Vec3::Zero());
+  ext.towards_count.assign(mesh.nodes.size(), 0);
+  for (const BlockLayout& L : layouts) {
+    for (int side = 0; side < 6; ++side) {
+      const TopologyFace& f = topo.faces[topo.face_index.at(face_key(L.block, side))];
+      if (f.uses.size() != 1) continue;
+      ExteriorBlockFace ef{L.id, side, {}, {}};
+      const int axis = side / 2, a1 = (axis + 1) % 3;
+      const Index n1 = L.grid.div[a1];
+      std::vector<Index> face_nodes;
+      const bool opposite_inside =
+          topo.faces[topo.face_index.at(face_key(L.block, side ^ 1))].uses.size() == 2;
+      const BlockCorners corners = s.corners(L.id);
+      for_face_nodes(L.grid, side, [&](Index x, Index y, Index local) {
+        const Index g = L.global[local];
+        face_nodes.push_back(g);
+        std::array<Index, 3> p{};
+        p[axis] = side % 2 ? 0 : L.grid.div[axis];
+        p[(axis + 1) % 3] = x;
+        p[(axis + 2) % 3] = y;
+        if (opposite_inside) {
+          ext.towards[g] += mesh.nodes[L.global[L.grid.node(p[0], p[1], p[2])]];
+        } else {
+          // The block's own virtual core: its grid shrunk about the centre.
+          p[axis] = side % 2 ? L.grid.div[axis] : 0;
+          const double c = options.line_core;
+          double t[3];
+          for (int a = 0; a < 3; ++a) t[a] = 0.5 + c * (L.params[a][p[a]] - 0.5);
+          ext.towards[g] += trilinear_point(corners, t[0], t[1], t[2]);
+        }
+        ++ext.towards_count[g];
+      });
+      for (Index g : face_nodes) ext.node[g] = 1;
+      const Index n2 = static_cast<Index>(face_nodes.size()) / (n1 + 1) - 1;
+      // Wound outwards (improve_surface_quads measures corners by it): away
+      // from the block's centre, judged on the block as interpolated.
+      Vec3 centre = Vec3::Zero();
+      for (const Vec3& c : corners) centre += c / 8.0;
+      for (Index y = 0; y < n2; ++y)
+        for (Index x = 0; x < n1; ++x) {
+          std::array<Index, 4> q{face_nodes[x + (n1 + 1) * y], face_nodes[x + 1 + (n1 + 1) * y],
+                                 face_nodes[x + 1 + (n1 + 1) * (y + 1)],
+                                 face_nodes[x + (n1 + 1) * (y + 1)]};
+          const auto& p = mesh.nodes;
+          const Vec3 normal = (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]);
+          const Vec3 mid = (p[q[0]] + p[q[1]] + p[q[2]] + p[q[3]]) / 4.0;
+          if (normal.dot(mid - centre) < 0) std::swap(q[1], q[3]);
+          ext.quads.push_back(q);
+        }
+      ef.nodes = face_nodes;
+      std::sort(ef.nodes.begin(), ef.nodes.end());
+      out.exterior_faces.push_back(std::move(ef));
+      for (int c = 0; c < 4; ++c) {
+        const auto& fv = hex::kFaces[side];
+        ext.edge_faces[make_edge_key(L.block.vertices[fv[c]], L.block.vertices[fv[(c + 1) % 4]])]
+            .push_back(L.id);
+      }
+    }
+  }
+  return ext;
+}
+
+// The node chains of the structure's edges (from key.a to key.b) through the
+// first block the topology lists for them.
+class StructureEdgeChains {
+ public:
+  StructureEdgeChains(const BlockTopology& topo, const std::vector<BlockLayout>& layouts)
+      : topo_(topo) {
+    for (const BlockLayout& L : layouts) layout_of_[L.id] = &L;
+  }
+
+  std::vector<Index> operator()(EdgeKey key) const {
+    const BlockEdge& use = topo_.edges[topo_.edge_index.at(key)].uses.front();
+    const BlockLayout& L = *layout_of_.at(use.block);
+    const int e = use.local_edge, axis = e / 4;
+    const BlockGrid& g = L.grid;
+    const auto& c0 = hex::kCornerUvw[hex::kEdges[e][0]];
+    std::array<Index, 3> p{};
+    for (int a = 0; a < 3; ++a) p[a] = c0[a] ? g.div[a] : 0;
+    std::vector<Index> chain;
+    for (Index t = 0; t <= g.div[axis]; ++t) {
+      p[axis] = t;
+      chain.push_back(L.global[g.node(p[0], p[1], p[2])]);
+    }
+    if (!block_edge_forward(L.block, e)) std::reverse(chain.begin(), chain.end());
+    return chain;
+  }
+
+  const BlockLayout& layout(BlockId b) const { return *layout_of_.at(b); }
+
+ private:
+  const BlockTopology& topo_;
+  std::map<BlockId, const BlockLayout*> layout_of_;
+};
+
+// The exterior nodes onto the surface: to the closest point, or along the
+// lines towards each node's core (Exterior::towards).
+void project_exterior(const SurfaceConstraint& surface, const Exterior& ext,
+                      const std::vector<Index>& exterior_nodes,
+                      const MultiblockMeshOptions& options, MultiblockMesh& out) {
+  HexMesh& mesh = out.mesh;
+  if (options.projection == Projection::closest_point) {
+    project_nodes(surface.index, exterior_nodes, mesh.nodes);
+    return;
+  }
+  const RaySurfaceIndex rays(surface.surface);
+  std::vector<Vec3> to(exterior_nodes.size());
+  for (size_t q = 0; q < to.size(); ++q) {
+    const Index n = exterior_nodes[q];
+    to[q] = ext.towards[n] / double(std::max(ext.towards_count[n], 1));
+  }
+  out.projection_fallbacks =
+      project_nodes_along(rays, surface.index, exterior_nodes, to, mesh.nodes);
+}
+
+// Feature edges evened out along the surface, structure vertices held, the
+// other exterior nodes smoothed on the surface. Returns the nodes that end a
+// feature edge.
+std::vector<std::uint8_t> smooth_exterior(const SurfaceConstraint& surface, const Exterior& ext,
+                                          const StructureEdgeChains& edge_chain,
+                                          const std::vector<Index>& exterior_nodes,
+                                          const MultiblockMeshOptions& options,
+                                          MultiblockMesh& out) {
+  HexMesh& mesh = out.mesh;
+  std::vector<std::uint8_t> ends_feature(mesh.nodes.size(), 0);
+  // Features: exterior edges whose two exterior faces are one block's.
+  std::vector<std::uint8_t> fixed(mesh.nodes.size(), 0);
+  for (const auto& [key, blocks] : ext.edge_faces) {
+    const bool seam = blocks.size() == 2 && blocks[0] != blocks[1];
+    if (seam) continue;
+    const std::vector<Index> chain = edge_chain(key);
+    equalize_edge_chain(surface.index, chain, 5, mesh.nodes);
+    for (Index n : chain) fixed[n] = 1;
+    ends_feature[chain.front()] = ends_feature[chain.back()] = 1;
+  }
+  // Structure vertices stay where projection put them, seams' ends
+  // included: they anchor the grid. A closed grid smoothed freely (an
+  // O-grid has no feature edges) slides off the bone's protrusions: the
+  // phalanx's O-grid lost 26 % of its volume that way.
+  for (const auto& [key, blocks] : ext.edge_faces) {
+    const std::vector<Index> chain = edge_chain(key);
+    fixed[chain.front()] = fixed[chain.back()] = kStructureVertexNode;
+  }
+  out.feature_node = fixed;
+  std::vector<Index> free_nodes;
+  for (Index n : exterior_nodes)
+    if (!fixed[n]) free_nodes.push_back(n);
+  const NodeAdjacency adjacency = quad_edge_adjacency(mesh.num_nodes(), ext.quads);
+  out.surface_smoothing =
+      smooth_surface_nodes(surface, adjacency, free_nodes, options.smooth, mesh.nodes);
+  return ends_feature;
+}
+
+// Smoothing leaves the quads where three blocks' faces meet almost
+// flat-angled; a max-min angle search opens them. Vertices ending feature
+// edges stay (the edges' chains are evened out from them); the others (an
+// O-grid's, a seam's ends) move as well, for a corner vertex is where the
+// worst angles are.
+void open_surface_quads(const SurfaceConstraint& surface, const Exterior& ext,
+                        const std::vector<Index>& exterior_nodes,
+                        const std::vector<std::uint8_t>& ends_feature,
+                        const MultiblockMeshOptions& options, MultiblockMesh& out) {
+  std::vector<Index> movable;
+  for (Index n : exterior_nodes) {
+    const std::uint8_t f = out.feature_node[n];
+    if (f == 0 || (f == kStructureVertexNode && !ends_feature[n])) movable.push_back(n);
+  }
+  out.surface_quads =
+      improve_surface_quads(surface, ext.quads, movable, options.surface_quads, out.mesh.nodes);
+}
+
+// Inside the structure, from its (moved) outside: edges straight between
+// their ends, faces as Coons patches of their edges, blocks transfinite.
+void interpolate_interior(const BlockStructure& s, const BlockTopology& topo,
+                          const std::vector<BlockLayout>& layouts, const Exterior& ext,
+                          const StructureEdgeChains& edge_chain, std::vector<Vec3>& nodes) {
+  for (const TopologyEdge& e : topo.edges) {
+    if (ext.edge_faces.count(e.key)) continue;
+    const std::vector<Index> chain = edge_chain(e.key);
+    const Index n = static_cast<Index>(chain.size()) - 1;
+    const std::vector<double> t = graded_parameters(n, s.seeds.at(e.key).grading);
+    for (Index q = 1; q < n; ++q)
+      nodes[chain[q]] = (1 - t[q]) * nodes[chain.front()] + t[q] * nodes[chain.back()];
+  }
+  for (const TopologyFace& f : topo.faces) {
+    if (f.uses.size() != 2) continue;
+    const BlockLayout& L = edge_chain.layout(f.uses[0].block);
+    const int side = f.uses[0].side, axis = side / 2;
+    std::vector<Index> ids;
+    std::vector<Vec3> x;
+    for_face_nodes(L.grid, side, [&](Index, Index, Index local) {
+      ids.push_back(L.global[local]);
+      x.push_back(nodes[L.global[local]]);
+    });
+    fill_coons(x, L.params[(axis + 1) % 3], L.params[(axis + 2) % 3]);
+    for (size_t q = 0; q < ids.size(); ++q) nodes[ids[q]] = x[q];
+  }
+  for (const BlockLayout& L : layouts) {
+    std::vector<Vec3> x(L.global.size());
+    for (size_t q = 0; q < x.size(); ++q) x[q] = nodes[L.global[q]];
+    fill_transfinite(L.grid, L.params, x);
+    for (size_t q = 0; q < x.size(); ++q) nodes[L.global[q]] = x[q];
+  }
+}
+
+// The hexes, block by block, with their provenance (block, i j k).
+void build_hexes(const std::vector<BlockLayout>& layouts, HexMesh& mesh) {
+  for (const BlockLayout& L : layouts) {
+    const Divisions& D = L.grid.div;
+    for (Index k = 0; k < D[2]; ++k)
+      for (Index j = 0; j < D[1]; ++j)
+        for (Index i = 0; i < D[0]; ++i) {
+          Hex h = L.grid.hex(i, j, k, L.flip);
+          for (Index& n : h) n = L.global[n];
+          mesh.hexes.push_back(h);
+          mesh.hex_block.push_back(L.id.value);
+          mesh.hex_ijk.push_back({i, j, k});
+        }
+  }
+}
+
+// The hexes on each exterior block face: block b's hexes start where the
+// blocks before it end, numbered i + I (j + J k) like the grid's.
+void record_exterior_face_hexes(const std::vector<BlockLayout>& layouts,
+                                const StructureEdgeChains& edge_chain, MultiblockMesh& out) {
+  std::map<BlockId, Index> first_hex;
+  Index start = 0;
+  for (const BlockLayout& L : layouts) {
+    first_hex[L.id] = start;
+    start += L.grid.num_hexes();
+  }
+  for (ExteriorBlockFace& ef : out.exterior_faces) {
+    const BlockLayout& L = edge_chain.layout(ef.block);
+    const Index first = first_hex.at(ef.block);
+    const Divisions& D = L.grid.div;
+    const int axis = ef.side / 2, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    std::array<Index, 3> ijk{};
+    ijk[axis] = ef.side % 2 ? D[axis] - 1 : 0;
+    for (ijk[a2] = 0; ijk[a2] < D[a2]; ++ijk[a2])
+      for (ijk[a1] = 0; ijk[a1] < D[a1]; ++ijk[a1])
+        ef.hexes.push_back(first + ijk[0] + D[0] * (ijk[1] + D[1] * ijk[2]));
+  }
+}
+
+// The interior nodes relaxed from the transfinite interpolation: harmonic,
+// then (InteriorMethod::elliptic) Winslow's equations.
+void relax_interior(const std::vector<std::uint8_t>& exterior, const MultiblockMeshOptions& options,
+                    MultiblockMesh& out, PhaseLog& log) {
+  HexMesh& mesh = out.mesh;
+  std::vector<Index> inner;
+  for (Index n = 0; n < mesh.num_nodes(); ++n)
+    if (!exterior[n]) inner.push_back(n);
+  if (options.interior_method != InteriorMethod::transfinite &&
+      options.interior.max_iterations > 0) {
+    log.run("smooth interior", [&] {
+      out.interior_smoothing = harmonic_nodes(hex_edge_adjacency(mesh.num_nodes(), mesh.hexes),
+                                              inner, options.interior, mesh.nodes);
+    });
+  }
+  if (options.interior_method == InteriorMethod::elliptic) {
+    log.run("elliptic interior",
+            [&] { out.elliptic = winslow_nodes(mesh.hexes, inner, options.winslow, mesh.nodes); });
+  }
+}
+
 }  // namespace
 
 const char* interior_method_name(InteriorMethod m) {
@@ -235,289 +569,37 @@ std::optional<InteriorMethod> interior_method_from_name(std::string_view name) {
 
 MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceConstraint* surface,
                                         const MultiblockMeshOptions& options, PhaseLog& log) {
-  if (s.num_blocks() == 0) throw InputError("block structure", "has no blocks");
-  const BlockTopology topo = block_topology(s);
-  for (const TopologyFace& f : topo.faces) {
-    if (f.uses.size() > 2) {
-      throw InputError("block structure",
-                       fmt::format("a face is shared by {} blocks", f.uses.size()));
-    }
-  }
+  const BlockTopology topo = checked_topology(s);
   Numbering numbering(s, topo);
-  std::vector<BlockLayout> layouts;
-  for (BlockId b : s.block_ids()) {
-    BlockLayout L;
-    L.id = b;
-    L.block = s.block(b);
-    Divisions d{};
-    for (int a = 0; a < 3; ++a) d[a] = numbering.divisions(block_edge(L.block, 4 * a));
-    L.grid = BlockGrid{d};
-    const BlockSeeds seeds = block_seeds(s, b);
-    for (int a = 0; a < 3; ++a) L.params[a] = graded_parameters(d[a], seeds.grading[a]);
-    const double orientation = block_orientation(s.corners(b));
-    if (!(orientation != 0)) throw InputError(item_name(b), "is degenerate (zero volume)");
-    L.flip = orientation < 0;
-    numbering.number_block(L);
-    layouts.push_back(std::move(L));
-  }
-
+  const std::vector<BlockLayout> layouts = lay_out_blocks(s, numbering);
   MultiblockMesh out;
   HexMesh& mesh = out.mesh;
   mesh.nodes.assign(numbering.num_nodes(), Vec3::Zero());
-  log.run("trilinear nodes", [&] {
-    for (const BlockLayout& L : layouts) {
-      const BlockCorners c = s.corners(L.id);
-      const Divisions& D = L.grid.div;
-      for (Index k = 0; k <= D[2]; ++k)
-        for (Index j = 0; j <= D[1]; ++j)
-          for (Index i = 0; i <= D[0]; ++i)
-            mesh.nodes[L.global[L.grid.node(i, j, k)]] =
-                trilinear_point(c, L.params[0][i], L.params[1][j], L.params[2][k]);
-    }
-  });
-
-  // Exterior faces, their nodes and quads; feature and seam edges.
-  std::vector<std::uint8_t> exterior(mesh.nodes.size(), 0);
-  // Where each exterior node's projection line points (summed over its faces):
-  // the node of the opposite face on the same grid line when that face is
-  // inside the structure (an O-grid's layer: the radial line), else the block's
-  // centre.
-  std::vector<Vec3> towards(mesh.nodes.size(), Vec3::Zero());
-  std::vector<int> towards_count(mesh.nodes.size(), 0);
-  std::vector<std::array<Index, 4>> quads;
-  std::map<EdgeKey, std::vector<BlockId>> exterior_edge_faces;
-  for (const BlockLayout& L : layouts) {
-    for (int side = 0; side < 6; ++side) {
-      const TopologyFace& f = topo.faces[topo.face_index.at(face_key(L.block, side))];
-      if (f.uses.size() != 1) continue;
-      ExteriorBlockFace ef{L.id, side, {}, {}};
-      const int axis = side / 2, a1 = (axis + 1) % 3;
-      const Index n1 = L.grid.div[a1];
-      std::vector<Index> face_nodes;
-      const bool opposite_inside =
-          topo.faces[topo.face_index.at(face_key(L.block, side ^ 1))].uses.size() == 2;
-      const BlockCorners corners = s.corners(L.id);
-      for_face_nodes(L.grid, side, [&](Index x, Index y, Index local) {
-        const Index g = L.global[local];
-        face_nodes.push_back(g);
-        std::array<Index, 3> p{};
-        p[axis] = side % 2 ? 0 : L.grid.div[axis];
-        p[(axis + 1) % 3] = x;
-        p[(axis + 2) % 3] = y;
-        if (opposite_inside) {
-          towards[g] += mesh.nodes[L.global[L.grid.node(p[0], p[1], p[2])]];
-        } else {
-          // The block's own virtual core: its grid shrunk about the centre.
-          p[axis] = side % 2 ? L.grid.div[axis] : 0;
-          const double c = options.line_core;
-          double t[3];
-          for (int a = 0; a < 3; ++a) t[a] = 0.5 + c * (L.params[a][p[a]] - 0.5);
-          towards[g] += trilinear_point(corners, t[0], t[1], t[2]);
-        }
-        ++towards_count[g];
-      });
-      for (Index g : face_nodes) exterior[g] = 1;
-      const Index n2 = static_cast<Index>(face_nodes.size()) / (n1 + 1) - 1;
-      // Wound outwards (improve_surface_quads measures corners by it): away
-      // from the block's centre, judged on the block as interpolated.
-      Vec3 centre = Vec3::Zero();
-      for (const Vec3& c : corners) centre += c / 8.0;
-      for (Index y = 0; y < n2; ++y)
-        for (Index x = 0; x < n1; ++x) {
-          std::array<Index, 4> q{face_nodes[x + (n1 + 1) * y], face_nodes[x + 1 + (n1 + 1) * y],
-                                 face_nodes[x + 1 + (n1 + 1) * (y + 1)],
-                                 face_nodes[x + (n1 + 1) * (y + 1)]};
-          const auto& p = mesh.nodes;
-          const Vec3 normal = (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]]);
-          const Vec3 mid = (p[q[0]] + p[q[1]] + p[q[2]] + p[q[3]]) / 4.0;
-          if (normal.dot(mid - centre) < 0) std::swap(q[1], q[3]);
-          quads.push_back(q);
-        }
-      ef.nodes = face_nodes;
-      std::sort(ef.nodes.begin(), ef.nodes.end());
-      out.exterior_faces.push_back(std::move(ef));
-      for (int c = 0; c < 4; ++c) {
-        const auto& fv = hex::kFaces[side];
-        exterior_edge_faces[make_edge_key(L.block.vertices[fv[c]],
-                                          L.block.vertices[fv[(c + 1) % 4]])]
-            .push_back(L.id);
-      }
-    }
-  }
-
-  // Each block's layout by id, and the node chains of the structure's edges
-  // (from key.a to key.b) through the first block the topology lists for them.
-  std::map<BlockId, const BlockLayout*> layout_of;
-  for (const BlockLayout& L : layouts) layout_of[L.id] = &L;
-  auto edge_chain = [&](EdgeKey key) {
-    const BlockEdge& use = topo.edges[topo.edge_index.at(key)].uses.front();
-    const BlockLayout& L = *layout_of.at(use.block);
-    const int e = use.local_edge, axis = e / 4;
-    const BlockGrid& g = L.grid;
-    const auto& c0 = hex::kCornerUvw[hex::kEdges[e][0]];
-    std::array<Index, 3> p{};
-    for (int a = 0; a < 3; ++a) p[a] = c0[a] ? g.div[a] : 0;
-    std::vector<Index> chain;
-    for (Index t = 0; t <= g.div[axis]; ++t) {
-      p[axis] = t;
-      chain.push_back(L.global[g.node(p[0], p[1], p[2])]);
-    }
-    if (!block_edge_forward(L.block, e)) std::reverse(chain.begin(), chain.end());
-    return chain;
-  };
-
+  log.run("trilinear nodes", [&] { place_trilinear_nodes(s, layouts, mesh.nodes); });
+  const Exterior ext = collect_exterior(s, topo, layouts, options, out);
+  const StructureEdgeChains edge_chain(topo, layouts);
   if (surface != nullptr) {
     std::vector<Index> exterior_nodes;
-    for (Index n = 0; n < static_cast<Index>(exterior.size()); ++n)
-      if (exterior[n]) exterior_nodes.push_back(n);
-    log.run("project", [&] {
-      if (options.projection == Projection::closest_point) {
-        project_nodes(surface->index, exterior_nodes, mesh.nodes);
-        return;
-      }
-      const RaySurfaceIndex rays(surface->surface);
-      std::vector<Vec3> to(exterior_nodes.size());
-      for (size_t q = 0; q < to.size(); ++q) {
-        const Index n = exterior_nodes[q];
-        to[q] = towards[n] / double(std::max(towards_count[n], 1));
-      }
-      out.projection_fallbacks =
-          project_nodes_along(rays, surface->index, exterior_nodes, to, mesh.nodes);
+    for (Index n = 0; n < static_cast<Index>(ext.node.size()); ++n)
+      if (ext.node[n]) exterior_nodes.push_back(n);
+    log.run("project", [&] { project_exterior(*surface, ext, exterior_nodes, options, out); });
+    const std::vector<std::uint8_t> ends_feature = log.run("smooth", [&] {
+      return smooth_exterior(*surface, ext, edge_chain, exterior_nodes, options, out);
     });
-    // The ends of feature edges (structure vertices on them).
-    std::vector<std::uint8_t> ends_feature(mesh.nodes.size(), 0);
-    log.run("smooth", [&] {
-      // Features: exterior edges whose two exterior faces are one block's.
-      std::vector<std::uint8_t> fixed(mesh.nodes.size(), 0);
-      for (const auto& [key, blocks] : exterior_edge_faces) {
-        const bool seam = blocks.size() == 2 && blocks[0] != blocks[1];
-        if (seam) continue;
-        const std::vector<Index> chain = edge_chain(key);
-        equalize_edge_chain(surface->index, chain, 5, mesh.nodes);
-        for (Index n : chain) fixed[n] = 1;
-        ends_feature[chain.front()] = ends_feature[chain.back()] = 1;
-      }
-      // Structure vertices stay where projection put them, seams' ends
-      // included: they anchor the grid. A closed grid smoothed freely (an
-      // O-grid has no feature edges) slides off the bone's protrusions: the
-      // phalanx's O-grid lost 26 % of its volume that way.
-      for (const auto& [key, blocks] : exterior_edge_faces) {
-        const std::vector<Index> chain = edge_chain(key);
-        fixed[chain.front()] = fixed[chain.back()] = kStructureVertexNode;
-      }
-      out.feature_node = fixed;
-      std::vector<Index> free_nodes;
-      for (Index n : exterior_nodes)
-        if (!fixed[n]) free_nodes.push_back(n);
-      const NodeAdjacency adjacency = quad_edge_adjacency(numbering.num_nodes(), quads);
-      out.surface_smoothing =
-          smooth_surface_nodes(*surface, adjacency, free_nodes, options.smooth, mesh.nodes);
-    });
-    if (options.smooth.iterations > 0 && options.surface_quads.sweeps > 0)
+    if (options.smooth.iterations > 0 && options.surface_quads.sweeps > 0) {
       log.run("surface quads", [&] {
-        // Smoothing leaves the quads where three blocks' faces meet almost
-        // flat-angled; a max-min angle search opens them. Vertices ending
-        // feature edges stay (the edges' chains are evened out from them);
-        // the others (an O-grid's, a seam's ends) move as well, for a corner
-        // vertex is where the worst angles are.
-        std::vector<Index> movable;
-        for (Index n : exterior_nodes) {
-          const std::uint8_t f = out.feature_node[n];
-          if (f == 0 || (f == kStructureVertexNode && !ends_feature[n])) movable.push_back(n);
-        }
-        out.surface_quads =
-            improve_surface_quads(*surface, quads, movable, options.surface_quads, mesh.nodes);
+        open_surface_quads(*surface, ext, exterior_nodes, ends_feature, options, out);
       });
-  }
-
-  log.run("interpolate interior", [&] {
-    // Edges inside the structure: straight between their (moved) ends.
-    for (const TopologyEdge& e : topo.edges) {
-      if (exterior_edge_faces.count(e.key)) continue;
-      const std::vector<Index> chain = edge_chain(e.key);
-      const Index n = static_cast<Index>(chain.size()) - 1;
-      const std::vector<double> t = graded_parameters(n, s.seeds.at(e.key).grading);
-      for (Index q = 1; q < n; ++q)
-        mesh.nodes[chain[q]] =
-            (1 - t[q]) * mesh.nodes[chain.front()] + t[q] * mesh.nodes[chain.back()];
     }
-    // Interior faces: Coons patches of their edges.
-    for (const TopologyFace& f : topo.faces) {
-      if (f.uses.size() != 2) continue;
-      const BlockLayout& L = *layout_of.at(f.uses[0].block);
-      const int side = f.uses[0].side, axis = side / 2;
-      std::vector<Index> ids;
-      std::vector<Vec3> x;
-      for_face_nodes(L.grid, side, [&](Index, Index, Index local) {
-        ids.push_back(L.global[local]);
-        x.push_back(mesh.nodes[L.global[local]]);
-      });
-      fill_coons(x, L.params[(axis + 1) % 3], L.params[(axis + 2) % 3]);
-      for (size_t q = 0; q < ids.size(); ++q) mesh.nodes[ids[q]] = x[q];
-    }
-    // Block interiors.
-    for (const BlockLayout& L : layouts) {
-      std::vector<Vec3> x(L.global.size());
-      for (size_t q = 0; q < x.size(); ++q) x[q] = mesh.nodes[L.global[q]];
-      fill_transfinite(L.grid, L.params, x);
-      for (size_t q = 0; q < x.size(); ++q) mesh.nodes[L.global[q]] = x[q];
-    }
-  });
-
-  // Hexes with provenance.
-  for (const BlockLayout& L : layouts) {
-    const Divisions& D = L.grid.div;
-    for (Index k = 0; k < D[2]; ++k)
-      for (Index j = 0; j < D[1]; ++j)
-        for (Index i = 0; i < D[0]; ++i) {
-          Hex h = L.grid.hex(i, j, k, L.flip);
-          for (Index& n : h) n = L.global[n];
-          mesh.hexes.push_back(h);
-          mesh.hex_block.push_back(L.id.value);
-          mesh.hex_ijk.push_back({i, j, k});
-        }
   }
-  // The hexes on each exterior block face: block b's hexes start at
-  // hex_start[b], numbered i + I (j + J k) like the grid's.
-  std::map<BlockId, Index> first_hex;
-  Index start = 0;
-  for (const BlockLayout& L : layouts) {
-    first_hex[L.id] = start;
-    start += L.grid.num_hexes();
-  }
-  for (ExteriorBlockFace& ef : out.exterior_faces) {
-    const BlockLayout* L = layout_of.at(ef.block);
-    const Index first = first_hex.at(ef.block);
-    const Divisions& D = L->grid.div;
-    const int axis = ef.side / 2, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-    std::array<Index, 3> ijk{};
-    ijk[axis] = ef.side % 2 ? D[axis] - 1 : 0;
-    for (ijk[a2] = 0; ijk[a2] < D[a2]; ++ijk[a2])
-      for (ijk[a1] = 0; ijk[a1] < D[a1]; ++ijk[a1])
-        ef.hexes.push_back(first + ijk[0] + D[0] * (ijk[1] + D[1] * ijk[2]));
-  }
-
+  log.run("interpolate interior",
+          [&] { interpolate_interior(s, topo, layouts, ext, edge_chain, mesh.nodes); });
+  build_hexes(layouts, mesh);
+  record_exterior_face_hexes(layouts, edge_chain, out);
   mesh.node_on_surface.assign(mesh.nodes.size(), 0);
   if (surface != nullptr) {
-    for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = exterior[n];
-    if (options.interior_method != InteriorMethod::transfinite &&
-        options.interior.max_iterations > 0) {
-      log.run("smooth interior", [&] {
-        std::vector<Index> inner;
-        for (Index n = 0; n < mesh.num_nodes(); ++n)
-          if (!exterior[n]) inner.push_back(n);
-        out.interior_smoothing = harmonic_nodes(hex_edge_adjacency(mesh.num_nodes(), mesh.hexes),
-                                                inner, options.interior, mesh.nodes);
-      });
-    }
-    if (options.interior_method == InteriorMethod::elliptic) {
-      log.run("elliptic interior", [&] {
-        std::vector<Index> inner;
-        for (Index n = 0; n < mesh.num_nodes(); ++n)
-          if (!exterior[n]) inner.push_back(n);
-        out.elliptic = winslow_nodes(mesh.hexes, inner, options.winslow, mesh.nodes);
-      });
-    }
+    for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = ext.node[n];
+    relax_interior(ext.node, options, out, log);
   }
   return out;
 }

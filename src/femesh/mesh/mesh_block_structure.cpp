@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/quality/variant_score.hpp"
+#include "femesh/surface/signed_volume.hpp"
 
 namespace femesh {
 namespace {
@@ -72,6 +75,14 @@ MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstra
   return r;
 }
 
+// The result's quality and summary, the figures every report shows, and its
+// score by the acceptance rule, computed from them.
+VariantScore measure(MeshingResult& r, double target_volume, PhaseLog& log) {
+  r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
+  r.summary = summarize_quality(r.quality);
+  return score_quality(r.quality, r.summary, target_volume);
+}
+
 }  // namespace
 
 PostMeshOptions post_mesh_options(const MeshingOptions& o) {
@@ -125,43 +136,54 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   const bool can_try_interior = surface != nullptr && options.optimize &&
                                 options.fallback_interior &&
                                 options.mesh.interior_method != InteriorMethod::transfinite;
-  // The result's invalid hexes, counted once for both.
-  Index invalid = can_fall_back || can_try_interior ? count_invalid_hexes(r.mesh) : 0;
-  if (can_fall_back && invalid > 0) {
+  // Each variant is measured once, as the report will show it; the result's
+  // quality is reused for the report unless restore_validity moved nodes.
+  const double target_volume = surface != nullptr ? std::abs(signed_volume(surface->surface)) : 0;
+  const bool judged = can_fall_back || can_try_interior;
+  VariantScore score = judged ? measure(r, target_volume, log) : VariantScore{};
+  if (can_fall_back && score.invalid > 0) {
     MeshingOptions again = options;
     again.mesh.surface_quads = options.fallback_surface_quads;
     MeshingResult second = mesh_attempt(structure, surface, again, log);
-    FallbackReport fallback{.ran = true, .invalid_first = invalid};
-    fallback.invalid_after = count_invalid_hexes(second.mesh);
-    fallback.kept = fallback.invalid_after == 0;
+    const VariantScore second_score = measure(second, target_volume, log);
+    FallbackReport fallback{.ran = true,
+                            .invalid_first = score.invalid,
+                            .min_first = score.min_scaled_jacobian,
+                            .volume_error_first = score.volume_error,
+                            .invalid_after = second_score.invalid,
+                            .min_after = second_score.min_scaled_jacobian,
+                            .volume_error_after = second_score.volume_error,
+                            .kept = better_variant(second_score, score)};
     if (fallback.kept) {
       r = std::move(second);
-      invalid = 0;
+      score = second_score;
     }
     r.fallback = fallback;
   }
-  if (can_try_interior) {
-    const double worst = mesh_min_scaled_jacobian(r.mesh);
-    if (invalid > 0 || worst < options.fallback_below) {
-      MeshingOptions again = options;
-      again.mesh.interior_method = options.mesh.interior_method == InteriorMethod::elliptic
-                                       ? InteriorMethod::harmonic
-                                       : InteriorMethod::elliptic;
-      MeshingResult other = mesh_attempt(structure, surface, again, log);
-      InteriorFallbackReport f{.ran = true,
-                               .interior = again.mesh.interior_method,
-                               .invalid_first = invalid,
-                               .min_first = worst,
-                               .invalid_after = count_invalid_hexes(other.mesh),
-                               .min_after = mesh_min_scaled_jacobian(other.mesh)};
-      f.kept = f.invalid_after < invalid || (f.invalid_after == invalid && f.min_after > worst);
-      if (f.kept) {
-        const FallbackReport first_fallback = r.fallback;
-        r = std::move(other);
-        r.fallback = first_fallback;
-      }
-      r.interior_fallback = f;
+  if (can_try_interior &&
+      (score.invalid > 0 || score.min_scaled_jacobian < options.fallback_below)) {
+    MeshingOptions again = options;
+    again.mesh.interior_method = options.mesh.interior_method == InteriorMethod::elliptic
+                                     ? InteriorMethod::harmonic
+                                     : InteriorMethod::elliptic;
+    MeshingResult other = mesh_attempt(structure, surface, again, log);
+    const VariantScore other_score = measure(other, target_volume, log);
+    InteriorFallbackReport f{.ran = true,
+                             .interior = again.mesh.interior_method,
+                             .invalid_first = score.invalid,
+                             .min_first = score.min_scaled_jacobian,
+                             .volume_error_first = score.volume_error,
+                             .invalid_after = other_score.invalid,
+                             .min_after = other_score.min_scaled_jacobian,
+                             .volume_error_after = other_score.volume_error,
+                             .kept = better_variant(other_score, score)};
+    if (f.kept) {
+      const FallbackReport first_fallback = r.fallback;
+      r = std::move(other);
+      r.fallback = first_fallback;
+      score = other_score;
     }
+    r.interior_fallback = f;
   }
   if (surface != nullptr && options.restore_validity) {
     r.restore = log.run("restore validity", [&] {
@@ -174,8 +196,7 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
           r.restore.nodes_off_surface, r.restore.max_off_surface));
     }
   }
-  r.quality = log.run("quality", [&] { return compute_hex_quality(r.mesh.nodes, r.mesh.hexes); });
-  r.summary = summarize_quality(r.quality);
+  if (!judged || r.restore.ran) measure(r, target_volume, log);
   if (r.summary.num_invalid > 0) {
     r.warnings.push_back(fmt::format(
         "{} of {} elements are invalid (det J is not positive everywhere in them); try another "

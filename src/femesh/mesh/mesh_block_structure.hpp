@@ -15,9 +15,12 @@
 // it cannot change) -> the worst hexes' nodes searched, surface nodes sliding
 // where their hexes are valid, then with the surface fixed -> if hexes are
 // left invalid, all of it once more from surface quads whose worst angles
-// were opened, kept if it leaves none (fallback_surface_quads) -> if hexes
-// are still invalid or the worst is poor, all of it once more with the other
-// interior, kept if better (fallback_interior) -> Verdict quality. The repair stages need a
+// were opened (fallback_surface_quads) -> if hexes are still invalid or the
+// worst is poor, all of it once more with the other interior
+// (fallback_interior) -> Verdict quality. Each retry is kept only if the one
+// acceptance rule (quality/variant_score.hpp: fewer invalid hexes, then a
+// higher minimum scaled Jacobian, then a smaller volume error) finds it better,
+// judged on the same quality the report shows. The repair stages need a
 // surface: without one the blocks are meshed as they stand. Validity is det J > 0 in the whole
 // element (the 27 Bernstein coefficients); what is left invalid becomes a warning, not an error.
 //
@@ -90,12 +93,11 @@ struct MeshingOptions {
   GuardedSmoothOptions interior_search{.sweeps = 5, .search_below = 0.6, .region_below = 0.6};
   // Before it, the same search with the surface nodes sliding on the surface
   // (those with every hex around them valid; guarded_smoothing.hpp).
-  GuardedSmoothOptions surface_search{
-      .sweeps = 5,
-      .search_below = 0.6,
-      .search_only = true,
-      .surface_search = true,
-      .region_below = 0.6};
+  GuardedSmoothOptions surface_search{.sweeps = 5,
+                                      .search_below = 0.6,
+                                      .search_only = true,
+                                      .surface_search = true,
+                                      .region_below = 0.6};
   UntangleOptions untangle{};
   GuardedSmoothOptions guarded{.sweeps = 0};  // off by default
   bool optimize = true;
@@ -111,15 +113,15 @@ struct MeshingOptions {
   RestoreValidityOptions restore{};
   // If hexes are left invalid (and mesh.surface_quads did not run), the whole
   // pipeline once more with the surface quads' worst angles opened first
-  // (improve_surface_quads.hpp), kept if it leaves none. Off with sweeps = 0.
+  // (improve_surface_quads.hpp), kept if better (variant_score.hpp). Off with
+  // sweeps = 0.
   SurfaceQuadOptions fallback_surface_quads{};
   // If the result is still left with invalid hexes, or its worst hex's
   // scaled Jacobian is below fallback_below, the whole pipeline once more
   // with the other interior (harmonic for elliptic, elliptic otherwise),
-  // kept if it is better: fewer invalid hexes, or as many and a higher
-  // minimum. Neither interior is best everywhere: the elliptic one is valid
-  // where the harmonic one folds (the CT femur) but pulls the thin wall of
-  // the IA-FEMesh tube to 0.015 where the harmonic one gives 0.140.
+  // kept if it is better (variant_score.hpp). Neither interior is best everywhere: the elliptic one
+  // is valid where the harmonic one folds (the CT femur) but pulls the thin wall of the IA-FEMesh
+  // tube to 0.015 where the harmonic one gives 0.140.
   bool fallback_interior = true;
   double fallback_below = 0.1;
   // Refuse structures whose mesh would have more hexes than this, the
@@ -129,21 +131,29 @@ struct MeshingOptions {
 };
 
 // The second pass of MeshingOptions::fallback_surface_quads, if it ran.
+// Every figure is the one the acceptance rule judged (variant_score.hpp),
+// from the same quality the report is made of.
 struct FallbackReport {
   bool ran = false;
   Index invalid_first = 0;  // invalid hexes the first pass left
-  Index invalid_after = 0;  // ... and the second
-  bool kept = false;        // the second is the result (it left none)
+  double min_first = 0;     // ... its minimum scaled Jacobian, volume error
+  double volume_error_first = 0;
+  Index invalid_after = 0;  // ... and the second's
+  double min_after = 0;
+  double volume_error_after = 0;
+  bool kept = false;  // the second is the result (better)
 };
 
 // The pass of MeshingOptions::fallback_interior, if it ran.
 struct InteriorFallbackReport {
   bool ran = false;
   InteriorMethod interior = InteriorMethod::harmonic;  // the one it tried
-  Index invalid_first = 0;  // the result before it: invalid hexes, minimum
-  double min_first = 0;
+  Index invalid_first = 0;  // the result before it: invalid hexes, minimum,
+  double min_first = 0;     // volume error (the figures the rule judged)
+  double volume_error_first = 0;
   Index invalid_after = 0;  // ... and its own
   double min_after = 0;
+  double volume_error_after = 0;
   bool kept = false;  // it is the result (better)
 };
 

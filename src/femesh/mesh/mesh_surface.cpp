@@ -8,7 +8,9 @@
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/grid_meshing.hpp"
+#include "femesh/quality/variant_score.hpp"
 #include "femesh/surface/cap_holes.hpp"
+#include "femesh/surface/signed_volume.hpp"
 
 namespace femesh {
 namespace {
@@ -57,12 +59,24 @@ std::string shortfall(const MeshSurfaceResult& r, double tolerance) {
   return s;
 }
 
-// Better for auto: valid first, then the topology, then the distance.
-bool better(const MeshSurfaceResult& a, const MeshSurfaceResult& b) {
-  if ((a.summary.num_invalid == 0) != (b.summary.num_invalid == 0))
-    return a.summary.num_invalid == 0;
-  if (a.topology.kept() != b.topology.kept()) return a.topology.kept();
-  return a.fidelity.worst_relative() < b.fidelity.worst_relative();
+// How many of auto's requirements r misses (shortfall's: no invalid hex, the
+// topology kept, within auto_tolerance of the surface).
+int requirements_missed(const MeshSurfaceResult& r, double tolerance) {
+  return int(r.summary.num_invalid > 0) + int(!r.topology.kept()) + int(!faithful(r, tolerance));
+}
+
+// Better for auto: a result that misses fewer of auto's requirements, else
+// the one acceptance rule (quality/variant_score.hpp: fewer invalid hexes, a
+// higher minimum scaled Jacobian, a smaller volume error), on the quality the
+// report shows.
+bool better(const MeshSurfaceResult& a, const MeshSurfaceResult& b, const TriangleSurface& surface,
+            double tolerance) {
+  const int missed_a = requirements_missed(a, tolerance),
+            missed_b = requirements_missed(b, tolerance);
+  if (missed_a != missed_b) return missed_a < missed_b;
+  const double target = std::abs(signed_volume(surface));
+  return better_variant(score_quality(a.quality, a.summary, target),
+                        score_quality(b.quality, b.summary, target));
 }
 
 // The grid method, with the meshing options' stages, measured. At the
@@ -106,7 +120,7 @@ void mesh_by_grid(const TriangleSurface& surface, const SurfaceConstraint& const
     MeshSurfaceResult finer;
     finer.diagnosis = r.diagnosis;
     attempt(finer);
-    if (!better(finer, r)) break;
+    if (!better(finer, r, meshed, options.auto_tolerance)) break;
     finer.grid->size_reason =
         fmt::format("{}; refined to {:.3g}, for at {:.3g} the mesh had {}", r.grid->size_reason, h,
                     r.grid->element_size, shortfall(r, options.auto_tolerance));
@@ -207,7 +221,7 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
       MeshSurfaceResult grid;
       grid.diagnosis = diagnosis;
       mesh_by_grid(surface, constraint, options, grid, log);
-      if (better(grid, r)) {
+      if (better(grid, r, surface, options.auto_tolerance)) {
         grid.method_reason =
             fmt::format("the {} mesh had {}; the grid did better", block_name, missing);
         r = std::move(grid);

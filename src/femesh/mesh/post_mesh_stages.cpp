@@ -5,11 +5,14 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
+#include "femesh/quality/variant_score.hpp"
+#include "femesh/surface/signed_volume.hpp"
 
 namespace femesh {
 namespace {
@@ -75,14 +78,16 @@ void after_layer(HexMesh& mesh, const SurfaceConstraint& surface, const PostMesh
     });
   }
   // Smoothing moves nodes the optimizer could not reach: what is still
-  // invalid gets one more optimization from there, kept only if it leaves
-  // fewer invalid hexes (the phalanx O-grid: 3 -> 0).
-  const Index invalid = count_invalid_hexes(mesh);
-  if (invalid > 0) {
+  // invalid gets one more optimization from there, kept only if the
+  // acceptance rule finds it better (the phalanx O-grid: 3 -> 0).
+  if (count_invalid_hexes(mesh) > 0) {
+    const double target = std::abs(signed_volume(surface.surface));
     const std::vector<Vec3> kept = mesh.nodes;
+    layer.retry_before = score_hexes(mesh.nodes, mesh.hexes, target);
     OptimizeSummary retry;
     optimize(mesh, surface, options.layer_optimizer, options.release_features, none, retry, log);
-    layer.retry_kept = retry.invalid_after() < invalid;
+    layer.retry_after = score_hexes(mesh.nodes, mesh.hexes, target);
+    layer.retry_kept = better_variant(layer.retry_after, layer.retry_before);
     if (!layer.retry_kept) mesh.nodes = kept;
     layer.retry = std::move(retry);
   }

@@ -5,10 +5,10 @@
 // smoothing if asked -> optimize (optimize_hexes; held nodes released only if hexes stay invalid
 // with them held) -> the boundary layer (pillowing, insert_boundary_layer) and, on the layered mesh
 // with every surface node sliding: untangle, optimize, guarded smoothing, one more optimization
-// kept only if it leaves fewer invalid hexes, the worst hexes improved with the surface fixed, then
-// the searches with the surface nodes sliding and fixed. Every mesher ends here: the block family
-// (mesh_block_structure, which adds its own re-meshing fallbacks around it)
-// and the overlay grid (mesh_surface_grid). The stages themselves are called,
+// kept only if the acceptance rule finds it better (quality/variant_score.hpp), the worst hexes
+// improved with the surface fixed, then the searches with the surface nodes sliding and fixed.
+// Every mesher ends here: the block family (mesh_block_structure, which adds its own re-meshing
+// fallbacks around it) and the overlay grid (mesh_surface_grid). The stages themselves are called,
 // never copied.
 //
 // Surface smoothing belongs to the mesher: the block path smooths on its block
@@ -31,6 +31,7 @@
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
+#include "femesh/quality/variant_score.hpp"
 
 namespace femesh {
 
@@ -99,7 +100,8 @@ struct BoundaryLayerReport {
   OptimizeSummary optimize;                // after it, if options.optimize
   GuardedSmoothReport guarded;             // then (sweeps 0: it did not run)
   std::optional<OptimizeSummary> retry;    // then, if hexes were still invalid
-  bool retry_kept = false;                 // ... kept: it left fewer invalid hexes
+  VariantScore retry_before, retry_after;  // ... the rule's figures before and after it
+  bool retry_kept = false;                 // ... kept: the rule found it better
   std::optional<OptimizeReport> interior;  // then, surface fixed, if it ran
   GuardedSmoothReport surface_search;      // then, surface nodes sliding (sweeps 0: did not run)
   GuardedSmoothReport search;              // last, surface fixed (sweeps 0: it did not run)

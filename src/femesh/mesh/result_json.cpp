@@ -149,7 +149,11 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
 nlohmann::json to_json(const FallbackReport& f) {
   return {{"ran", f.ran},
           {"invalid_first", f.invalid_first},
+          {"min_scaled_jacobian_first", f.min_first},
+          {"volume_error_first", f.volume_error_first},
           {"invalid_after", f.invalid_after},
+          {"min_scaled_jacobian_after", f.min_after},
+          {"volume_error_after", f.volume_error_after},
           {"kept", f.kept}};
 }
 
@@ -158,8 +162,10 @@ nlohmann::json to_json(const InteriorFallbackReport& f) {
           {"interior", interior_method_name(f.interior)},
           {"invalid_first", f.invalid_first},
           {"min_scaled_jacobian_first", f.min_first},
+          {"volume_error_first", f.volume_error_first},
           {"invalid_after", f.invalid_after},
           {"min_scaled_jacobian_after", f.min_after},
+          {"volume_error_after", f.volume_error_after},
           {"kept", f.kept}};
 }
 

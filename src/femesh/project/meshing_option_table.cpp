@@ -253,9 +253,10 @@ const std::vector<MeshingOption>& rows() {
        .type = OptionType::boolean,
        .scope = OptionScope::meshing,
        .help = "If hexes are still invalid, mesh once more with the surface quads' worst angles "
-               "opened first, kept if every hex is valid; then, if hexes are still invalid or the "
-               "worst is below scaled Jacobian 0.1, once more with the other interior, kept if "
-               "better (each costs one more build, only where it runs)",
+               "opened first; then, if hexes are still invalid or the worst is below scaled "
+               "Jacobian 0.1, once more with the other interior; each kept only if better "
+               "(fewer invalid hexes, then a higher minimum scaled Jacobian, then a smaller "
+               "volume error) and each costs one more build, only where it runs",
        .set =
            [](MeshSurfaceOptions& o, const json& v) {
              const bool on = v.get<bool>();

@@ -10,4 +10,5 @@ femesh_layer(quality
   quality_histogram.cpp
   quality_report.cpp
   quality_report_html.cpp
+  variant_score.cpp
   worst_elements.cpp)
