@@ -263,7 +263,8 @@ class GoodInput(unittest.TestCase):
             p = femesh("mesh", surface, "--scale", "1000", *old, "-o", os.path.join(d, "o.vtu"))
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("block along x, y, z", p.stdout)
-            self.assertRegex(p.stdout, r"\d+ invalid: meshed again .*: 0 invalid \(kept\)")
+            self.assertRegex(p.stdout, r"\d+ invalid, worst scaled Jacobian -?[\d.]+: meshed again "
+                             r".*: 0 invalid, worst [\d.]+ \(kept\)")
             self.assertNotIn("elements are invalid", p.stderr)
             p = femesh("mesh", surface, "--scale", "1000", *old, "--no-fallback", "--json", "-q",
                        "-o", os.path.join(d, "o.vtu"))
