@@ -10,5 +10,6 @@ femesh_layer(quality
   quality_histogram.cpp
   quality_report.cpp
   quality_report_html.cpp
+  report_page.cpp
   variant_score.cpp
   worst_elements.cpp)
