@@ -11,4 +11,5 @@ femesh_layer(quality
   quality_report.cpp
   quality_report_html.cpp
   report_page.cpp
+  variant_score.cpp
   worst_elements.cpp)
