@@ -11,6 +11,7 @@ femesh_add_test_exe(test_mesh
   project_along_test.cpp
   restore_validity_test.cpp
   insert_boundary_layer_test.cpp
+  layer_thickness_test.cpp
   boundary_layer_options_test.cpp
   improve_surface_quads_test.cpp)
 femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)

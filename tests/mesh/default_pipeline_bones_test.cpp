@@ -14,6 +14,7 @@
 #include <tbb/parallel_for.h>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 
 #include "femesh/core/element_faces.hpp"
@@ -23,6 +24,7 @@
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "support/boundary_distance.hpp"
+#include "support/edge_lengths.hpp"
 
 namespace femesh {
 namespace {
@@ -48,6 +50,25 @@ struct Case {
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class DefaultPipeline : public ::testing::TestWithParam<Case> {};
+
+// The rows at default options: shortest edge / median edge at least, and the
+// largest edge ratio (longest / shortest of the 12 edges) of the hexes with
+// a node on the surface at most. Issue 18's targets are 0.2 and 6; these are
+// the figures of 2026-12-22 (the layer's thickness restored,
+// layer_thickness.hpp) with 20 % / 25 % of slack, bounds a regression fails.
+// The phalanx and the lunate's shortest edges are layer edges (0.014 and
+// 0.10 before the restoration); the others' are not the layer's.
+struct LayerFigures {
+  double shortest_over_median, boundary_edge_ratio;
+};
+const std::map<std::string, LayerFigures> kLayerFigures = {
+    {"phalanx", {0.8 * 0.107, 1.25 * 14.52}},
+    {"lowres_open", {0.8 * 0.0028, 1.25 * 477.2}},
+    {"lunate", {0.8 * 0.104, 1.25 * 13.60}},
+    {"femur", {0.8 * 0.000355, 1.25 * 9134}},
+    {"ct_femur", {0.8 * 0.00182, 1.25 * 3570}},
+    {"iafemesh_surface2", {0.8 * 0.000447, 1.25 * 1049}},
+};
 
 TEST_P(DefaultPipeline, MeetsTheTargets) {
   const Case& c = GetParam();
@@ -111,6 +132,19 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   EXPECT_LE(test::max_boundary_distance(r.mesh, loaded.surface), 1e-6 * diag);
   EXPECT_LE(r.fit.relative_distance, 1e-6);
   if (c.check_volume) EXPECT_NEAR(volume / r.diagnosis.enclosed_volume, 1.0, 0.03);
+  // The boundary layer of controlled thickness (issue 18): at default
+  // options, the shortest edge against the median and the boundary hexes'
+  // largest edge ratio (kLayerFigures).
+  const test::EdgeFigures edges = test::edge_figures(r.mesh);
+  if (const auto it = kLayerFigures.find(c.name); it != kLayerFigures.end()) {
+    EXPECT_GE(edges.shortest / edges.median, it->second.shortest_over_median);
+    EXPECT_LE(edges.boundary_max_edge_ratio, it->second.boundary_edge_ratio);
+  }
+  std::cout << fmt::format(
+      "{}: shortest edge {:.4g} = {:.5f} x the median {:.4g}; boundary hexes' edge ratio max "
+      "{:.2f}, p99 {:.2f}\n",
+      c.name, edges.shortest, edges.shortest / edges.median, edges.median,
+      edges.boundary_max_edge_ratio, edges.boundary_p99_edge_ratio);
   std::cout << fmt::format("{}: {} hexes, {} invalid, min scaled Jacobian {:.3f}, volume {:.4f}\n",
                            c.name, r.mesh.num_hexes(), invalid,
                            r.summary[HexMetric::scaled_jacobian].min,

@@ -8,3 +8,7 @@ add_test(NAME Solver.CalculixTorusGrid
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_torus_test.py
           --femesh $<TARGET_FILE:femesh>)
 set_tests_properties(Solver.CalculixTorusGrid PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME Solver.CalculixIterativePhalanx
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_iterative_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Solver.CalculixIterativePhalanx PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

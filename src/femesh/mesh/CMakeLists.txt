@@ -13,6 +13,7 @@ femesh_layer(mesh
   hexes_within_rings.cpp
   improve_surface_quads.cpp
   insert_boundary_layer.cpp
+  layer_thickness.cpp
   manifold_voxels.cpp
   mesh_block_structure.cpp
   mesh_fidelity.cpp

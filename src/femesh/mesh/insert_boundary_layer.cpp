@@ -5,9 +5,9 @@
 #include <array>
 #include <limits>
 
+#include "femesh/core/element_faces.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
-#include "femesh/core/element_faces.hpp"
 
 namespace femesh {
 
@@ -68,6 +68,7 @@ BoundaryLayer insert_boundary_layer(HexMesh& mesh, const BoundaryLayerOptions& o
     }
   }
   std::vector<double> offset(B);
+  layer.thickness.resize(B);
   for (size_t k = 0; k < B; ++k) {
     const Index n = layer.outer_nodes[k];
     double mean = 0, around = kNone;
@@ -80,6 +81,7 @@ BoundaryLayer insert_boundary_layer(HexMesh& mesh, const BoundaryLayerOptions& o
     const double bound = inward[k] != kNone ? inward[k] : around;
     mean /= std::max<Index>(deg, 1);
     offset[k] = options.thickness * mean;
+    layer.thickness[k] = offset[k];
     if (bound != kNone) offset[k] = std::min(offset[k], options.max_inward * bound);
   }
 

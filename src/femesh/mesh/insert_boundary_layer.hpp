@@ -58,6 +58,10 @@ struct BoundaryLayer {
   Index first_hex = 0;          // the new hexes are first_hex .. first_hex + base_hex.size()
   std::vector<Index> base_hex;  // per new hex: the hex it sits on
   std::vector<int> base_face;   // ... and that hex's face (element_faces.hpp numbering)
+  // Per copy: the layer's thickness there, its distance from the outer node
+  // to keep (thickness x the mean length of the node's boundary edges;
+  // layer_thickness.hpp keeps it).
+  std::vector<double> thickness;
 };
 
 // Throws InputError if a hex names a node out of range.

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "femesh/core/error.hpp"
+#include "femesh/mesh/layer_thickness.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 
@@ -189,6 +190,12 @@ PostMeshReport run_post_mesh_stages(HexMesh& mesh, const SurfaceConstraint& surf
     r.layer.nodes = static_cast<Index>(r.inserted->outer_nodes.size());
     r.layer.hexes = static_cast<Index>(r.inserted->base_hex.size());
     after_layer(mesh, surface, options, r.layer, log);
+    // The stages above move the layer's copies toward the surface where that
+    // raises a poor hex (the searches most); the layer's thickness is put
+    // back wherever that keeps the mesh valid and its minimum scaled Jacobian
+    // (layer_thickness.hpp).
+    log.run("boundary layer thickness",
+            [&] { return restore_layer_thickness(mesh, *r.inserted, options.layer_thickness); });
   }
   return r;
 }

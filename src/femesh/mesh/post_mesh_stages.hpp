@@ -27,6 +27,7 @@
 #include "femesh/mesh/guarded_smoothing.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/insert_boundary_layer.hpp"
+#include "femesh/mesh/layer_thickness.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
 #include "femesh/mesh/smooth_surface_nodes.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
@@ -63,6 +64,7 @@ struct PostMeshOptions {
   bool release_features = true;
   bool boundary_layer = true;
   BoundaryLayerOptions layer{};
+  LayerThicknessOptions layer_thickness{};
   OptimizeOptions layer_optimizer{};
   GuardedSmoothOptions layer_guarded{.sweeps = 10};
   bool interior_improvement = true;

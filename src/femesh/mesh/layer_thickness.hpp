@@ -1,0 +1,42 @@
+// The boundary layer's thickness kept: after the stages that move nodes
+// freely (the layer's optimization, guarded smoothing, the searches), every
+// inner node of the layer (a copy, insert_boundary_layer.hpp) that came
+// closer to its outer node than the layer's minimum thickness is moved back
+// out to it, along the layer's edge, as far as the mesh allows.
+//
+// The rule: copy k's target thickness is BoundaryLayer::thickness[k] (a
+// fraction of the local element size, set at insertion); its minimum is
+// min_fraction of that. A copy below its minimum tries the target, then
+// positions a half and a quarter of the way there from where it is; a
+// position is kept only if every hex at the copy stays valid (27 Bernstein
+// coefficients of det J positive) and none ends below the mesh's worst
+// scaled Jacobian before the stage (or below its own, if that was worse):
+// the mesh stays valid and its minimum scaled Jacobian never decreases.
+// Sweeps repeat while some copy moved. Cost O(B) per sweep plus the hexes
+// at the thin copies; no allocation per move.
+#pragma once
+
+#include "femesh/core/hex_mesh.hpp"
+#include "femesh/mesh/insert_boundary_layer.hpp"
+
+namespace femesh {
+
+struct LayerThicknessOptions {
+  double min_fraction = 0.8;  // of the target thickness; <= 0: off
+  int sweeps = 4;
+};
+
+struct LayerThicknessReport {
+  Index thin_before = 0;        // copies below their minimum before the stage
+  Index thin_after = 0;         // ... and after it
+  Index moves = 0;              // positions kept, all sweeps
+  double min_ratio_before = 0;  // smallest thickness / target over the copies
+  double min_ratio_after = 0;
+};
+
+// layer: what insert_boundary_layer returned for this mesh (its thickness
+// filled in). Throws InputError if the layer does not fit the mesh.
+LayerThicknessReport restore_layer_thickness(HexMesh& mesh, const BoundaryLayer& layer,
+                                             const LayerThicknessOptions& options = {});
+
+}  // namespace femesh
