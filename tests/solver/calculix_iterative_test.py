@@ -18,42 +18,15 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from fe_testing import nset, read_inp, run  # noqa: E402
 
 SKIP = 77
 LOAD = 100.0  # N, total
 SIDEWAYS = 0.3  # of it, perpendicular to the long axis
-
-
-def run(cmd, cwd=None):
-    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}\n{p.stdout}\n{p.stderr}")
-    return p
-
-
-def read_nodes(inp):
-    """Node id -> (x, y, z) from the *NODE block of a femesh .inp."""
-    nodes, in_nodes = {}, False
-    with open(inp) as f:
-        for line in f:
-            if line.startswith("*"):
-                in_nodes = line.upper().startswith("*NODE") and "PRINT" not in line.upper()
-                continue
-            if in_nodes and line.strip():
-                v = line.split(",")
-                nodes[int(v[0])] = tuple(float(x) for x in v[1:4])
-    return nodes
-
-
-def nset(name, ids):
-    lines = [f"*NSET, NSET={name}"]
-    ids = sorted(ids)
-    for i in range(0, len(ids), 16):
-        lines.append(", ".join(str(n) for n in ids[i:i + 16]))
-    return "\n".join(lines) + "\n"
 
 
 def parse_dat(dat):
@@ -114,7 +87,7 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         mesh = os.path.join(work, "phalanx.inp")
         run([args.femesh, "mesh", surface, "--scale", "1000", "-o", mesh, "--quiet"])
-        nodes = read_nodes(mesh)
+        nodes, _ = read_inp(mesh)
         extents = [max(p[a] for p in nodes.values()) - min(p[a] for p in nodes.values())
                    for a in range(3)]
         axis = extents.index(max(extents))

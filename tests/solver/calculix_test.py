@@ -16,17 +16,9 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from fe_testing import read_inp, run  # noqa: E402
+from fe_testing import nset, read_inp, run  # noqa: E402
 
 SKIP = 77
-
-
-def nset(name, ids):
-    lines = [f"*NSET, NSET={name}"]
-    ids = sorted(ids)
-    for i in range(0, len(ids), 16):
-        lines.append(", ".join(str(n) for n in ids[i:i + 16]))
-    return "\n".join(lines) + "\n"
 
 
 def solve(workdir, mesh_inp, extra_sets, bcs, e_modulus, nu):

@@ -1,5 +1,5 @@
-"""Helpers the Python tests share: running a command, a generated torus, and
-reading the nodes and node sets of a femesh .inp (tests/solver, tests/cli).
+"""Helpers the Python tests share: running a command, a generated torus,
+reading the nodes and node sets of a femesh .inp and writing a node set (tests/solver, tests/cli).
 
 Import from a test in another folder with
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
@@ -36,6 +36,15 @@ def write_torus_stl(path, R=20.0, r=7.0, n=48):
                         f.write("   vertex %.9g %.9g %.9g\n" % v)
                     f.write("  endloop\n endfacet\n")
         f.write("endsolid torus\n")
+
+
+def nset(name, ids):
+    """A *NSET block of the ids, 16 to a line."""
+    lines = [f"*NSET, NSET={name}"]
+    ids = sorted(ids)
+    for i in range(0, len(ids), 16):
+        lines.append(", ".join(str(n) for n in ids[i:i + 16]))
+    return "\n".join(lines) + "\n"
 
 
 def read_inp(inp, nset=None):

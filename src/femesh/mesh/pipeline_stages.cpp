@@ -180,6 +180,18 @@ const std::vector<PipelineStage>& table() {
         "boundary_layer.retry", "boundary_layer.retry_kept", "boundary_layer.interior",
         "boundary_layer.surface_search", "boundary_layer.search"},
        "O(k N)"},
+      {"boundary layer thickness",
+       M::all,
+       {"boundary layer thickness"},
+       "mesh/layer_thickness",
+       "each layer copy thinner than 0.8 of its target (0.3 of its node's mean boundary edge) "
+       "moved back out along its layer edge, to the target or part of the way, where every hex "
+       "at it stays valid and above the mesh's minimum scaled Jacobian",
+       "the stages after the layer pull copies toward the surface: a sliver layer has "
+       "tiny edges, which cost solvers accuracy and explicit ones their time step",
+       {"boundary_layer"},
+       {},
+       "O(thin copies)"},
       {"quality",
        M::all,
        {"quality"},
