@@ -1,10 +1,10 @@
 // The inputs fuzz_dicom and fuzz_nii found (make fuzz, docs/security.md),
 // byte for byte: each made a library end the process (GDCM's assert() on a
 // malformed file meta group, and a 4 GB allocation of a declared element
-// length, and an assert() on SamplesPerPixel; VTK's NIfTI reader SIGBUS on a header of zero
-// dimensions and on an Analyze-style header of unknown datatype 23552, and
-// std::length_error thrown inside its pipeline on datatype -850). Each must now be an InputError
-// naming the file.
+// length, an assert() on SamplesPerPixel, and one on a file ending inside its meta group; VTK's
+// NIfTI reader SIGBUS on a header of zero dimensions and on an Analyze-style header of unknown
+// datatype 23552, and std::length_error thrown inside its pipeline on datatype -850). Each must now
+// be an InputError naming the file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -282,6 +282,25 @@ const char* const kNiftiDatatype =
     "30"
     "024e026c028a02a802c602e402020320033e035c037a03";
 
+// fuzz_dicom's fifth finding: a file ending one byte after its last file meta
+// element; GDCM's FileMetaInformation::Read assert()ed reading the next tag.
+const char* const kDicomEndsInMeta =
+    "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000f6"
+    "00"
+    "0000000000000000000000000000000000000000000000000024000000000000000000000000000000000000000000"
+    "00"
+    "00000000000000000000000000000000000000000000000000000000000000004449434d02000000554c0400f20000"
+    "00"
+    "020001004f4200000200000000010200020055491a00312e322e3834302e31303030382e352e312e342e312e312e37"
+    "00"
+    "0200030055494000312e322e3832362e302e312e333638303034332e322e313134332e393238373433363730303933"
+    "34"
+    "3330323136333435363234353833373737303332343339360200100055491400312e322e3834302e31303030382e31"
+    "2e"
+    "322e31000200120055493200312e322e3832362e302e312e333638303034332e322e313134332e3130372e3130342e"
+    "31"
+    "30332e3131352e332e302e3231000200130053480c004744434d20332e00302e323100";
+
 // Reads `bytes` as `name` (a DICOM file goes in a folder of its own) and
 // returns the refusal's reason.
 std::string refusal(const std::string& name, const std::string& bytes, bool folder) {
@@ -310,9 +329,52 @@ TEST(ImageFuzzFindings, EachIsRefusedNamingTheFile) {
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomSamplesPerPixel), true), "");
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomMetaLength), true), "");
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomUnknownVr), true).find("VR"), std::string::npos);
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomEndsInMeta), true).find("meta group"),
+            std::string::npos);
   EXPECT_NE(refusal("zero.nii", from_hex(kNiftiZeroDims), false).find("dim"), std::string::npos);
   EXPECT_NE(refusal("type.nii", from_hex(kNiftiDatatype), false), "");
   EXPECT_NE(refusal("analyze.nii", from_hex(kNiftiAnalyze), false), "");
+}
+
+// Explicit VR little endian element bytes: tag, VR, 16-bit length, value.
+std::string element(std::uint16_t group, std::uint16_t number, const std::string& vr,
+                    const std::string& value) {
+  std::string e;
+  for (const std::uint16_t v : {group, number}) {
+    e += static_cast<char>(v & 0xff);
+    e += static_cast<char>(v >> 8);
+  }
+  e += vr;
+  e += static_cast<char>(value.size() & 0xff);
+  e += static_cast<char>(value.size() >> 8);
+  return e + value;
+}
+
+// A preamble and a file meta group holding `meta` after its group length.
+std::string dicom_with_meta(const std::string& meta) {
+  const auto n = static_cast<std::uint32_t>(meta.size());
+  const std::string length{static_cast<char>(n & 0xff), static_cast<char>((n >> 8) & 0xff), '\0',
+                           '\0'};
+  return std::string(128, '\0') + "DICM" + element(0x0002, 0x0000, "UL", length) + meta;
+}
+
+// What GDCM's file meta reader would assert() on, checked before it runs.
+TEST(ImageFuzzFindings, MalformedFileMetaGroupsAreRefusedBeforeGdcmReadsThem) {
+  const std::string syntax =
+      element(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1") + '\0');
+  const std::string rows = element(0x0028, 0x0010, "US", std::string{'\x02', '\0'});
+  // A sequence inside group 2.
+  const std::string sq = syntax + std::string{'\x02', '\0', '\x20', '\0'} + "SQ" +
+                         std::string(2, '\0') + std::string(4, '\0');
+  EXPECT_NE(refusal("slice.dcm", dicom_with_meta(sq) + rows, true).find("sequence"),
+            std::string::npos);
+  // The file ends exactly where its meta group does (no data set).
+  EXPECT_NE(refusal("slice.dcm", dicom_with_meta(syntax), true).find("meta group"),
+            std::string::npos);
+  // The file ends 5 bytes into the data set's first element.
+  EXPECT_NE(
+      refusal("slice.dcm", dicom_with_meta(syntax) + rows.substr(0, 5), true).find("ends inside a DICOM element"),
+      std::string::npos);
 }
 
 }  // namespace

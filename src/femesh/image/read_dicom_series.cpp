@@ -92,7 +92,8 @@ void check_file_meta(const std::string& file) {
   };
   auto long_vr = [](const std::string& vr) {
     return vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
-           vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV";
+           vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV" || vr == "SV" ||
+           vr == "UV";
   };
   std::size_t at = 132;
   std::string transfer_syntax;
@@ -138,8 +139,13 @@ void check_file_meta(const std::string& file) {
         throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) +
                                    " (VR \"" + vr + "\" is not one of DICOM's)");
       }
-      if (long_vr(std::string{v0, v1})) {
-        if (at + 12 > head.size()) break;
+      // GDCM's meta reader assert()s on a sequence in group 2 (fuzz_dicom).
+      if (meta && vr == "SQ") throw InputError(file, "a sequence in the DICOM file meta group");
+      if (long_vr(vr)) {
+        if (at + 12 > head.size()) {
+          throw InputError(file,
+                           "the file ends inside a DICOM element at byte " + std::to_string(at));
+        }
         length = std::uint64_t{u16(at + 8)} | std::uint64_t{u16(at + 10)} << 16;
         value = at + 12;
       } else {
@@ -166,6 +172,18 @@ void check_file_meta(const std::string& file) {
     }
     at = value + static_cast<std::size_t>(length);
   }
+  // The walk ran out of bytes: inside the meta group (GDCM's meta reader
+  // assert()s reading the next tag: fuzz_dicom's fifth finding, a file ending
+  // one byte after its last meta element), right after it (no data set), or a
+  // few bytes into a data set element (GDCM's readers trust a whole tag).
+  if (meta && (meta_end == 0 || at < meta_end)) {
+    throw InputError(file, "the file ends inside its DICOM file meta group (at byte " +
+                               std::to_string(at) + ")");
+  }
+  if (at < head.size() && at + 8 > head.size()) {
+    throw InputError(file, "the file ends inside a DICOM element at byte " + std::to_string(at));
+  }
+  if (meta) throw InputError(file, "no DICOM data set after the file meta group");
 }
 
 SliceHeader read_slice_header(const std::string& file) {
