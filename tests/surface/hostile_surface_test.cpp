@@ -22,6 +22,7 @@ namespace femesh {
 namespace {
 
 using testing_util::make_cube;
+using testing_util::shared_data;
 using testing_util::TempDir;
 
 std::string error_reading(const std::filesystem::path& path) {
@@ -205,6 +206,36 @@ TEST(HostileSurface, ASurfaceTooSmallForDoublePrecisionIsRefused) {
   }();
   EXPECT_NE(m.find("--scale"), std::string::npos) << m;
   EXPECT_NO_THROW(read_surface(path, {.scale = 1e-3}));  // a cube of 1 mm in metres is fine
+}
+
+// fuzz_vtp's finding (make fuzz, docs/security.md): the shared femur_r.vtp
+// with nine small byte edits (a coordinate split in two, a point id and an
+// offset changed) made vtkPolyData::GetCellType read through a null cell map
+// (SEGV). The edits are replayed here on the shared file, byte for byte; the
+// polydata is now read from its cell lists, which are checked first.
+TEST(HostileSurface, FuzzVtpFindingIsReadWithoutCrashing) {
+  const auto seed = shared_data("surfaces/femur_r.vtp");
+  FEMESH_SKIP_IF_MISSING(seed);
+  std::ifstream in(seed, std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  ASSERT_EQ(bytes.size(), 36860u);
+  // (offset in the original, bytes removed, bytes inserted), from the end
+  // backwards so that earlier offsets stay valid.
+  const struct {
+    std::size_t at, removed;
+    const char* inserted;
+  } edits[] = {{33124, 1, "9"}, {19944, 1, ""}, {19941, 0, "2"},  {16734, 2, "\t"}, {16732, 0, " "},
+               {16728, 1, "2"}, {5919, 4, ""},  {5918, 0, "469"}, {5916, 0, " "}};
+  for (const auto& e : edits) bytes.replace(e.at, e.removed, e.inserted);
+  ASSERT_EQ(bytes.size(), 36860u);
+  const TempDir dir;
+  const auto path = write(dir, "finding.vtp", bytes);
+  try {
+    const LoadedSurface loaded = read_surface(path);
+    EXPECT_EQ(loaded.clean.num_input_cells, 908);  // the file's NumberOfPolys
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), path.string()) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "femesh/surface/read_surface.hpp"
 
+#include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
 #include <vtkDataSet.h>
@@ -8,8 +9,11 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
+#include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -173,7 +177,39 @@ vtkSmartPointer<vtkDataSet> run_reader(const std::string& where, const char* for
   return data;
 }
 
+// One of VTK's cell arrays as a reader left it: offsets that start at 0,
+// never decrease and end at the connectivity's size (point ids are checked
+// against the points later, naming the file's own numbering).
+void check_cell_array(const std::string& where, vtkCellArray* cells, const char* what) {
+  if (cells != nullptr && !cells->IsValid()) {
+    throw InputError(where, std::string("its ") + what +
+                                "' offsets and connectivity disagree (a corrupt cell list)");
+  }
+}
+
+// The cell lists checked before VTK builds its cell links from them: a hostile
+// file can leave them inconsistent, and vtkPolyData::GetCellType then reads
+// through a null or stale pointer (fuzz_vtp: SEGV in GetCellType).
+void check_cells(const std::string& where, vtkDataSet* data) {
+  if (auto* poly = vtkPolyData::SafeDownCast(data)) {
+    check_cell_array(where, poly->GetVerts(), "vertices");
+    check_cell_array(where, poly->GetLines(), "lines");
+    check_cell_array(where, poly->GetPolys(), "polygons");
+    check_cell_array(where, poly->GetStrips(), "strips");
+  } else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data)) {
+    check_cell_array(where, grid->GetCells(), "cells");
+    const vtkIdType cells = grid->GetCells() ? grid->GetCells()->GetNumberOfCells() : 0;
+    const vtkIdType types =
+        grid->GetCellTypesArray() ? grid->GetCellTypesArray()->GetNumberOfTuples() : 0;
+    if (cells != types) {
+      throw InputError(where, "it has " + std::to_string(cells) + " cells but " +
+                                  std::to_string(types) + " cell types");
+    }
+  }
+}
+
 PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data) {
+  check_cells(where, data);
   PolygonSoup soup;
   const vtkIdType num_points = data->GetNumberOfPoints();
   const vtkIdType num_cells = data->GetNumberOfCells();
@@ -183,6 +219,27 @@ PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data) {
   soup.points.resize(static_cast<std::size_t>(num_points));
   for (vtkIdType i = 0; i < num_points; ++i) data->GetPoint(i, soup.points[i].data());
 
+  if (auto* poly = vtkPolyData::SafeDownCast(data)) {
+    // Polydata read from its cell lists directly: vtkPolyData::GetCellType
+    // builds a cell map first, which a hostile .vtp left null (fuzz_vtp: a
+    // SEGV in GetCellType). Vertices and lines are not surface cells.
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    vtkCellArray* polys = poly->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts) != 0;) {
+      soup.polygons.emplace_back(pts, pts + npts);
+    }
+    vtkCellArray* strips = poly->GetStrips();
+    for (strips->InitTraversal(); strips->GetNextCell(npts, pts) != 0;) {
+      for (vtkIdType k = 0; k + 2 < npts; ++k) {
+        const auto a = static_cast<Index>(pts[k]), b = static_cast<Index>(pts[k + 1]);
+        const auto c = static_cast<Index>(pts[k + 2]);
+        soup.polygons.push_back(k % 2 == 0 ? std::vector<Index>{a, b, c}
+                                           : std::vector<Index>{b, a, c});
+      }
+    }
+    return soup;
+  }
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < num_cells; ++c) {
     const int type = data->GetCellType(c);
