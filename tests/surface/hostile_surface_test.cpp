@@ -14,6 +14,7 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
+#include "femesh/surface/read_obj.hpp"
 #include "femesh/surface/read_ply.hpp"
 #include "femesh/surface/read_surface.hpp"
 #include "surface_test_util.hpp"
@@ -236,6 +237,53 @@ TEST(HostileSurface, FuzzVtpFindingIsReadWithoutCrashing) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), path.string()) << e.what();
   }
+}
+
+// fuzz_obj's finding, byte for byte: a face corner "4/3" naming a texture
+// coordinate the file does not hold made vtkOBJReader dereference a null
+// array (SEGV). OBJ is now read by femesh (surface/read_obj.hpp).
+TEST(HostileSurface, FuzzObjFindingIsRefusedNamingTheLine) {
+  const std::string bytes =
+      "v 0 \xd0\xcf\xdf\xd0\xcf\xdf\xce\xdf\xcf\xf5\x92 0 0 RRRRRRRRRRRRRRRRRR\xf5\x99 1 2\n"
+      "4 f 2 3 4\nf 1 4/3\n";
+  ASSERT_EQ(bytes.size(), 63u);
+  const TempDir dir;
+  const std::string m = error_reading(write(dir, "finding.obj", bytes));
+  EXPECT_NE(m.find("line 1"), std::string::npos) << m;
+  // Texture and normal references beyond the file are ignored, not followed.
+  const std::string tex = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/7 2/8/9 3//4\n";
+  const PolygonSoup soup = read_obj("tex.obj", tex);
+  ASSERT_EQ(soup.polygons.size(), 1u);
+  EXPECT_EQ(soup.polygons[0], (std::vector<Index>{0, 1, 2}));
+}
+
+TEST(HostileSurface, ObjReaderReadsWhatOtherWritersWrite) {
+  const std::string obj =
+      "# a comment\nmtllib x.mtl\no cube\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0\r\nv 0 1 0\n"
+      "vt 0 0\nvn 0 0 1\ng side\nusemtl red\ns off\n"
+      "f 1 2 3\nf -4 -2 \\\n -1\nl 1 2\nf 1/1/1 3/1/1 4/1/1 # quad's half\n";
+  const PolygonSoup soup = read_obj("w.obj", obj);
+  ASSERT_EQ(soup.points.size(), 4u);
+  EXPECT_EQ(soup.points[1], Vec3(1, 0, 0));
+  ASSERT_EQ(soup.polygons.size(), 3u);
+  EXPECT_EQ(soup.polygons[0], (std::vector<Index>{0, 1, 2}));
+  EXPECT_EQ(soup.polygons[1], (std::vector<Index>{0, 2, 3}));  // relative, continued
+  EXPECT_EQ(soup.polygons[2], (std::vector<Index>{0, 2, 3}));
+  auto refusal = [](const std::string& text) {
+    try {
+      (void)read_obj("bad.obj", text);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), "bad.obj");
+      return e.reason();
+    }
+    ADD_FAILURE() << text;
+    return std::string();
+  };
+  EXPECT_NE(refusal("v 0 0\n").find("line 1: a vertex needs three"), std::string::npos);
+  EXPECT_NE(refusal("v 0 0 0\nv 1 0 0\nf 1 2\n").find("line 3"), std::string::npos);
+  EXPECT_NE(refusal("v 0 0 0\nf -2 1 1\n").find("counts back"), std::string::npos);
+  EXPECT_NE(refusal("v 0 0 0\nf 1 x 1\n").find("not a vertex index"), std::string::npos);
+  EXPECT_NE(refusal("v 0 0 0\nf 1 99999999999 1\n").find("beyond"), std::string::npos);
 }
 
 }  // namespace

@@ -8,7 +8,6 @@
 #include <vtkGenericDataObjectReader.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -31,6 +30,7 @@
 #include "femesh/core/input_file.hpp"
 #include "femesh/core/vtk_messages.hpp"
 #include "femesh/surface/polygon_soup.hpp"
+#include "femesh/surface/read_obj.hpp"
 #include "femesh/surface/read_ply.hpp"
 
 namespace femesh {
@@ -293,7 +293,7 @@ PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   if (extension == ".stl") return read_stl(where);
   vtkSmartPointer<vtkDataSet> data;
   if (extension == ".obj") {
-    data = run_reader<vtkOBJReader>(where, "Wavefront OBJ");
+    return read_obj(where, read_whole_file(where));
   } else if (extension == ".ply") {
     return read_ply(where, read_whole_file(where));
   } else if (extension == ".vtp") {
@@ -329,7 +329,7 @@ void check_extent(const std::string& where, const std::vector<Vec3>& points, dou
   }
 }
 
-// OBJ counts vertices from 1 (VTK makes index 0 into -1): name the file's index.
+// OBJ counts vertices from 1 (read_obj makes index 0 into -1): name the file's index.
 void check_obj_indices(const std::string& where, const PolygonSoup& soup) {
   for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
     for (const Index id : soup.polygons[f]) {
