@@ -8,12 +8,14 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 
 #include "femesh/core/error.hpp"
 #include "femesh/surface/diagnose_surface.hpp"
+#include "femesh/surface/read_ascii_stl.hpp"
 #include "femesh/surface/read_obj.hpp"
 #include "femesh/surface/read_ply.hpp"
 #include "femesh/surface/read_surface.hpp"
@@ -284,6 +286,59 @@ TEST(HostileSurface, ObjReaderReadsWhatOtherWritersWrite) {
   EXPECT_NE(refusal("v 0 0 0\nf -2 1 1\n").find("counts back"), std::string::npos);
   EXPECT_NE(refusal("v 0 0 0\nf 1 x 1\n").find("not a vertex index"), std::string::npos);
   EXPECT_NE(refusal("v 0 0 0\nf 1 99999999999 1\n").find("beyond"), std::string::npos);
+}
+
+// fuzz_stl's second finding, byte for byte: "solid" and a few malformed lines
+// (form feeds, "vevtkCompositrtex") kept vtkSTLReader busy past libFuzzer's
+// 20 s timeout. ASCII STL is now read by femesh (surface/read_ascii_stl.hpp).
+TEST(HostileSurface, FuzzStlTimeoutIsRefusedAtOnceNamingTheLine) {
+  std::string bytes;
+  const std::string hex =
+      "736f6c696420730a206661636574206e6f726d616c2030203020300a20206f75746572206c6f6f700a20202076"
+      "65727465782030203020300a2020207665727465782030203120300a20202076657274657c2031203020300a20"
+      "20656e646c6f6f700a20656e6466616365740a206661636574206e6f726d616c2030203020300a20206f757465"
+      "72206c6f6f700a2020207665727465782030203020300a20200c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c"
+      "0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c0c"
+      "0c0c0c0c207665727465782031203020300a202020766576746b436f6d706f736974727465782030203020310a"
+      "2020656e646c6f6f700a20203020300a20206f75746572206c6f6f700a2020207665727465782030203020300a"
+      "2020207665727465782031203020300a2020207665727465782030203020310a2020656e646c6f6f700a207420"
+      "6e6f726d616c2030203020656e64736f6c696420730a";
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) {
+    bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  }
+  ASSERT_EQ(bytes.size(), 382u);
+  const TempDir dir;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string m = error_reading(write(dir, "finding.stl", bytes));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  EXPECT_NE(m.find("does not parse as an ASCII STL (line 6"), std::string::npos) << m;
+}
+
+TEST(HostileSurface, AsciiStlReaderReadsSolidsAndRefusesWhatIsMissing) {
+  const std::string facet =
+      " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   VERTEX 1 0 0\n   vertex 0 1e0 0\n"
+      "  endloop\n endfacet\n";
+  const PolygonSoup soup = read_ascii_stl(
+      "two.stl", "solid a b\n" + facet + "endsolid a b\nSOLID\n" + facet + facet + "ENDSOLID\n");
+  ASSERT_EQ(soup.polygons.size(), 3u);
+  ASSERT_EQ(soup.points.size(), 9u);  // a point per vertex, as VTK's reader gave
+  EXPECT_EQ(soup.points[5], Vec3(0, 1, 0));
+  EXPECT_EQ(soup.polygons[2], (std::vector<Index>{6, 7, 8}));
+  auto refusal = [](const std::string& text) {
+    try {
+      (void)read_ascii_stl("bad.stl", text);
+    } catch (const InputError& e) {
+      return e.reason();
+    }
+    ADD_FAILURE() << text;
+    return std::string();
+  };
+  EXPECT_NE(refusal("solid x\n" + facet).find("the end of the file"), std::string::npos);
+  EXPECT_NE(refusal("solid\n facet normal 0 0\n").find("line 3: expected a number"),
+            std::string::npos);
+  EXPECT_NE(refusal("solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nendloop\n")
+                .find("three vertices"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ femesh_layer(surface
   diagnose_surface.cpp
   implicit_surface.cpp
   orient_outward.cpp
+  read_ascii_stl.cpp
   read_obj.cpp
   read_ply.cpp
   read_surface.cpp

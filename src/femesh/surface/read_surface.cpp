@@ -9,7 +9,6 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
@@ -30,6 +29,7 @@
 #include "femesh/core/input_file.hpp"
 #include "femesh/core/vtk_messages.hpp"
 #include "femesh/surface/polygon_soup.hpp"
+#include "femesh/surface/read_ascii_stl.hpp"
 #include "femesh/surface/read_obj.hpp"
 #include "femesh/surface/read_ply.hpp"
 
@@ -88,24 +88,6 @@ PolygonSoup read_binary_stl(const std::string& where, const std::string& content
 
 PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data);
 
-PolygonSoup read_ascii_stl(const std::string& where, const std::string& binary_mismatch) {
-  VtkMessages messages;
-  vtkNew<vtkSTLReader> reader;
-  messages.watch(reader);
-  reader->SetFileName(where.c_str());
-  reader->MergingOff();  // clean_surface welds and counts
-  reader->ScalarTagsOff();
-  reader->Update();
-  if (messages.has_errors() || reader->GetErrorCode() != vtkErrorCode::NoError) {
-    std::string reason = messages.has_errors()
-                             ? messages.error_summary()
-                             : vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode());
-    throw InputError(where, "starts with \"solid\" but does not parse as an ASCII STL (" + reason +
-                                ")" + binary_mismatch);
-  }
-  return soup_from_dataset(where, reader->GetOutput());
-}
-
 // Binary if the size matches the header's count exactly, else ASCII if it
 // starts with "solid" (binary files may start with "solid" too), else corrupt.
 PolygonSoup read_stl(const std::string& where) {
@@ -131,9 +113,10 @@ PolygonSoup read_stl(const std::string& where) {
   const std::size_t first = content.find_first_not_of(" \t\r\n");
   const bool solid = first != std::string::npos && lowercase(content.substr(first, 5)) == "solid";
   if (solid) {
-    // vtkSTLReader takes a file with any byte that is not text for binary and
-    // allocates the count at bytes 80..83 (found by fuzzing: "solid ..." with
-    // a few NULs asked for 8e8 triangles): an ASCII STL must be all text.
+    // An ASCII STL must be all text (fuzz_stl found vtkSTLReader taking
+    // "solid ..." with a few NULs for binary and allocating the 8e8 triangles
+    // bytes 80..83 spelled; it has since been replaced by read_ascii_stl, after
+    // it also ran for minutes on a few malformed lines).
     const auto not_text = std::find_if(content.begin(), content.end(), [](unsigned char c) {
       return !(c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' ||
                (c >= 32 && c < 127));
@@ -143,7 +126,12 @@ PolygonSoup read_stl(const std::string& where) {
                                   std::to_string(not_text - content.begin()) +
                                   " is not text, so it is no ASCII STL" + mismatch);
     }
-    return read_ascii_stl(where, mismatch);
+    try {
+      return read_ascii_stl(where, content);
+    } catch (const InputError& e) {
+      throw InputError(where, "starts with \"solid\" but does not parse as an ASCII STL (" +
+                                  e.reason() + ")" + mismatch);
+    }
   }
   throw InputError(
       where, "truncated or corrupt binary STL (not ASCII: no \"solid\" at the start)" + mismatch);
