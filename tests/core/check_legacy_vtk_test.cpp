@@ -105,5 +105,54 @@ TEST(CheckLegacyVtk, EverySharedLegacyFilePasses) {
   EXPECT_GT(checked, 0);
 }
 
+// fuzz_vtk's finding, byte for byte: "POINTS 8" holding 7 points, then a
+// keyword; VTK's reader, failing inside the array, read on from a broken
+// state and vtkDataReader::ReadString dereferenced null (SEGV). An ASCII
+// array's values must now all be numbers.
+TEST(CheckLegacyVtk, AWordInsideAnAsciiArrayIsRefused) {
+  const std::string finding =
+      "# vtk DataFile Version 3.0\n"
+      "seed\n"
+      "ASCII\n"
+      "DATASET POLYDATA\n"
+      "POINTS 8 float\n"
+      "0 0 0\n"
+      "1 0 0\n"
+      "0 1 0\n"
+      "1 1 0\n"
+      "0 0 1\n"
+      "1 0 1\n"
+      "0 1 1\n"
+      "POLYGONS1 1 1\n"
+      "POLYGONS 6 30\n"
+      "4 0 2 3 1\n"
+      "4 4 5 7 6\n"
+      "4 0 1 5 4\n"
+      "4 2 6 7 3\n"
+      "4 0 4 6 2\n"
+      "4 1 3 7 5\n"
+      "POINT_DATA 8\n"
+      "NORMALS n float\n"
+      "0 0 1\n"
+      "0 0 :\n"
+      "0 0 1\n"
+      "0 0 1\n"
+      "0 0 1\n"
+      "0 0 1\n"
+      "0 0 1\n"
+      "0 0 1\n";
+  ASSERT_EQ(finding.size(), 277u);
+  EXPECT_NE(refusal(finding).find("\"POLYGONS1\" is not a number"), std::string::npos)
+      << refusal(finding);
+  const std::string head =
+      "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+      "POLYGONS 1 4\n3 0 1 2\n";
+  EXPECT_EQ(
+      refusal(head + "POINT_DATA 3\nSCALARS s double\nLOOKUP_TABLE default\n1e400 -2.5 nan\n"),
+      "");  // numbers, however odd, pass
+  EXPECT_NE(refusal(head + "POINT_DATA 3\nNORMALS n float\n0 0 1 0 0 : 0 0 1\n").find(":"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace femesh

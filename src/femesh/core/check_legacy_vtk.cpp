@@ -94,8 +94,18 @@ class Walker {
       return;
     }
     if (n * 2 > static_cast<long double>(s_.size() - at_) + 1) too_many(n, what);
+    // Each must be a number: VTK's reader, failing on a word inside an array,
+    // read on from a broken state (fuzz_vtk: "POINTS 8" holding 7 points and
+    // then a keyword made vtkDataReader::ReadString dereference null).
     for (long long i = 0; i < static_cast<long long>(n); ++i) {
-      if (word().empty()) too_many(n, what);
+      const std::string_view w = word();
+      if (w.empty()) too_many(n, what);
+      double v = 0.0;
+      const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+      if ((ec != std::errc() && ec != std::errc::result_out_of_range) ||
+          ptr != w.data() + w.size()) {
+        fail(what + ": \"" + std::string(w.substr(0, 32)) + "\" is not a number");
+      }
     }
   }
 
