@@ -26,14 +26,26 @@ test: deps build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 # `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer (clang, its own
-# build folder), then the unit and integration tests; the browser tests (the
-# editor page's Web.*, Chromium's Cli.QualityReport) are left out. The same
-# build, instrumented for libFuzzer too, holds the fuzz targets: `make fuzz`
-# builds them, makes their seed corpora from ../shared/data and generated
-# files, and runs each for FUZZ_SECONDS (docs/security.md).
+# build folder, through ccache like the Release build), then the unit and
+# integration tests but these (SANITIZE_EXCLUDE), so that .ci/run's make test +
+# make sanitize stay within the CI's 60 minutes (docs/security.md):
+# - the browser tests (the editor page's Web.*, Chromium's Cli.QualityReport);
+# - Python.*: an ASan-built module cannot be loaded into Debian's python3
+#   (the ASan runtime must come first), so the module is not built here;
+# - the ten longest integration tests (in the Release run: Cli.Grid 91 s,
+#   Cli.CommandLine 68 s, BlockMethod.ReportsTheLostHoleOfATorus 35 s,
+#   Cli.ProjectMaterials 33 s, Cli.Batch 19 s, FemurCt.* 34 s, Cli.BatchSlurm
+#   16 s, Cli.Project 13 s, Cli.ProjectModel 10 s: 320 of the 448 s the
+#   non-browser tests take), which run the whole pipeline on real bones whose
+#   readers, stages and writers the unit tests and the shorter CLI tests
+#   (Cli.Hardening, Cli.Options, Cli.Materials, Cli.LabelMaps, ...) reach too;
+#   under ASan they would take 15 to 25 minutes more.
+# The same build, instrumented for libFuzzer too, holds the fuzz targets:
+# `make fuzz` builds them, makes their seed corpora from ../shared/data and
+# generated files, and runs each for FUZZ_SECONDS (docs/security.md).
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
-SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$
+SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$|^Python\.|^FemurCt\.|^BlockMethod\.ReportsTheLostHoleOfATorus$$|^Cli\.(Grid|CommandLine|ProjectMaterials|Batch|BatchSlurm|Project|ProjectModel)$$
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp
@@ -42,7 +54,8 @@ $(SANITIZE_BUILD)/build.ninja:
 	@./scripts/install-deps.sh
 	cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
-	  -DFEMESH_SANITIZE=ON -DFEMESH_FUZZ=ON -DFEMESH_BUILD_BENCH=OFF -DFEMESH_BUILD_WEB=OFF
+	  -DFEMESH_SANITIZE=ON -DFEMESH_FUZZ=ON -DFEMESH_BUILD_BENCH=OFF -DFEMESH_BUILD_WEB=OFF \
+	  -DFEMESH_BUILD_PYTHON=OFF
 
 sanitize-build: $(SANITIZE_BUILD)/build.ninja
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)

@@ -18,7 +18,14 @@ endfunction()
 foreach(format stl obj ply vtk vtp)
   femesh_fuzz(${format} fuzz_surface.cpp femesh_surface ${format})
 endforeach()
-femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp femesh_io vtk)
+# The hex-mesh readers (.vtk, .inp) need only core too: compiled here on their
+# own, so that mesh_vtk does not wait for the layers below io.
+set(io_dir ${PROJECT_SOURCE_DIR}/src/femesh/io)
+add_library(fuzz_mesh_readers STATIC ${io_dir}/read_hex_mesh.cpp ${io_dir}/read_inp.cpp
+                                     ${io_dir}/read_vtk_hex_mesh.cpp)
+target_include_directories(fuzz_mesh_readers PUBLIC ${PROJECT_BINARY_DIR}/layer-include/io)
+target_link_libraries(fuzz_mesh_readers PUBLIC femesh_core PRIVATE ${VTK_LIBRARIES})
+femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp fuzz_mesh_readers vtk)
 # The image readers need only core: compiled here on their own, so that the
 # image targets do not wait for the layers between (mesh, blocks, ...).
 set(image_dir ${PROJECT_SOURCE_DIR}/src/femesh/image)
