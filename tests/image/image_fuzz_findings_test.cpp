@@ -301,6 +301,31 @@ const char* const kDicomEndsInMeta =
     "31"
     "30332e3131352e332e302e3231000200130053480c004744434d20332e00302e323100";
 
+// fuzz_dicom's sixth finding (a timeout): a little endian data set declared
+// explicit VR big endian, which GDCM read as element lengths of gigabytes.
+const char* const kDicomBigEndian =
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "00"
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "00"
+    "00000000000000000000000000000000000000000000000000000000000000004449434d02003a00554c04000effff"
+    "ff"
+    "020001004f4200000200000000010200020055491a00302e322e3834302e31303030382e352e312e342e312e312e37"
+    "00"
+    "0200030055494000312e322e3832362e302e312e333638303034332e322e313134332e393238373433363730303933"
+    "34"
+    "3330323136333435363234353833373737303331343339360200100055491400312e322e3834302e31303030382e31"
+    "2e"
+    "322e32000200120055493200312e322e3832362e302e312e3336383053480c004744434d20332e302e323120020016"
+    "00"
+    "414508006764636d696d67200800160055491a00322e322e3834302e31303030382e352e312e342e312e312e370008"
+    "00"
+    "180055494000312e322e3832362e302e312e333638303034332e322e313134332e3932383734333637303039333433"
+    "30"
+    "3231363334353632343538333737373033313433393608000301555302000000e07f10014f42000010000000001020"
+    "30"
+    "405060708090a0b02fc0d0e0f0";
+
 // Reads `bytes` as `name` (a DICOM file goes in a folder of its own) and
 // returns the refusal's reason.
 std::string refusal(const std::string& name, const std::string& bytes, bool folder) {
@@ -329,6 +354,8 @@ TEST(ImageFuzzFindings, EachIsRefusedNamingTheFile) {
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomSamplesPerPixel), true), "");
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomMetaLength), true), "");
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomUnknownVr), true).find("VR"), std::string::npos);
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomBigEndian), true), "");
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomBigEndian), true).find("DICOM"), std::string::npos);
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomEndsInMeta), true).find("meta group"),
             std::string::npos);
   EXPECT_NE(refusal("zero.nii", from_hex(kNiftiZeroDims), false).find("dim"), std::string::npos);
@@ -372,9 +399,9 @@ TEST(ImageFuzzFindings, MalformedFileMetaGroupsAreRefusedBeforeGdcmReadsThem) {
   EXPECT_NE(refusal("slice.dcm", dicom_with_meta(syntax), true).find("meta group"),
             std::string::npos);
   // The file ends 5 bytes into the data set's first element.
-  EXPECT_NE(
-      refusal("slice.dcm", dicom_with_meta(syntax) + rows.substr(0, 5), true).find("ends inside a DICOM element"),
-      std::string::npos);
+  EXPECT_NE(refusal("slice.dcm", dicom_with_meta(syntax) + rows.substr(0, 5), true)
+                .find("ends inside a DICOM element"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -86,9 +86,15 @@ void check_file_meta(const std::string& file) {
   if (head.size() < 132 || head.compare(128, 4, "DICM") != 0) {
     throw InputError(file, "not a DICOM file (no \"DICM\" at byte 128)");
   }
+  bool big_endian = false;  // the data set's byte order (the meta group is little endian)
   auto u16 = [&](std::size_t at) {
-    return static_cast<unsigned>(static_cast<unsigned char>(head[at])) |
-           static_cast<unsigned>(static_cast<unsigned char>(head[at + 1])) << 8;
+    const auto b0 = static_cast<unsigned>(static_cast<unsigned char>(head[at]));
+    const auto b1 = static_cast<unsigned>(static_cast<unsigned char>(head[at + 1]));
+    return big_endian ? b0 << 8 | b1 : b0 | b1 << 8;
+  };
+  auto u32 = [&](std::size_t at) -> std::uint64_t {
+    return big_endian ? std::uint64_t{u16(at)} << 16 | u16(at + 2)
+                      : u16(at) | std::uint64_t{u16(at + 2)} << 16;
   };
   auto long_vr = [](const std::string& vr) {
     return vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
@@ -112,19 +118,25 @@ void check_file_meta(const std::string& file) {
         throw InputError(file, "a malformed DICOM file meta group (its length or transfer syntax)");
       }
       meta = false;
+      // Explicit VR big endian (retired) is walked too: GDCM read a little
+      // endian data set declared big endian as lengths of gigabytes
+      // (fuzz_dicom, a timeout).
+      big_endian = transfer_syntax == "1.2.840.10008.1.2.2";
     }
     const bool implicit = !meta && transfer_syntax == "1.2.840.10008.1.2";
     if (!meta && transfer_syntax == "1.2.840.10008.1.2.1.99") break;  // deflated: GDCM's
-    if (!meta && transfer_syntax != "1.2.840.10008.1.2" &&
+    if (!meta && transfer_syntax != "1.2.840.10008.1.2" && !big_endian &&
         transfer_syntax.rfind("1.2.840.10008.1.2.1", 0) != 0 &&
         transfer_syntax.rfind("1.2.840.10008.1.2.4", 0) != 0 &&
         transfer_syntax.rfind("1.2.840.10008.1.2.5", 0) != 0) {
-      break;  // big endian or another syntax: left to GDCM
+      // GDCM guesses the encoding of a syntax it does not know.
+      throw InputError(
+          file, "an unknown DICOM transfer syntax \"" + transfer_syntax.substr(0, 64) + "\"");
     }
     std::uint64_t length = 0;
     std::size_t value = at + 8;
     if (implicit) {
-      length = std::uint64_t{u16(at + 4)} | std::uint64_t{u16(at + 6)} << 16;
+      length = u32(at + 4);
     } else {
       const char v0 = head[at + 4], v1 = head[at + 5];
       // A VR GDCM does not know sends it to its old-format reader, whose
@@ -136,8 +148,14 @@ void check_file_meta(const std::string& file) {
       if (!std::isupper(static_cast<unsigned char>(v0)) ||
           !std::isupper(static_cast<unsigned char>(v1)) ||
           (kVrs.find(vr + " ") == std::string::npos && kVrs.substr(kVrs.size() - 2) != vr)) {
-        throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) +
-                                   " (VR \"" + vr + "\" is not one of DICOM's)");
+        const bool printable = std::isprint(static_cast<unsigned char>(v0)) &&
+                               std::isprint(static_cast<unsigned char>(v1));
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x%02x", static_cast<unsigned char>(v0),
+                      static_cast<unsigned char>(v1));
+        throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) + " (VR " +
+                                   (printable ? "\"" + vr + "\"" : std::string(hex)) +
+                                   " is not one of DICOM's)");
       }
       // GDCM's meta reader assert()s on a sequence in group 2 (fuzz_dicom).
       if (meta && vr == "SQ") throw InputError(file, "a sequence in the DICOM file meta group");
@@ -146,7 +164,7 @@ void check_file_meta(const std::string& file) {
           throw InputError(file,
                            "the file ends inside a DICOM element at byte " + std::to_string(at));
         }
-        length = std::uint64_t{u16(at + 8)} | std::uint64_t{u16(at + 10)} << 16;
+        length = u32(at + 8);
         value = at + 12;
       } else {
         length = u16(at + 6);
@@ -161,7 +179,7 @@ void check_file_meta(const std::string& file) {
                                  std::to_string(length) + " bytes, more than the file holds");
     }
     if (meta && u16(at + 2) == 0x0000 && length == 4) {
-      meta_end = value + 4 + (std::size_t{u16(value)} | std::size_t{u16(value + 2)} << 16);
+      meta_end = value + 4 + static_cast<std::size_t>(u32(value));
     }
     if (meta && u16(at + 2) == 0x0010) {
       transfer_syntax = head.substr(value, static_cast<std::size_t>(length));
