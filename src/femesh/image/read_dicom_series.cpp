@@ -74,6 +74,26 @@ bool has_value(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   return ds.FindDataElement(tag) && !ds.GetDataElement(tag).IsEmpty();
 }
 
+// The dictionary VR of the elements GDCM's ImageHelper reads for an image's
+// geometry and pixel format, or nullptr for any other element.
+const char* image_element_vr(unsigned group, unsigned element) {
+  struct Entry {
+    unsigned group, element;
+    const char* vr;
+  };
+  static constexpr Entry kEntries[] = {
+      {0x0018, 0x0050, "DS"}, {0x0018, 0x0088, "DS"}, {0x0020, 0x0032, "DS"},
+      {0x0020, 0x0037, "DS"}, {0x0028, 0x0002, "US"}, {0x0028, 0x0004, "CS"},
+      {0x0028, 0x0006, "US"}, {0x0028, 0x0008, "IS"}, {0x0028, 0x0010, "US"},
+      {0x0028, 0x0011, "US"}, {0x0028, 0x0030, "DS"}, {0x0028, 0x0100, "US"},
+      {0x0028, 0x0101, "US"}, {0x0028, 0x0102, "US"}, {0x0028, 0x0103, "US"},
+      {0x0028, 0x1052, "DS"}, {0x0028, 0x1053, "DS"}};
+  for (const Entry& e : kEntries) {
+    if (e.group == group && e.element == element) return e.vr;
+  }
+  return nullptr;
+}
+
 // The file meta group (0002) checked element by element before GDCM reads
 // the file (found by fuzz_dicom: a malformed group made GDCM fall back to its
 // old-format reader, whose assert() ends the process): the preamble's "DICM"
@@ -159,6 +179,15 @@ void check_file_meta(const std::string& file) {
       }
       // GDCM's meta reader assert()s on a sequence in group 2 (fuzz_dicom).
       if (meta && vr == "SQ") throw InputError(file, "a sequence in the DICOM file meta group");
+      // GDCM's ImageHelper assert()s that the elements it reads have their
+      // dictionary VR (fuzz_dicom: NumberOfFrames given as something else).
+      const char* expected = meta ? nullptr : image_element_vr(u16(at), u16(at + 2));
+      if (expected != nullptr && vr != expected) {
+        char tag[16];
+        std::snprintf(tag, sizeof tag, "(%04x,%04x)", u16(at), u16(at + 2));
+        throw InputError(file, std::string("DICOM element ") + tag + " has VR \"" + vr +
+                                   "\", not its dictionary's \"" + expected + "\"");
+      }
       if (long_vr(vr)) {
         if (at + 12 > head.size()) {
           throw InputError(file,
