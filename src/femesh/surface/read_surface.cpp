@@ -275,7 +275,7 @@ PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   if (extension == ".stl") return read_stl(where);
   vtkSmartPointer<vtkDataSet> data;
   if (extension == ".obj") {
-    return read_obj(where, read_whole_file(where));
+    return read_obj(where, read_input_file(path));
   } else if (extension == ".ply") {
     return read_ply(where, read_input_file(path));
   } else if (extension == ".vtp") {
