@@ -1,10 +1,10 @@
 // The inputs fuzz_dicom and fuzz_nii found (make fuzz, docs/security.md),
 // byte for byte: each made a library end the process (GDCM's assert() on a
 // malformed file meta group, and a 4 GB allocation of a declared element
-// length, and an assert() on SamplesPerPixel; VTK's NIfTI reader SIGBUS on a header of zero
-// dimensions and on an Analyze-style header of unknown datatype 23552, and
-// std::length_error thrown inside its pipeline on datatype -850). Each must now be an InputError
-// naming the file.
+// length, an assert() on SamplesPerPixel, and one on a file ending inside its meta group; VTK's
+// NIfTI reader SIGBUS on a header of zero dimensions and on an Analyze-style header of unknown
+// datatype 23552, and std::length_error thrown inside its pipeline on datatype -850). Each must now
+// be an InputError naming the file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -282,6 +282,87 @@ const char* const kNiftiDatatype =
     "30"
     "024e026c028a02a802c602e402020320033e035c037a03";
 
+// fuzz_dicom's fifth finding: a file ending one byte after its last file meta
+// element; GDCM's FileMetaInformation::Read assert()ed reading the next tag.
+const char* const kDicomEndsInMeta =
+    "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000f6"
+    "00"
+    "0000000000000000000000000000000000000000000000000024000000000000000000000000000000000000000000"
+    "00"
+    "00000000000000000000000000000000000000000000000000000000000000004449434d02000000554c0400f20000"
+    "00"
+    "020001004f4200000200000000010200020055491a00312e322e3834302e31303030382e352e312e342e312e312e37"
+    "00"
+    "0200030055494000312e322e3832362e302e312e333638303034332e322e313134332e393238373433363730303933"
+    "34"
+    "3330323136333435363234353833373737303332343339360200100055491400312e322e3834302e31303030382e31"
+    "2e"
+    "322e31000200120055493200312e322e3832362e302e312e333638303034332e322e313134332e3130372e3130342e"
+    "31"
+    "30332e3131352e332e302e3231000200130053480c004744434d20332e00302e323100";
+
+// fuzz_dicom's sixth finding (a timeout): a little endian data set declared
+// explicit VR big endian, which GDCM read as element lengths of gigabytes.
+const char* const kDicomBigEndian =
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "00"
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "00"
+    "00000000000000000000000000000000000000000000000000000000000000004449434d02003a00554c04000effff"
+    "ff"
+    "020001004f4200000200000000010200020055491a00302e322e3834302e31303030382e352e312e342e312e312e37"
+    "00"
+    "0200030055494000312e322e3832362e302e312e333638303034332e322e313134332e393238373433363730303933"
+    "34"
+    "3330323136333435363234353833373737303331343339360200100055491400312e322e3834302e31303030382e31"
+    "2e"
+    "322e32000200120055493200312e322e3832362e302e312e3336383053480c004744434d20332e302e323120020016"
+    "00"
+    "414508006764636d696d67200800160055491a00322e322e3834302e31303030382e352e312e342e312e312e370008"
+    "00"
+    "180055494000312e322e3832362e302e312e333638303034332e322e313134332e3932383734333637303039333433"
+    "30"
+    "3231363334353632343538333737373033313433393608000301555302000000e07f10014f42000010000000001020"
+    "30"
+    "405060708090a0b02fc0d0e0f0";
+
+// fuzz_dicom's seventh finding: NumberOfFrames (0028,0008) with a VR other
+// than IS; GDCM's ImageHelper assert()ed on it.
+const char* const kDicomFramesVr =
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "00"
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "00"
+    "00000000000000000000000000000000000000000000000000000000000000004449434d02000000554c0400f20000"
+    "00"
+    "020001004f4200000200000000010200020055491a00322e322e3834302e31303030382e352e312e342e312e312e37"
+    "00"
+    "0200030055494000312e322e3832362e302e312e333638303034332e322e7a3134332e393238373433363f30303933"
+    "34"
+    "3330323136333435363234353833543737303332343339360200100055491400312e322e3834302e31303030382e31"
+    "2e"
+    "322e31000200120055493200312e322e3832362e302e312e333638303034332e322e313134332e3130372e3130342e"
+    "31"
+    "30332e3131352e332e302e3231000200130053480c004744434d20332e302e323120020016004145080067ffffffff"
+    "ff"
+    "ffff9300160055491a00312e322e3834302e31303030382e352e312e342e312e4f4637000800180055494000312e32"
+    "2e"
+    "3832362e302e312e333638303034332e322e313134332e393238373433363730303933343330323136333435363234"
+    "35"
+    "3833373737303331363433320800200044410800323032363132323108002300444108003230323631323231080030"
+    "00"
+    "544d060032333530353808003300544d060032333530353820000d0055494000312e322e3832362e302e312e333638"
+    "30"
+    "3034332e322e313134332e383533383335313430383238303233333535323936363039323638383331363938363830"
+    "31"
+    "20000e0055494000312e322e3832362e302e312e333638303034332e322e313134332e373132303139373939333337"
+    "30"
+    "373434373132303134303036343732373633353031383633280008005553020001280004000043530c004d4f4e4f43"
+    "48"
+    "524f4d4532202800100055530200040028001100555302000400280000015553020008002800010155530200080028"
+    "00"
+    "020155530200070028000301555302000000e07f10004f4200001000000000102030405060708090a0b0c0d0e0f0";
+
 // Reads `bytes` as `name` (a DICOM file goes in a folder of its own) and
 // returns the refusal's reason.
 std::string refusal(const std::string& name, const std::string& bytes, bool folder) {
@@ -310,9 +391,56 @@ TEST(ImageFuzzFindings, EachIsRefusedNamingTheFile) {
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomSamplesPerPixel), true), "");
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomMetaLength), true), "");
   EXPECT_NE(refusal("slice.dcm", from_hex(kDicomUnknownVr), true).find("VR"), std::string::npos);
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomBigEndian), true), "");
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomBigEndian), true).find("DICOM"), std::string::npos);
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomFramesVr), true).find("dictionary"),
+            std::string::npos);
+  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomEndsInMeta), true).find("meta group"),
+            std::string::npos);
   EXPECT_NE(refusal("zero.nii", from_hex(kNiftiZeroDims), false).find("dim"), std::string::npos);
   EXPECT_NE(refusal("type.nii", from_hex(kNiftiDatatype), false), "");
   EXPECT_NE(refusal("analyze.nii", from_hex(kNiftiAnalyze), false), "");
+}
+
+// Explicit VR little endian element bytes: tag, VR, 16-bit length, value.
+std::string element(std::uint16_t group, std::uint16_t number, const std::string& vr,
+                    const std::string& value) {
+  std::string e;
+  for (const std::uint16_t v : {group, number}) {
+    e += static_cast<char>(v & 0xff);
+    e += static_cast<char>(v >> 8);
+  }
+  e += vr;
+  e += static_cast<char>(value.size() & 0xff);
+  e += static_cast<char>(value.size() >> 8);
+  return e + value;
+}
+
+// A preamble and a file meta group holding `meta` after its group length.
+std::string dicom_with_meta(const std::string& meta) {
+  const auto n = static_cast<std::uint32_t>(meta.size());
+  const std::string length{static_cast<char>(n & 0xff), static_cast<char>((n >> 8) & 0xff), '\0',
+                           '\0'};
+  return std::string(128, '\0') + "DICM" + element(0x0002, 0x0000, "UL", length) + meta;
+}
+
+// What GDCM's file meta reader would assert() on, checked before it runs.
+TEST(ImageFuzzFindings, MalformedFileMetaGroupsAreRefusedBeforeGdcmReadsThem) {
+  const std::string syntax =
+      element(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1") + '\0');
+  const std::string rows = element(0x0028, 0x0010, "US", std::string{'\x02', '\0'});
+  // A sequence inside group 2.
+  const std::string sq = syntax + std::string{'\x02', '\0', '\x20', '\0'} + "SQ" +
+                         std::string(2, '\0') + std::string(4, '\0');
+  EXPECT_NE(refusal("slice.dcm", dicom_with_meta(sq) + rows, true).find("sequence"),
+            std::string::npos);
+  // The file ends exactly where its meta group does (no data set).
+  EXPECT_NE(refusal("slice.dcm", dicom_with_meta(syntax), true).find("meta group"),
+            std::string::npos);
+  // The file ends 5 bytes into the data set's first element.
+  EXPECT_NE(refusal("slice.dcm", dicom_with_meta(syntax) + rows.substr(0, 5), true)
+                .find("ends inside a DICOM element"),
+            std::string::npos);
 }
 
 }  // namespace

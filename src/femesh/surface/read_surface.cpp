@@ -1,5 +1,6 @@
 #include "femesh/surface/read_surface.hpp"
 
+#include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
 #include <vtkDataSet.h>
@@ -7,9 +8,10 @@
 #include <vtkGenericDataObjectReader.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkSTLReader.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -27,6 +29,8 @@
 #include "femesh/core/input_file.hpp"
 #include "femesh/core/vtk_messages.hpp"
 #include "femesh/surface/polygon_soup.hpp"
+#include "femesh/surface/read_ascii_stl.hpp"
+#include "femesh/surface/read_obj.hpp"
 #include "femesh/surface/read_ply.hpp"
 
 namespace femesh {
@@ -84,24 +88,6 @@ PolygonSoup read_binary_stl(const std::string& where, const std::string& content
 
 PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data);
 
-PolygonSoup read_ascii_stl(const std::string& where, const std::string& binary_mismatch) {
-  VtkMessages messages;
-  vtkNew<vtkSTLReader> reader;
-  messages.watch(reader);
-  reader->SetFileName(where.c_str());
-  reader->MergingOff();  // clean_surface welds and counts
-  reader->ScalarTagsOff();
-  reader->Update();
-  if (messages.has_errors() || reader->GetErrorCode() != vtkErrorCode::NoError) {
-    std::string reason = messages.has_errors()
-                             ? messages.error_summary()
-                             : vtkErrorCode::GetStringFromErrorCode(reader->GetErrorCode());
-    throw InputError(where, "starts with \"solid\" but does not parse as an ASCII STL (" + reason +
-                                ")" + binary_mismatch);
-  }
-  return soup_from_dataset(where, reader->GetOutput());
-}
-
 // Binary if the size matches the header's count exactly, else ASCII if it
 // starts with "solid" (binary files may start with "solid" too), else corrupt.
 PolygonSoup read_stl(const std::string& where) {
@@ -127,9 +113,10 @@ PolygonSoup read_stl(const std::string& where) {
   const std::size_t first = content.find_first_not_of(" \t\r\n");
   const bool solid = first != std::string::npos && lowercase(content.substr(first, 5)) == "solid";
   if (solid) {
-    // vtkSTLReader takes a file with any byte that is not text for binary and
-    // allocates the count at bytes 80..83 (found by fuzzing: "solid ..." with
-    // a few NULs asked for 8e8 triangles): an ASCII STL must be all text.
+    // An ASCII STL must be all text (fuzz_stl found vtkSTLReader taking
+    // "solid ..." with a few NULs for binary and allocating the 8e8 triangles
+    // bytes 80..83 spelled; it has since been replaced by read_ascii_stl, after
+    // it also ran for minutes on a few malformed lines).
     const auto not_text = std::find_if(content.begin(), content.end(), [](unsigned char c) {
       return !(c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' ||
                (c >= 32 && c < 127));
@@ -139,7 +126,12 @@ PolygonSoup read_stl(const std::string& where) {
                                   std::to_string(not_text - content.begin()) +
                                   " is not text, so it is no ASCII STL" + mismatch);
     }
-    return read_ascii_stl(where, mismatch);
+    try {
+      return read_ascii_stl(where, content);
+    } catch (const InputError& e) {
+      throw InputError(where, "starts with \"solid\" but does not parse as an ASCII STL (" +
+                                  e.reason() + ")" + mismatch);
+    }
   }
   throw InputError(
       where, "truncated or corrupt binary STL (not ASCII: no \"solid\" at the start)" + mismatch);
@@ -173,7 +165,39 @@ vtkSmartPointer<vtkDataSet> run_reader(const std::string& where, const char* for
   return data;
 }
 
+// One of VTK's cell arrays as a reader left it: offsets that start at 0,
+// never decrease and end at the connectivity's size (point ids are checked
+// against the points later, naming the file's own numbering).
+void check_cell_array(const std::string& where, vtkCellArray* cells, const char* what) {
+  if (cells != nullptr && !cells->IsValid()) {
+    throw InputError(where, std::string("its ") + what +
+                                "' offsets and connectivity disagree (a corrupt cell list)");
+  }
+}
+
+// The cell lists checked before VTK builds its cell links from them: a hostile
+// file can leave them inconsistent, and vtkPolyData::GetCellType then reads
+// through a null or stale pointer (fuzz_vtp: SEGV in GetCellType).
+void check_cells(const std::string& where, vtkDataSet* data) {
+  if (auto* poly = vtkPolyData::SafeDownCast(data)) {
+    check_cell_array(where, poly->GetVerts(), "vertices");
+    check_cell_array(where, poly->GetLines(), "lines");
+    check_cell_array(where, poly->GetPolys(), "polygons");
+    check_cell_array(where, poly->GetStrips(), "strips");
+  } else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data)) {
+    check_cell_array(where, grid->GetCells(), "cells");
+    const vtkIdType cells = grid->GetCells() ? grid->GetCells()->GetNumberOfCells() : 0;
+    const vtkIdType types =
+        grid->GetCellTypesArray() ? grid->GetCellTypesArray()->GetNumberOfTuples() : 0;
+    if (cells != types) {
+      throw InputError(where, "it has " + std::to_string(cells) + " cells but " +
+                                  std::to_string(types) + " cell types");
+    }
+  }
+}
+
 PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data) {
+  check_cells(where, data);
   PolygonSoup soup;
   const vtkIdType num_points = data->GetNumberOfPoints();
   const vtkIdType num_cells = data->GetNumberOfCells();
@@ -183,6 +207,27 @@ PolygonSoup soup_from_dataset(const std::string& where, vtkDataSet* data) {
   soup.points.resize(static_cast<std::size_t>(num_points));
   for (vtkIdType i = 0; i < num_points; ++i) data->GetPoint(i, soup.points[i].data());
 
+  if (auto* poly = vtkPolyData::SafeDownCast(data)) {
+    // Polydata read from its cell lists directly: vtkPolyData::GetCellType
+    // builds a cell map first, which a hostile .vtp left null (fuzz_vtp: a
+    // SEGV in GetCellType). Vertices and lines are not surface cells.
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    vtkCellArray* polys = poly->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts) != 0;) {
+      soup.polygons.emplace_back(pts, pts + npts);
+    }
+    vtkCellArray* strips = poly->GetStrips();
+    for (strips->InitTraversal(); strips->GetNextCell(npts, pts) != 0;) {
+      for (vtkIdType k = 0; k + 2 < npts; ++k) {
+        const auto a = static_cast<Index>(pts[k]), b = static_cast<Index>(pts[k + 1]);
+        const auto c = static_cast<Index>(pts[k + 2]);
+        soup.polygons.push_back(k % 2 == 0 ? std::vector<Index>{a, b, c}
+                                           : std::vector<Index>{b, a, c});
+      }
+    }
+    return soup;
+  }
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < num_cells; ++c) {
     const int type = data->GetCellType(c);
@@ -230,7 +275,7 @@ PolygonSoup read_soup(const fs::path& path, const std::string& extension) {
   if (extension == ".stl") return read_stl(where);
   vtkSmartPointer<vtkDataSet> data;
   if (extension == ".obj") {
-    data = run_reader<vtkOBJReader>(where, "Wavefront OBJ");
+    return read_obj(where, read_input_file(path));
   } else if (extension == ".ply") {
     return read_ply(where, read_input_file(path));
   } else if (extension == ".vtp") {
@@ -266,7 +311,7 @@ void check_extent(const std::string& where, const std::vector<Vec3>& points, dou
   }
 }
 
-// OBJ counts vertices from 1 (VTK makes index 0 into -1): name the file's index.
+// OBJ counts vertices from 1 (read_obj makes index 0 into -1): name the file's index.
 void check_obj_indices(const std::string& where, const PolygonSoup& soup) {
   for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
     for (const Index id : soup.polygons[f]) {
