@@ -7,8 +7,8 @@
 #include <array>
 #include <cmath>
 
-#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/node_hex_incidence.hpp"
 
@@ -163,6 +163,10 @@ WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Ind
       ++edge_count;
     }
   const double mean_edge = edge_count > 0 && edge_sum > 0 ? edge_sum / edge_count : 1.0;
+  // Over-relaxation only where every node has the full stencil: next to
+  // irregular nodes (an O-grid's core edges, Laplacian there) it lowered the
+  // phalanx O-grid's final minimum scaled Jacobian from above 0.52 to 0.15.
+  const double relax = report.irregular_nodes == 0 ? options.relax : std::min(options.relax, 1.0);
   const auto classes = colour_classes(hex_node_adjacency(num_nodes, hexes), which);
   std::vector<double> move2(which.size(), 0.0);
   for (int it = 0; it < options.max_iterations; ++it) {
@@ -181,7 +185,7 @@ WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Ind
                               for (Index a = b; a < e; ++a) target += nodes[edges.neighbours[a]];
                               target = e > b ? Vec3(target / double(e - b)) : nodes[n];
                             }
-                            const Vec3 step = options.relax * (target - nodes[n]);
+                            const Vec3 step = relax * (target - nodes[n]);
                             move2[s] = step.squaredNorm();
                             nodes[n] += step;
                           }

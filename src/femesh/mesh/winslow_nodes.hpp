@@ -32,7 +32,12 @@ namespace femesh {
 struct WinslowOptions {
   int max_iterations = 300;
   double tolerance = 1e-4;
-  double relax = 1.0;  // in (0, 2)
+  // Successive over-relaxation, in (0, 2). Plain Gauss-Seidel (1) needs
+  // sweeps in proportion to the grid's width squared: on a sphere's 40^3
+  // block it stopped at 300 sweeps, 4x above tolerance; 1.8 met it in 58,
+  // with the same final minimum scaled Jacobian (docs/benchmarks.md). Only
+  // where every node is regular; with irregular nodes at most 1.
+  double relax = 1.8;
 };
 
 struct WinslowReport {
