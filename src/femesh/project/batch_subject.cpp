@@ -14,6 +14,7 @@
 
 #include "femesh/core/atomic_write.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/input_file.hpp"
 #include "femesh/mesh/result_json.hpp"
 #include "femesh/mesh/surface_fit.hpp"
 #include "femesh/project/build_project.hpp"
@@ -75,12 +76,14 @@ struct Fnv64 {
   }
 };
 
+// The file's text, or "" where it is missing or unreadable (a subject not yet
+// meshed).
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_input_file(p);
+  } catch (const InputError&) {
+    return "";
+  }
 }
 
 // Appends one line to OUT/batch.log: O_APPEND makes each short write atomic,
@@ -134,15 +137,9 @@ SubjectResult result_from_json(const nlohmann::json& j, const std::string& id) {
 }
 
 nlohmann::json result_head(const SubjectResult& r) {
-  return {{"command", "batch"},
-          {"id", r.id},
-          {"status", subject_status_name(r.status)},
-          {"hexes", r.hexes},
-          {"invalid", r.invalid},
-          {"min_scaled_jacobian", r.min_scaled_jacobian},
-          {"volume_ratio", r.volume_ratio},
-          {"seconds", r.seconds},
-          {"message", r.message}};
+  nlohmann::json j = {{"command", "batch"}};
+  j.update(to_json(r));
+  return j;
 }
 
 // The subject's project: a template re-fitted to its surface, or one block
@@ -343,6 +340,17 @@ SubjectResult run_batch_subject(const BatchSubject& s, const BatchMeshOptions& o
   }
   log_event(out, fmt::format("done {} {} {:.3f}", s.id, subject_status_name(r.status), r.seconds));
   return r;
+}
+
+nlohmann::json to_json(const SubjectResult& r) {
+  return {{"id", r.id},
+          {"status", subject_status_name(r.status)},
+          {"hexes", r.hexes},
+          {"invalid", r.invalid},
+          {"min_scaled_jacobian", r.min_scaled_jacobian},
+          {"volume_ratio", r.volume_ratio},
+          {"seconds", r.seconds},
+          {"message", r.message}};
 }
 
 }  // namespace femesh
