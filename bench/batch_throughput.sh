@@ -10,25 +10,30 @@
 # to date. Prints wall times, the speed-up c/b and the per-subject overhead
 # (b - a) / N of the batch over the plain loop.
 #   bench/batch_throughput.sh [FEMESH] [N] [ELEMENT_SIZE]
+# BONES="surface:scale ..." meshes those surfaces in turn instead (paths
+# relative to ../shared/data), e.g. the phalanx at about 10^4 hexes:
+#   BONES=surfaces/phalanx_index_proximal.vtp:1000 bench/batch_throughput.sh build/femesh 100 0.55
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 femesh=${1:-$here/../build/femesh}
 n=${2:-20}
 h=${3:-0.75}
-data=$here/../../shared/data/cohort
+data=$here/../../shared/data
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-bones=(ControlSample1_R_Lunate.vtk ControlSample2_L_Lunate.vtk InjurySample1_R_Lunate.vtk InjurySample2_R_Lunate.vtk)
+read -r -a bones <<< "${BONES:-cohort/ControlSample1_R_Lunate.vtk:1 cohort/ControlSample2_L_Lunate.vtk:1 cohort/InjurySample1_R_Lunate.vtk:1 cohort/InjurySample2_R_Lunate.vtk:1}"
 manifest=$work/cohort.csv
-echo "id,surface,element_size" > "$manifest"
+echo "id,surface,scale,element_size" > "$manifest"
 for i in $(seq 0 $((n - 1))); do
-  echo "s$i,$data/${bones[$((i % 4))]},$h" >> "$manifest"
+  b=${bones[$((i % ${#bones[@]}))]}
+  echo "s$i,$data/${b%:*},${b##*:},$h" >> "$manifest"
 done
 now() { date +%s.%N; }
 t0=$(now)
 mkdir -p "$work/loop"
 for i in $(seq 0 $((n - 1))); do
-  "$femesh" mesh "$data/${bones[$((i % 4))]}" --element-size "$h" --quiet \
+  b=${bones[$((i % ${#bones[@]}))]}
+  "$femesh" mesh "$data/${b%:*}" --scale "${b##*:}" --element-size "$h" --quiet \
     -o "$work/loop/s$i.inp" -o "$work/loop/s$i.vtu" > /dev/null
 done
 t1=$(now)

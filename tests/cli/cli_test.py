@@ -151,7 +151,16 @@ class GoodInput(unittest.TestCase):
             self.assertEqual(m["mesh"]["hexes"], 720 + layer)
             self.assertEqual(m["block"]["divisions"], [6, 6, 20])
             self.assertIn(m["block"]["alignment"], ("axes", "principal"))
-            self.assertGreater(m["smoothing"]["elliptic_iterations"], 0)  # the default interior
+            # The default interior is elliptic; the other one is kept only when the
+            # acceptance rule finds it better (here it can: the first try's worst
+            # hex is near the 0.1 that starts the interior fallback).
+            fb = m["interior_fallback"]
+            if fb["kept"]:
+                self.assertEqual(m["smoothing"]["elliptic_iterations"], 0)
+                self.assertTrue(fb["invalid_after"] < fb["invalid_first"] or
+                                fb["min_scaled_jacobian_after"] > fb["min_scaled_jacobian_first"])
+            else:
+                self.assertGreater(m["smoothing"]["elliptic_iterations"], 0)
             # The limit counts the boundary layer: one hex under the total is refused.
             over = femesh("mesh", stl, "--divisions", "6,6,20", "--max-elements",
                           str(720 + layer - 1), "-o", os.path.join(d, "x.vtu"))

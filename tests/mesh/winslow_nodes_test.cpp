@@ -137,8 +137,8 @@ TEST(MeshWinslow, KeepsAGridInABentDomainValid) {
 
 TEST(MeshWinslow, OverRelaxationReachesTheSameGridInFewerSweeps) {
   // The bent ring of the test above at 16^3, from the harmonic interior:
-  // plain Gauss-Seidel (relax 1) and the default over-relaxation converge to
-  // the same grid, the latter in a fraction of the sweeps.
+  // plain Gauss-Seidel (relax 1) and over-relaxation (1.8) converge to the
+  // same grid, the latter in a fraction of the sweeps.
   auto ring = [](const Vec3& p, bool) {
     const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
     return Vec3(r * std::cos(a), r * std::sin(a), p.z());
@@ -149,8 +149,9 @@ TEST(MeshWinslow, OverRelaxationReachesTheSameGridInFewerSweeps) {
   Grid relaxed = plain;
   const WinslowReport a = winslow_nodes(
       plain.hexes, plain.inner, {.max_iterations = 5000, .tolerance = 1e-9, .relax = 1.0}, plain.x);
-  const WinslowReport b = winslow_nodes(relaxed.hexes, relaxed.inner,
-                                        {.max_iterations = 5000, .tolerance = 1e-9}, relaxed.x);
+  const WinslowReport b =
+      winslow_nodes(relaxed.hexes, relaxed.inner,
+                    {.max_iterations = 5000, .tolerance = 1e-9, .relax = 1.8}, relaxed.x);
   EXPECT_EQ(b.irregular_nodes, 0);
   EXPECT_LT(a.relative_residual, 1e-9);
   EXPECT_LT(b.relative_residual, 1e-9);
@@ -160,7 +161,7 @@ TEST(MeshWinslow, OverRelaxationReachesTheSameGridInFewerSweeps) {
   EXPECT_LT(apart, 1e-5);
   EXPECT_GT(min_bound(relaxed), 0);
   std::cout << "ring 16^3: " << a.iterations << " sweeps at relax 1, " << b.iterations
-            << " at the default; grids " << apart << " apart\n";
+            << " at 1.8; grids " << apart << " apart\n";
 }
 
 }  // namespace

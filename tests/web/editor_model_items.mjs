@@ -175,11 +175,17 @@ export const tests = {
     await page.waitForFunction((rev) => window.femesh.stats().revision > rev && window.femesh.idle(), rev0);
     check((await page.evaluate(() => window.femesh.stats().mesh.hexes)) === full.mesh.hexes, "live rebuild off: the old mesh is still drawn");
     // The status line follows the server's build while the export waits for it.
-    const seen = page.waitForFunction(() => /building the full model: .* s on the server/.test(document.querySelector("#status").textContent), null, { timeout: 60000, polling: 50 });
-    const e2 = clickExport();
-    await seen;
-    const got = await e2;
+    // The page polls the server's status every 250 ms, so a build shorter than
+    // a few polls may end unseen: the line is required only of a build of 1 s or more.
+    let seen = false;
+    const watch = page.waitForFunction(() => /building the full model: .* s on the server/.test(document.querySelector("#status").textContent), null, { timeout: 60000, polling: 50 })
+      .then(() => { seen = true; }, () => {});
+    const got = await clickExport();
     check(got.last.build === "built" && got.last.buildSeconds > 0, `the export built the model now: ${JSON.stringify(got.last)}`);
+    if (got.last.buildSeconds >= 1) {
+      await Promise.race([watch, sleep(2000)]);
+      check(seen, `a ${got.last.buildSeconds} s build: the status line showed the server's build phase and time`);
+    }
     const built = await api.json("/api/build", "POST", {});
     check(built.cached && built.mesh.nodes !== full.mesh.nodes && nodesIn(got.text) === built.mesh.nodes,
       `the deck has the new mesh's ${built.mesh.nodes} nodes (was ${full.mesh.nodes}): ${nodesIn(got.text)}`);

@@ -34,10 +34,12 @@ struct WinslowOptions {
   double tolerance = 1e-4;
   // Successive over-relaxation, in (0, 2). Plain Gauss-Seidel (1) needs
   // sweeps in proportion to the grid's width squared: on a sphere's 40^3
-  // block it stopped at 300 sweeps, 4x above tolerance; 1.8 met it in 58,
-  // with the same final minimum scaled Jacobian (docs/benchmarks.md). Only
-  // where every node is regular; with irregular nodes at most 1.
-  double relax = 1.8;
+  // block it stopped at 300 sweeps, 4x above tolerance, where 1.8 met it in
+  // 58 with the same final minimum scaled Jacobian. But 1.8 by default left
+  // the CT femur's default mesh with an invalid hex (min SJ -0.04 against
+  // 0.107) and four times slower, as the stages after it had more to repair,
+  // so the default stays 1. With irregular nodes at most 1 in any case.
+  double relax = 1.0;
 };
 
 struct WinslowReport {
