@@ -10,23 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/core/hex_mesh.hpp"
 
 namespace femesh::test {
-
-// Corner pairs of a hex's 12 edges (VTK numbering: 0-1-2-3 bottom, 4-5-6-7 top).
-inline constexpr std::array<std::array<int, 2>, 12> kHexEdges{{{0, 1},
-                                                               {1, 2},
-                                                               {2, 3},
-                                                               {3, 0},
-                                                               {4, 5},
-                                                               {5, 6},
-                                                               {6, 7},
-                                                               {7, 4},
-                                                               {0, 4},
-                                                               {1, 5},
-                                                               {2, 6},
-                                                               {3, 7}}};
 
 struct EdgeFigures {
   double shortest = 0;  // over every edge of the mesh
@@ -44,7 +31,7 @@ inline EdgeFigures edge_figures(const HexMesh& mesh) {
   for (const Hex& h : mesh.hexes) {
     double lo = std::numeric_limits<double>::infinity(), hi = 0;
     bool on_surface = false;
-    for (const auto& e : kHexEdges) {
+    for (const auto& e : hex::kEdges) {
       const Index a = h[e[0]], b = h[e[1]];
       edges.emplace_back(std::min(a, b), std::max(a, b));
       const double l = (mesh.nodes[a] - mesh.nodes[b]).norm();
