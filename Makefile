@@ -27,8 +27,9 @@ test: deps build
 
 # `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer (clang, its own
 # build folder, through ccache like the Release build), then the unit and
-# integration tests but these (SANITIZE_EXCLUDE), so that .ci/run's make test +
-# make sanitize stay within the CI's 60 minutes (docs/security.md):
+# integration tests but these (SANITIZE_EXCLUDE), so that make test + make
+# sanitize can fit the CI's 60 minutes once .ci/run takes it (it does not yet:
+# its cold build is unmeasured here; docs/security.md):
 # - the browser tests (the editor page's Web.*, Chromium's Cli.QualityReport);
 # - Python.*: an ASan-built module cannot be loaded into Debian's python3
 #   (the ASan runtime must come first), so the module is not built here;
