@@ -17,6 +17,7 @@
 
 #include "femesh/image/ct_image.hpp"
 #include "femesh/image/image_frame.hpp"
+#include "image/image_test_support.hpp"
 
 namespace femesh::test {
 
@@ -24,17 +25,8 @@ namespace femesh::test {
 inline CtImage make_label_image(std::array<Index, 3> dims, const Vec3& spacing, const Vec3& origin,
                                 const Mat3& direction,
                                 const std::function<int(Index, Index, Index)>& label) {
-  CtImage im;
-  im.dims = dims;
-  im.spacing = spacing;
-  im.origin = origin;
-  im.direction = direction;
-  im.values.resize(static_cast<size_t>(im.num_voxels()));
-  for (Index k = 0; k < dims[2]; ++k)
-    for (Index j = 0; j < dims[1]; ++j)
-      for (Index i = 0; i < dims[0]; ++i)
-        im.values[im.linear_index(i, j, k)] = static_cast<float>(label(i, j, k));
-  return im;
+  return make_image(dims, spacing, origin, direction,
+                    [&](Index i, Index j, Index k) { return static_cast<float>(label(i, j, k)); });
 }
 
 // A ball of `radius` voxels (index units) around index `centre`.

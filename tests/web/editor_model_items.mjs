@@ -6,33 +6,7 @@
 // and with the server's progress when the mesh is not current. Real mouse and
 // keys in Chromium.
 import { readFileSync } from "node:fs";
-import { camera, check, parseMesh, projectWith, screenshot, sleep, waitIdle } from "../../web/e2e/lib.mjs";
-
-const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
-
-async function pressKey(page, key) {
-  await page.mouse.move(5, 400);
-  await page.locator("#view canvas").focus();
-  await page.keyboard.press(key);
-}
-
-/** Nodes tool, block-face mode: clicks the exterior face k-th most facing the camera into a set. */
-async function faceSet(page, api, name, k) {
-  const d = await api.blocks();
-  const pos = new Map(d.vertices.map((v) => [v.id, v.position]));
-  const cam = await camera(page), r = await rect(page);
-  await pressKey(page, "n");
-  await page.selectOption(".nodes-mode", "face");
-  await page.locator(".nodes-surface").setChecked(false);
-  const faces = await page.evaluate(() => window.femesh.exteriorFaces());
-  const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + pos.get(id)[i], 0) / 4);
-  const f = faces.map((f) => ({ f, s: projectWith(cam, r, c(f)) })).sort((a, b) => a.s.z - b.s.z)[k];
-  await page.fill(".nodes-name", name);
-  await page.mouse.move(f.s.x, f.s.y);
-  await sleep(150);
-  await page.mouse.click(f.s.x, f.s.y);
-  await page.waitForSelector(`.set-row[data-set='${name}']`);
-}
+import { camera, check, faceSet, parseMesh, pressKey, projectWith, rect, screenshot, sleep, waitIdle } from "../../web/e2e/lib.mjs";
 
 /** Clicks ✎ on the tree row of `kind` whose text starts with `label`, replaces the JSON by keyboard, Saves. */
 async function editInTree(page, kind, label, change) {
@@ -52,8 +26,10 @@ const model = async (api) => (await api.json("/api/model")).model;
 
 export const tests = {
   async model_items_edited({ page, api, artifacts }) {
-    await faceSet(page, api, "fixed", 0);
-    await faceSet(page, api, "tip", 1);
+    for (const [name, k] of [["fixed", 0], ["tip", 1]]) {
+      await faceSet(page, api, name, k);
+      await page.waitForSelector(`.set-row[data-set='${name}']`);
+    }
     await page.click(".mat-set"); // bone, E 17000 MPa
     await page.waitForSelector(".model-tree .tree-row[data-kind='material']");
 

@@ -1,33 +1,7 @@
 // End-to-end tests of issue 21 (items 4-5): glyphs of boundary conditions and
 // loads, the model tree (edit, delete), the O-grid tool, the help panel and a
 // second tab that follows the first. Real mouse and keys in Chromium.
-import { camera, check, near, projectWith, screenshot, sleep, stats, waitIdle } from "../../web/e2e/lib.mjs";
-
-const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
-
-async function pressKey(page, key) {
-  await page.mouse.move(5, 400);
-  await page.locator("#view canvas").focus();
-  await page.keyboard.press(key);
-}
-
-/** Nodes tool, block-face mode: clicks the exterior face k-th most facing the camera into a set (or a surface). */
-async function faceSet(page, api, name, k = 0, asSurface = false) {
-  const d = await api.blocks();
-  const pos = new Map(d.vertices.map((v) => [v.id, v.position]));
-  const cam = await camera(page), r = await rect(page);
-  await pressKey(page, "n");
-  await page.selectOption(".nodes-mode", "face");
-  await page.locator(".nodes-surface").setChecked(asSurface);
-  const faces = await page.evaluate(() => window.femesh.exteriorFaces());
-  const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + pos.get(id)[i], 0) / 4);
-  const f = faces.map((f) => ({ f, s: projectWith(cam, r, c(f)) })).sort((a, b) => a.s.z - b.s.z)[k];
-  await page.fill(".nodes-name", name);
-  await page.mouse.move(f.s.x, f.s.y);
-  await sleep(150);
-  await page.mouse.click(f.s.x, f.s.y);
-  return f.f;
-}
+import { camera, check, faceSet, near, pressKey, projectWith, rect, screenshot, sleep, stats, waitIdle } from "../../web/e2e/lib.mjs";
 
 export const tests = {
   /**

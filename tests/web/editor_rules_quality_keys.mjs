@@ -3,19 +3,11 @@
 // quality panel is always of the mesh on screen, shortcuts work after side
 // panel controls. Real mouse and keyboard events in Debian's Chromium; the
 // results are checked through the API (web/e2e/run.mjs runs them).
-import { camera, check, drag, near, projectWith, screenshot, sleep, stats, waitIdle } from "../../web/e2e/lib.mjs";
+import { camera, check, drag, near, pressKey, projectWith, rect, screenshot, sleep, stats, waitIdle } from "../../web/e2e/lib.mjs";
 
 const sub = (a, b) => a.map((x, i) => x - b[i]);
 const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
 const norm = (a) => Math.hypot(...a);
-const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
-
-async function pressKey(page, key) {
-  await page.mouse.move(5, 400);
-  await page.locator("#view canvas").focus();
-  await page.keyboard.press(key);
-}
-
 /** Node positions of a set as the server evaluates it on the full mesh. */
 async function setPositions(api, name) {
   const mesh = await api.mesh(false);

@@ -126,6 +126,37 @@ export async function screenshot(page, artifacts, name) {
 
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
+/** The canvas's rectangle on the page. */
+export const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
+
+/** Presses a shortcut key with the view focused (the mouse moved off any input first). */
+export async function pressKey(page, key) {
+  await page.mouse.move(5, 400);
+  await page.locator("#view canvas").focus();
+  await page.keyboard.press(key);
+}
+
+/**
+ * Nodes tool, block-face mode: clicks the exterior face k-th most facing the
+ * camera into a set named `name` (a surface if `asSurface`); returns that face.
+ */
+export async function faceSet(page, api, name, k = 0, asSurface = false) {
+  const d = await api.blocks();
+  const pos = new Map(d.vertices.map((v) => [v.id, v.position]));
+  const cam = await camera(page), r = await rect(page);
+  await pressKey(page, "n");
+  await page.selectOption(".nodes-mode", "face");
+  await page.locator(".nodes-surface").setChecked(asSurface);
+  const faces = await page.evaluate(() => window.femesh.exteriorFaces());
+  const c = (f) => [0, 1, 2].map((i) => f.vertices.reduce((s, id) => s + pos.get(id)[i], 0) / 4);
+  const f = faces.map((f) => ({ f, s: projectWith(cam, r, c(f)) })).sort((a, b) => a.s.z - b.s.z)[k];
+  await page.fill(".nodes-name", name);
+  await page.mouse.move(f.s.x, f.s.y);
+  await sleep(150);
+  await page.mouse.click(f.s.x, f.s.y);
+  return f.f;
+}
+
 /** A mouse drag in small steps (real pointer events). */
 export async function drag(page, from, to, steps = 12) {
   await page.mouse.move(from.x, from.y);

@@ -1,12 +1,11 @@
 // The end-to-end tests of the editor page (issue 7). Each drives the page
 // with real mouse and keyboard events and checks the result through the API.
 // window.femesh is read only (camera, what is drawn), never used to act.
-import { camera, check, drag, near, projectWith, screenshot, sleep, stats, waitIdle } from "./lib.mjs";
+import { camera, check, drag, near, pressKey, projectWith, rect, screenshot, sleep, stats, waitIdle } from "./lib.mjs";
 
 const sub = (a, b) => a.map((x, i) => x - b[i]);
 const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
 const norm = (a) => Math.hypot(...a);
-const rect = (page) => page.evaluate(() => window.femesh.canvasRect());
 /** Waits (up to 5 s: hover is handled once per frame) until the hover highlight is set, and returns it. */
 async function hoverState(page, key) {
   await page.waitForFunction((k) => { const h = window.femesh.stats().hot[k]; return Array.isArray(h) ? h.length > 0 : h >= 0; }, key, { timeout: 5000, polling: 30 }).catch(() => {});
@@ -28,12 +27,6 @@ async function frontVertex(page, api) {
     if (!best || s.z < best.s.z) best = { id, p, s };
   }
   return { ...best, cam, rect: r, pos };
-}
-
-async function pressKey(page, key) {
-  await page.mouse.move(5, 400); // off any input
-  await page.locator("#view canvas").focus();
-  await page.keyboard.press(key);
 }
 
 export const tests = {
