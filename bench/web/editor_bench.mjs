@@ -3,8 +3,10 @@
 // (software WebGL: SwiftShader) against a real `femesh serve` on the built-in
 // sample phalanx.
 //  1. edit -> rebuilt mesh on screen: a vertex moved by a new amount each run
-//     (never a cached structure), POST /api/edit, POST /api/build, GET /api/mesh,
-//     parse, geometry, until the frame after the new mesh is drawn; at about
+//     (never a cached structure), POST /api/edit, then POST /api/build and
+//     GET /api/mesh side by side as the page asks for them (the transfer is the
+//     time from the build's reply to the buffer received and viewed), the
+//     geometry, until the frame after the new mesh is drawn; at about
 //     1.5 10^4, 10^5 and 10^6 hexes (set_divisions all --element_size), draft and full.
 //  2. frames per second while orbiting 10^5 hexes.
 // Medians of --runs runs. Prints a table and writes JSON (--json FILE).
@@ -28,7 +30,8 @@ const sizeFor = (n) => 2 * Math.cbrt(735 / n);
 
 const server = await startServer(resolve(values.femesh), resolve(values.web));
 const browser = await launchBrowser({ width: 1280, height: 800 });
-const results = { machine: { cores: (await import("node:os")).cpus().length, load: (await import("node:os")).loadavg() }, edit: [], orbit: null };
+const os = await import("node:os");
+const results = { machine: { cores: os.cpus().length, load: os.loadavg() }, edit: [], orbit: null };
 try {
   const { page } = await openEditor(browser.context, server.url);
   await page.evaluate(() => { document.querySelector("#panel-build .b-live").click(); }); // no builds but ours
@@ -54,7 +57,7 @@ try {
       const row = {
         hexes: samples[0].hexes, quads: samples[0].quads, mb: samples[0].bytes / 1e6, draft, runs: k,
         total: med((r) => r.t.total), edit: med((r) => r.t.edit), build: med((r) => r.t.build), server_build: med((r) => 1000 * r.serverSeconds),
-        transfer: med((r) => r.t.transfer), parse: med((r) => r.t.parse), geometry: med((r) => r.t.geometry),
+        transfer: med((r) => r.t.transfer), geometry: med((r) => r.t.geometry), reused: samples.filter((r) => r.reusedGeometry).length,
         render: med((r) => r.t.render), finish: med((r) => r.t.finish), frame_wait: med((r) => r.t.frameWait),
       };
       results.edit.push(row);
@@ -90,13 +93,15 @@ try {
 
 const f = (x, d = 0) => x.toFixed(d);
 console.log("edit -> mesh on screen (medians, ms)");
-console.log("hexes    | build | runs | total | edit | build (server) | transfer | parse | geometry | render call | gl.finish | to next frame | MB");
+console.log("hexes    | build | runs | total | edit | build (server) | transfer | geometry (runs reusing it) | render call | gl.finish | to next frame | MB");
 for (const r of results.edit) {
-  console.log(`${String(r.hexes).padEnd(8)} | ${r.draft ? "draft" : "full "} | ${r.runs}    | ${f(r.total)} | ${f(r.edit)} | ${f(r.build)} (${f(r.server_build)}) | ${f(r.transfer)} | ${f(r.parse, 1)} | ${f(r.geometry)} | ${f(r.render)} | ${f(r.finish)} | ${f(r.frame_wait)} | ${f(r.mb, 1)}`);
+  console.log(`${String(r.hexes).padEnd(8)} | ${r.draft ? "draft" : "full "} | ${r.runs}    | ${f(r.total)} | ${f(r.edit)} | ${f(r.build)} (${f(r.server_build)}) | ${f(r.transfer)} | ${f(r.geometry)} (${r.reused}) | ${f(r.render)} | ${f(r.finish)} | ${f(r.frame_wait)} | ${f(r.mb, 1)}`);
 }
 const o = results.orbit;
 if (o) {
   console.log(`orbit, ${o.hexes} hexes (${o.faces} faces drawn), canvas ${o.canvas}: ${f(o.full.fps, 1)} fps (render call ${f(o.full.renderCallMs, 1)} ms/frame)`);
   console.log(`  without the mesh: ${f(o.noMesh.fps, 1)} fps (render call ${f(o.noMesh.renderCallMs, 1)} ms); canvas ${o.small.canvas}: ${f(o.small.fps, 1)} fps (render call ${f(o.small.renderCallMs, 1)} ms)`);
 }
+results.machine.loadAfter = os.loadavg();
+console.log(`load average (1 min) at the start ${results.machine.load[0].toFixed(1)}, at the end ${results.machine.loadAfter[0].toFixed(1)}; ${results.machine.cores} cores`);
 if (values.json) writeFileSync(values.json, JSON.stringify(results, null, 1));

@@ -10,8 +10,9 @@ import { tests as base } from "./tests.mjs";
 import { tests as rulesQualityKeys } from "../../tests/web/editor_rules_quality_keys.mjs";
 import { tests as modelTabs } from "../../tests/web/editor_model_tabs.mjs";
 import { tests as modelItems } from "../../tests/web/editor_model_items.mjs";
+import { tests as ruleForms } from "../../tests/web/editor_rule_forms.mjs";
 
-const tests = { ...base, ...rulesQualityKeys, ...modelTabs, ...modelItems };
+const tests = { ...base, ...rulesQualityKeys, ...modelTabs, ...modelItems, ...ruleForms };
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,

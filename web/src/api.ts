@@ -155,6 +155,21 @@ export const api = {
     const rev = Number(r.headers.get("X-Femesh-Revision") ?? -1);
     return parseMesh(await r.arrayBuffer(), rev);
   },
+  /**
+   * A build and its mesh buffer, asked for side by side: the server builds
+   * once (GET /api/mesh waits for the build POST /api/build runs and takes it
+   * from the cache), and the buffer's request does not wait for the build's
+   * reply. Times in ms from the start: the build's reply, the mesh received.
+   */
+  async built(draft: boolean): Promise<{ build: BuildReply; mesh: MeshBuffer; buildMs: number; meshMs: number }> {
+    const t0 = performance.now();
+    let buildMs = 0, meshMs = 0;
+    const [build, mesh] = await Promise.all([
+      api.build(draft).then((b) => { buildMs = performance.now() - t0; return b; }),
+      api.mesh(draft).then((m) => { meshMs = performance.now() - t0; return m; }),
+    ]);
+    return { build, mesh, buildMs, meshMs };
+  },
   async surface(part?: string): Promise<SurfaceBuffer | null> {
     const r = await fetch("/api/surface" + query({ part: part ?? session.part }));
     if (r.status === 404) return null;

@@ -304,8 +304,7 @@ export class BuildController {
         if (!this.app.blocks?.valid) { this.app.status("not built: the block structure is not valid", "error"); break; }
         this.phase = w.draft ? "draft build" : "build";
         this.app.signals.emit("build");
-        const b = await api.build(w.draft);
-        const mesh = await api.mesh(w.draft);
+        const { build: b, mesh } = await api.built(w.draft);
         this.app.showMesh(mesh, w.seq, b);
         this.app.status(`${w.draft ? "draft" : "full"} mesh: ${mesh.numHexes} hexes, ${mesh.numNodes} nodes` +
           `${b.cached ? " (cached)" : ""}, build ${b.seconds.toFixed(2)} s, ${(mesh.bytes / 1e6).toFixed(1)} MB`);

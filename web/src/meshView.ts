@@ -48,6 +48,16 @@ export interface MeshFilter {
   keep: ((h: number) => boolean) | null;
 }
 
+/** True when two meshes have the same nodes, hexes and boundary quads by number (positions aside). */
+export function sameTopology(a: MeshBuffer, b: MeshBuffer): boolean {
+  if (a.numNodes !== b.numNodes || a.numHexes !== b.numHexes || a.numQuads !== b.numQuads) return false;
+  const eq = (x: Uint32Array, y: Uint32Array) => {
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+    return true;
+  };
+  return eq(a.hexes, b.hexes) && eq(a.quads, b.quads) && eq(a.quadHex, b.quadHex);
+}
+
 export class MeshView {
   readonly object: THREE.Mesh;
   readonly outline: THREE.LineSegments;
@@ -66,6 +76,8 @@ export class MeshView {
   shownHexes = 0;
   shownMask: Uint8Array | null = null;
   timings = { faces: 0, positions: 0, colors: 0 };
+  /** How many meshes were drawn into the previous geometry (same connectivity; test hook). */
+  reusedGeometry = 0;
 
   constructor(scene: THREE.Scene) {
     this.material = new THREE.ShaderMaterial({
@@ -86,11 +98,23 @@ export class MeshView {
   get visible(): boolean { return this.object.visible; }
 
   setMesh(mesh: MeshBuffer): void {
+    const same = this.mesh !== null && sameTopology(this.mesh, mesh);
     this.mesh = mesh;
-    this.neighbours = null;
+    if (!same) this.neighbours = null; // they depend on the connectivity only
     this.centroids = null;
     if (this.hexColors && this.hexColors.length !== 3 * mesh.numHexes) this.hexColors = null;
     this.highlight([]);
+    // Only the positions changed (a vertex moved, the divisions kept) and no
+    // cut or threshold depends on them: the drawn faces are the same, so the
+    // geometry is kept and only its positions are rewritten and re-uploaded.
+    if (same && !this.filter.cut && !this.filter.keep) {
+      this.timings.faces = 0;
+      this.reusedGeometry++;
+      if (this.shrink === 0) { this.faceHex = mesh.quadHex; this.faceNodes = mesh.quads; }
+      this.writePositions();
+      this.writeColors();
+      return;
+    }
     this.rebuildFaces();
   }
 

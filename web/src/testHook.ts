@@ -2,7 +2,7 @@
 // (window.femesh): scene statistics, camera state, projections. The tests
 // drive the page with real mouse and keyboard events only.
 import * as THREE from "three";
-import { api, parseMesh, query, type BuildReply } from "./api";
+import { api, type BuildReply } from "./api";
 import type { App } from "./app";
 import { lastExport } from "./panels/exportSave";
 import type { QualityPanel } from "./panels/quality";
@@ -16,7 +16,7 @@ export function installTestHook(app: App, quality: QualityPanel, sets: SetsPanel
       vertices: app.blocks?.vertices.length ?? 0, blocks: app.blocks?.blocks.length ?? 0, valid: app.blocks?.valid ?? false,
       mesh: app.mesh ? { revision: app.mesh.revision, draft: app.mesh.draft, hexes: app.mesh.numHexes, nodes: app.mesh.numNodes, quads: app.mesh.numQuads } : null,
       shownHexes: app.meshView.shownHexes, shownFaces: app.meshView.faceHex.length,
-      frames: v.frames, lastFrameMs: v.lastFrameMs, lastMeshShown: app.lastMeshShown, meshLog: [...app.meshLog], timings: { ...app.meshView.timings },
+      frames: v.frames, lastFrameMs: v.lastFrameMs, lastMeshShown: app.lastMeshShown, meshLog: [...app.meshLog], timings: { ...app.meshView.timings }, reusedGeometry: app.meshView.reusedGeometry,
       hot: { ...app.blocksView.hot }, selectedBlocks: [...app.blocksView.selectedBlocks],
       quality: { metric: quality.metric, colouring: quality.colouring, range: quality.range, worst: quality.worst },
       tool: (document.querySelector(".tool.active") as HTMLElement | null)?.dataset.tool ?? null,
@@ -81,16 +81,18 @@ export function installTestHook(app: App, quality: QualityPanel, sets: SetsPanel
       const lap = (k: string) => { const n = performance.now(); t[k] = n - s; s = n; };
       const c = await api.edit(edit); lap("edit");
       app.applyChange(c); lap("blocks");
-      const b: BuildReply = await api.build(draft); lap("build");
-      const r = await fetch("/api/mesh" + query({ draft })); const buf = await r.arrayBuffer(); lap("transfer");
-      const mesh = parseMesh(buf, Number(r.headers.get("X-Femesh-Revision"))); lap("parse");
+      // As the page's builder does: the build and its buffer asked for side by side.
+      const got = await api.built(draft);
+      const b: BuildReply = got.build, mesh = got.mesh;
+      t.build = got.buildMs; t.transfer = Math.max(0, got.meshMs - got.buildMs); t.parse = 0; s = performance.now();
+      const reused = app.meshView.reusedGeometry;
       app.showMesh(mesh, app.structureSeq, b); lap("geometry");
       const frame = v.frames;
       await v.nextFrame();
       t.total = performance.now() - t0;
       t.render = v.lastFrameMs; t.finish = v.lastFinishMs; t.frameWait = performance.now() - s;
       v.measureFinish = false;
-      return { t, hexes: mesh.numHexes, quads: mesh.numQuads, bytes: mesh.bytes, serverSeconds: b.seconds, cached: b.cached, drawnIn: v.frames - frame };
+      return { t, hexes: mesh.numHexes, quads: mesh.numQuads, bytes: mesh.bytes, serverSeconds: b.seconds, cached: b.cached, drawnIn: v.frames - frame, reusedGeometry: app.meshView.reusedGeometry > reused };
     },
   };
 }

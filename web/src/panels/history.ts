@@ -2,23 +2,27 @@
 // Clicking a step undoes or redoes up to it.
 import { api, type HistoryReply } from "../api";
 import type { App } from "../app";
+import { faceName, type BlockModel } from "../blockModel";
 
-function describe(e: Record<string, unknown>): string {
+/** A history step in the user's words: faces by the direction they face ("top (+z) face of block 0"), edges as "3–7". */
+export function describe(e: Record<string, unknown>, model: BlockModel | null = null): string {
   const t = String(e.type);
-  const f = (k: string) => (e[k] === undefined ? "" : ` ${k} ${JSON.stringify(e[k])}`);
+  const edge = (x: unknown) => (Array.isArray(x) ? x.join("–") : String(x));
+  const f = (k: string) => (e[k] === undefined ? "" : ` ${k} ${k === "edge" ? edge(e[k]) : JSON.stringify(e[k])}`);
+  const face = () => faceName(model, Number(e.block), Number(e.side));
   switch (t) {
     case "move_vertex": return `move vertex ${e.vertex}`;
-    case "move_edge": return `move edge ${JSON.stringify(e.edge)}`;
-    case "move_face": return `move face ${e.block}:${e.side}`;
-    case "split_block": return `split block ${e.block}${f("edge")}${f("axis")}`;
-    case "extrude_face": return `extrude face ${e.block}:${e.side} by ${e.distance}`;
+    case "move_edge": return `move edge ${edge(e.edge)}`;
+    case "move_face": return `move the ${face()}`;
+    case "split_block": return `split block ${e.block}${e.edge !== undefined ? ` at edge ${edge(e.edge)}` : ""}${f("axis")}`;
+    case "extrude_face": return `extrude the ${face()} by ${e.distance} mm`;
     case "lock_vertex": return `lock vertex ${e.vertex}`;
     case "unlock_vertex": return `unlock vertex ${e.vertex}`;
     case "delete_block": return `delete block ${e.block}`;
     case "mirror": return `mirror ${Array.isArray(e.blocks) && e.blocks.length ? `blocks ${(e.blocks as number[]).join(", ")}` : "all blocks"} about ${e.plane ?? "a plane"}${e.offset !== undefined ? ` = ${e.offset}` : ""}`;
     case "ogrid": return `O-grid of ${Array.isArray(e.blocks) && e.blocks.length ? `blocks ${(e.blocks as number[]).join(", ")}` : "all blocks"} (core ${e.core ?? 0.5})`;
-    case "set_divisions": return `divisions${e.all ? " of all chains" : e.edge ? ` of edge ${JSON.stringify(e.edge)}` : ` of block ${e.block} axis ${e.axis}`}: ${e.count !== undefined ? e.count : `element size ${e.element_size}`}`;
-    case "set_grading": return `grading${e.edge ? ` of edge ${JSON.stringify(e.edge)}` : ""} ${e.ratio}`;
+    case "set_divisions": return `divisions${e.all ? " of all chains" : e.edge ? ` of the chain of edge ${edge(e.edge)}` : ` of block ${e.block} axis ${e.axis}`}: ${e.count !== undefined ? e.count : `element size ${e.element_size} mm`}`;
+    case "set_grading": return `grading${e.edge ? ` of the chain of edge ${edge(e.edge)}` : ""} ${e.ratio}`;
     default: return t.replace(/_/g, " ") + f("block") + f("vertex") + f("edge") + f("count") + f("element_size") + f("ratio");
   }
 }
@@ -51,7 +55,7 @@ export class HistoryPanel {
     this.redoBtn.disabled = !h.can_redo && !(tc < tl.length && tl[tc].kind === "model");
     const ol = document.createElement("ol");
     ol.start = 0;
-    const items = [{ label: "initial structure" }, ...h.steps.map((s) => ({ label: s.edits.length > 1 ? `${describe(s.edits[0])} (${s.edits.length} edits, one drag)` : describe(s.edits[0] ?? {}) }))];
+    const items = [{ label: "initial structure" }, ...h.steps.map((s) => ({ label: s.edits.length > 1 ? `${describe(s.edits[0], this.app.model)} (${s.edits.length} edits, one drag)` : describe(s.edits[0] ?? {}, this.app.model) }))];
     items.forEach((it, i) => {
       const li = document.createElement("li");
       li.textContent = it.label;

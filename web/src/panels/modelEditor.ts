@@ -71,8 +71,9 @@ export class ModelEditor {
       <h4>New element set</h4>
       <div class="row">name <input class="es-name" size="8" placeholder="elset1" title="the element set's name (unique among the part's sets)">
         <select class="es-rule" title="the rule: the elements of building blocks, or those in a box">
-          <option value="blocks">blocks</option><option value="box">box</option></select>
+          <option value="blocks">blocks</option><option value="box">box</option><option value="material">material</option></select>
         <input class="es-blocks" size="8" placeholder="0,2" title="block numbers, comma separated (empty: the blocks selected in the view)">
+        <select class="es-mat" hidden title="the elements the sections assign to this material"></select>
         <span class="es-box-fields" hidden><input class="es-box" size="22" placeholder="x0 y0 z0 x1 y1 z1" title="the box's min and max corners, mm: elements whose centroid is inside"></span>
         <button class="es-add" title="add the element set">Add</button></div>
       <h4>New section</h4>
@@ -87,9 +88,10 @@ export class ModelEditor {
     parent.appendChild(this.el);
     const q = <T extends HTMLElement>(s: string) => this.el.querySelector(s) as T;
     q<HTMLSelectElement>(".es-rule").onchange = () => {
-      const box = q<HTMLSelectElement>(".es-rule").value === "box";
-      q(".es-blocks").hidden = box;
-      q(".es-box-fields").hidden = !box;
+      const rule = q<HTMLSelectElement>(".es-rule").value;
+      q(".es-blocks").hidden = rule !== "blocks";
+      q(".es-box-fields").hidden = rule !== "box";
+      q(".es-mat").hidden = rule !== "material";
     };
     q(".es-add").onclick = () => void this.addElementSet();
     q(".sec-add").onclick = () => void this.addSection();
@@ -119,6 +121,7 @@ export class ModelEditor {
     const mine = ((m?.element_sets ?? []) as { name: string; part?: string }[]).filter((s) => this.sets.ofPart(s)).map((s) => s.name);
     fill(".sec-set", ["elements", ...mine]);
     fill(".sec-mat", ((m?.materials ?? []) as { name: string }[]).map((x) => x.name));
+    fill(".es-mat", ((m?.materials ?? []) as { name: string }[]).map((x) => x.name));
   }
 
   open(ref: ItemRef): void {
@@ -171,7 +174,11 @@ export class ModelEditor {
     if (!name) for (let i = 1; !name; i++) if (!taken.has(`elset${i}`)) name = `elset${i}`;
     const def: Record<string, unknown> = { name };
     if (session.part) def.part = session.part;
-    if (q(".es-rule").value === "box") {
+    if (q(".es-rule").value === "material") {
+      const mat = q(".es-mat").value;
+      if (!mat) { this.app.status("element set: add a material first", "error"); return; }
+      def.material = mat;
+    } else if (q(".es-rule").value === "box") {
       const v = q(".es-box").value.trim().split(/[\s,]+/).map(Number);
       if (v.length !== 6 || v.some((x) => !Number.isFinite(x))) { this.app.status("element set: the box needs six numbers: x0 y0 z0 x1 y1 z1", "error"); return; }
       def.box = { min: v.slice(0, 3), max: v.slice(3) };

@@ -16,7 +16,7 @@ export function ruleOf(s: NodeSetDef): string {
   return "?";
 }
 
-/** Nodes of a rule evaluated on the page's mesh (box, ids, nearest), or null. */
+/** Nodes of a rule evaluated on the page's mesh (box, sphere, frustum, ids, nearest), or null. */
 export function evaluateLocally(app: App, s: NodeSetDef): number[] | null {
   const m = app.mesh;
   if (!m) return null;
@@ -40,6 +40,16 @@ export function evaluateLocally(app: App, s: NodeSetDef): number[] | null {
       if (surf && !surf[i]) continue;
       const x = n[3 * i], y = n[3 * i + 1], z = n[3 * i + 2];
       if (pl.every((p) => p[0] * x + p[1] * y + p[2] * z <= p[3])) out.push(i);
+    }
+    return out;
+  }
+  if (s.sphere) {
+    const surf = s.sphere.surface_only ? surfaceNodes(m) : null;
+    const out: number[] = [];
+    const c = s.sphere.centre, r2 = s.sphere.radius * s.sphere.radius;
+    for (let i = 0; i < m.numNodes; i++) {
+      if (surf && !surf[i]) continue;
+      if ((n[3 * i] - c[0]) ** 2 + (n[3 * i + 1] - c[1]) ** 2 + (n[3 * i + 2] - c[2]) ** 2 <= r2) out.push(i);
     }
     return out;
   }
@@ -116,6 +126,8 @@ export class SetsPanel {
   glyphs: ModelGlyphs;
   /** Called after every render (the model editor's selects follow the model). */
   afterRender: () => void = () => {};
+  /** The node (0-based) last clicked with the Nodes tool, for the rule forms' points; -1: none. */
+  lastClickedNode = -1;
   /** The item the forms edit (its Add button saves it in place), or null: Add appends. */
   editing: { kind: "bc" | "load" | "pressure"; step: number; index: number } | null = null;
   private materials: THREE.PointsMaterial[] = [];
@@ -343,10 +355,11 @@ export class SetsPanel {
   }
 
   /** Adds a surface (a block face's boundary faces) to the model. */
-  async addSurface(def: { name: string; block_face: { block: number; side: number } }): Promise<boolean> {
+  async addSurface(def: { name: string; part?: string; block_face: { block: number; side: number } }): Promise<boolean> {
     if (!this.model) this.model = (await api.model()).model;
     const model = structuredClone(this.model);
-    model.surfaces = [...((model.surfaces ?? []) as { name: string }[]).filter((s) => s.name !== def.name), def];
+    if (session.part) def.part = session.part;
+    model.surfaces = [...((model.surfaces ?? []) as { name: string; part?: string }[]).filter((s) => !(s.name === def.name && this.ofPart(s))), def];
     return this.put(model, `surface ${def.name}`);
   }
 

@@ -208,7 +208,7 @@ export function nodesTool(app: App, sets: SetsPanel): Tool {
       if (md !== "click") return;
       const v = nodeAt(ev);
       if (v < 0) return;
-      if (pending.has(v)) pending.delete(v); else pending.add(v);
+      if (pending.has(v)) pending.delete(v); else { pending.add(v); sets.lastClickedNode = v; }
       drawPending();
     },
   };
