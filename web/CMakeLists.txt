@@ -48,7 +48,7 @@ add_custom_target(femesh_web ALL DEPENDS ${FEMESH_WEB_DIR}/index.html)
 if(FEMESH_BUILD_TESTS AND EXISTS /usr/bin/chromium)
   set(web_tests drag_vertex drag_face split_edge extrude_face undo_redo build quality_colour threshold_shrink_save cutting_plane mirror click_nodes box_select boundary_load_export
     band_rule_survives_edits explicit_ids_remapped quality_always_current keys_after_controls
-    glyphs_and_tree ogrid_tool second_tab_follows help_and_tooltips second_part_edited model_changes_undo model_items_edited export_without_rebuild rule_forms)
+    glyphs_and_tree ogrid_tool second_tab_follows help_and_tooltips second_part_edited model_changes_undo model_items_edited export_without_rebuild rule_forms moved_mesh_same_geometry)
   foreach(t IN LISTS web_tests)
     add_test(NAME Web.${t}
       COMMAND ${FEMESH_NODE} ${FEMESH_WEB_SOURCE}/e2e/run.mjs

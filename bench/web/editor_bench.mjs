@@ -46,9 +46,10 @@ try {
       const samples = [];
       for (let i = 0; i < k; i++) {
         step++;
-        // Vertex 6 (a corner) moved by a new small amount each time: a structure not in the cache.
-        // (0.01 mm steps: the project file's precision keeps every position apart.)
-        const r = await bench({ type: "move_vertex", vertex: 6, by: [0.01 * (step % 2 ? 1 : -1) * (1 + step / 10), 0, 0] }, draft);
+        // Vertex 6 (a corner) moved to a new place each time: a structure not in the cache.
+        // By +0.02, -0.04, +0.06, ... mm: it visits +0.02, -0.02, +0.04, -0.04, ... (never twice,
+        // 0.02 mm apart, which the build cache tells apart; steps of 0.001 mm it does not).
+        const r = await bench({ type: "move_vertex", vertex: 6, by: [0.02 * step * (step % 2 ? 1 : -1), 0, 0] }, draft);
         if (r.cached) throw new Error("a cached build: the benchmark must build each time");
         samples.push(r);
         process.stderr.write(`${set.hexes} hexes ${draft ? "draft" : "full"} run ${i + 1}/${k}: ${r.t.total.toFixed(0)} ms\n`);

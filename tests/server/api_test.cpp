@@ -248,6 +248,7 @@ TEST(ServerApi, BuildMeshQualityAndSurfaceBuffersMatchTheMesh) {
   ASSERT_EQ(mr.status, 200) << mr.body;
   EXPECT_EQ(mr.content_type, "application/octet-stream");
   EXPECT_EQ(header(mr, "X-Femesh-Draft"), "1");
+  EXPECT_EQ(header(mr, "X-Femesh-Cached"), "1");  // built by the POST above
   const test::ParsedMesh m = test::parse_mesh_buffer(mr.body);
   EXPECT_EQ(m.flags, 1u);
   ASSERT_EQ(m.nodes.size(), 3 * mesh.nodes.size());
@@ -314,10 +315,51 @@ TEST(ServerApi, ASurfacelessProjectHasNoSurface) {
   expect_refused(session, make_api_request("GET", "/api/surface"), 404, "surface");
   const ApiResponse mr = get(session, "/api/mesh");
   ASSERT_EQ(mr.status, 200);
+  EXPECT_EQ(header(mr, "X-Femesh-Cached"), "0");  // this request built it
+  EXPECT_EQ(header(get(session, "/api/mesh"), "X-Femesh-Cached"), "1");
   const test::ParsedMesh m = test::parse_mesh_buffer(mr.body);
   EXPECT_EQ(m.flags, 0u);
   EXPECT_EQ(m.hexes.size(), 8u * 16);
   EXPECT_EQ(m.quad_hex.size(), 2u * (2 * 2 + 4 * 2 + 4 * 2));  // the faces of a 4 x 2 x 2 grid
+}
+
+// The page asks for the quality values of the mesh it draws by its revision:
+// after an edit, that build's values (from the cache), never the new
+// structure's and never a build; a revision no longer cached is a 409.
+TEST(ServerApi, ARevisionsBuildComesFromTheCacheOnly) {
+  ServerTempDir dir;
+  EditorSession session(test::write_block_project(dir.root()));
+  const json first = body_of(post(session, "/api/build", {{"draft", true}}));
+  const std::uint64_t rev = first["revision"];
+  const int hexes = first["mesh"]["hexes"];
+  // Three more divisions along one chain: a mesh of another size.
+  const json edit = {{"type", "set_divisions"}, {"block", 0}, {"axis", 0}, {"count", 7}};
+  ASSERT_EQ(post(session, "/api/edit", edit).status, 200);
+  ASSERT_GT(session.revision(), rev);
+
+  const std::string q = "?draft=1&revision=" + std::to_string(rev);
+  const ApiResponse mr = get(session, "/api/mesh" + q);
+  ASSERT_EQ(mr.status, 200) << mr.body;
+  EXPECT_EQ(header(mr, "X-Femesh-Revision"), std::to_string(rev));
+  EXPECT_EQ(header(mr, "X-Femesh-Cached"), "1");
+  EXPECT_EQ(test::parse_mesh_buffer(mr.body).hexes.size(), 8u * hexes);
+  const ApiResponse qr = get(session, "/api/quality" + q + "&metric=scaled_jacobian");
+  ASSERT_EQ(qr.status, 200) << qr.body;
+  EXPECT_EQ(test::word(qr.body, 2), static_cast<std::uint32_t>(hexes));  // one value per hex of it
+  const json summary = body_of(get(session, "/api/quality/summary" + q));
+  EXPECT_EQ(summary["revision"], rev);
+  EXPECT_EQ(summary["quality"]["num_hexes"], hexes);
+  EXPECT_EQ(body_of(get(session, "/api/sets" + q))["revision"], rev);
+  // Nothing built for the new structure meanwhile: its draft is built now.
+  const json now = body_of(post(session, "/api/build", {{"draft", true}}));
+  EXPECT_EQ(now["cached"], false);
+  EXPECT_NE(now["mesh"]["hexes"].get<int>(), hexes);
+
+  const std::uint64_t never = session.revision() + 100;
+  expect_refused(session, make_api_request("GET", "/api/quality?revision=" + std::to_string(never)),
+                 409, "revision " + std::to_string(never));
+  expect_refused(session, make_api_request("GET", "/api/mesh?revision=x1"), 400, "revision");
+  expect_refused(session, make_api_request("GET", "/api/mesh?revision=-1"), 400, "revision");
 }
 
 TEST(ServerApi, ExportAndSaveWriteWhatTheCliWrites) {

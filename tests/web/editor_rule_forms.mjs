@@ -232,3 +232,47 @@ export const tests = {
     await sleep(0);
   },
 };
+
+/**
+ * Latency (issue 21 item 7): a vertex dragged with the Move tool keeps the
+ * mesh's connectivity, so the page redraws the new full mesh into the same
+ * geometry (only the positions re-uploaded); what is drawn must then be the
+ * new mesh's boundary faces at the new mesh's node positions, every one.
+ */
+tests.moved_mesh_same_geometry = async ({ page, api, artifacts }) => {
+  const before = await page.evaluate(() => window.femesh.stats());
+  const old = await api.mesh(false);
+  const d = await api.blocks();
+  const cam = await camera(page), r = await rect(page);
+  const front = d.vertices.map((v) => ({ v, s: projectWith(cam, r, v.position) })).sort((a, b) => a.s.z - b.s.z)[0];
+  await pressKey(page, "v");
+  await page.mouse.move(front.s.x, front.s.y);
+  await sleep(150);
+  await page.mouse.down();
+  for (let i = 1; i <= 6; i++) { await page.mouse.move(front.s.x + 3 * i, front.s.y - 2 * i); await sleep(20); }
+  await page.mouse.up();
+  await page.waitForFunction((rev) => { const s = window.femesh.stats(); return s.mesh && !s.mesh.draft && s.meshSeq === s.structureSeq && s.revision > rev && window.femesh.idle(); },
+    before.revision, { timeout: 60000, polling: 50 });
+  await waitIdle(page);
+  const after = await page.evaluate(() => window.femesh.stats());
+  const moved = (await api.blocks()).vertices.find((v) => v.id === front.v.id).position;
+  check(Math.hypot(...moved.map((x, k) => x - front.v.position[k])) > 0.05, `vertex ${front.v.id} moved`);
+  const mesh = await api.mesh(false);
+  check(mesh.numHexes === old.numHexes && mesh.numQuads === after.shownFaces, `the same connectivity: ${old.numHexes} -> ${mesh.numHexes} hexes`);
+  check(after.reusedGeometry > before.reusedGeometry, `the new mesh was drawn into the same geometry (${before.reusedGeometry} -> ${after.reusedGeometry})`);
+  const drawn = await page.evaluate((n) => window.femesh.facePositions(0, n), mesh.numQuads);
+  let worst = 0, changed = 0;
+  for (let f = 0; f < mesh.numQuads; f++) {
+    for (let k = 0; k < 4; k++) {
+      const v = mesh.quads[4 * f + k];
+      for (let c = 0; c < 3; c++) {
+        const x = drawn[12 * f + 3 * k + c];
+        worst = Math.max(worst, Math.abs(x - mesh.nodes[3 * v + c]));
+        if (x !== old.nodes[3 * old.quads[4 * f + k] + c]) changed++;
+      }
+    }
+  }
+  check(worst === 0, `every drawn corner of the ${mesh.numQuads} faces is at the new mesh's node (largest difference ${worst})`);
+  check(changed > 0, "the drawn corners are not the old mesh's");
+  await screenshot(page, artifacts, "moved_mesh_same_geometry");
+};

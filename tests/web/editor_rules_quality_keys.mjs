@@ -170,7 +170,7 @@ export const tests = {
       check(ids.includes(best + 1), `the node nearest (${p.map((x) => x.toFixed(2))}) is ${best + 1}, in the re-mapped ids ${ids}`);
     }
     const note = await page.textContent(".ids-note");
-    check(/explicit ids after the edit \(revision \d+\): picked: \d ids re-mapped, \d of 2 nodes moved/.test(note), `the panel says so: ${note}`);
+    check(/explicit ids after the edit \(history step \d+\): picked: \d ids re-mapped, \d of 2 nodes moved/.test(note), `the panel says so: ${note}`);
     await screenshot(page, artifacts, "explicit_ids_remapped");
     await pressKey(page, "Control+z");
     await waitIdle(page);

@@ -34,8 +34,9 @@ for (const name of names) {
     const ed = await openEditor(browser.context, server.url);
     page = ed.page;
     await tests[name]({ page, api: server.api, artifacts, server });
-    // 404: endpoints an older server lacks (the page degrades); 400: refusals a test provokes.
-    const bad = ed.errors.filter((e) => !/status of (404|400)/.test(e));
+    // 404: endpoints an older server lacks (the page degrades); 400: refusals a test provokes;
+    // 409: values asked for a mesh already replaced (revision=, the page skips them).
+    const bad = ed.errors.filter((e) => !/status of (404|400|409)/.test(e));
     if (bad.length) throw new Error(`page errors: ${bad.join("; ")}`);
     console.log(`PASS ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
   } catch (e) {

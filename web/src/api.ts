@@ -92,6 +92,8 @@ export interface MeshBuffer {
   numNodes: number; numHexes: number; numQuads: number; draft: boolean; revision: number;
   nodes: Float32Array; hexes: Uint32Array; hexBlock: Int32Array; quads: Uint32Array; quadHex: Uint32Array;
   bytes: number;
+  /** False when the request that fetched it built it (X-Femesh-Cached: 0). */
+  cached?: boolean;
 }
 
 function header(buf: ArrayBuffer, magic: string): Uint32Array {
@@ -139,6 +141,12 @@ export const session = { part: "" };
 const withPart = <T extends object>(o: T): T & { part?: string } => (session.part ? { ...o, part: session.part } : o);
 const q = (params: Record<string, string | number | boolean | undefined>) => query(withPart(params));
 
+/** A mesh's revision as a query value (none for a mesh of an unknown revision). */
+const rev = (r?: number) => (r !== undefined && Number.isInteger(r) && r >= 0 ? r : undefined);
+
+/** A 409: the build of that revision is no longer on the server (the page has moved on). */
+export const isStale = (e: unknown) => e instanceof ApiError && e.status === 409;
+
 export const api = {
   project: () => getJson<{ revision: number; file: string; root: string; project: any; description: any }>("/api/project"),
   edit: (edit: Record<string, unknown>, gesture?: string) =>
@@ -153,7 +161,9 @@ export const api = {
   async mesh(draft: boolean): Promise<MeshBuffer> {
     const r = await check(await fetch("/api/mesh" + q({ draft })));
     const rev = Number(r.headers.get("X-Femesh-Revision") ?? -1);
-    return parseMesh(await r.arrayBuffer(), rev);
+    const m = parseMesh(await r.arrayBuffer(), rev);
+    m.cached = r.headers.get("X-Femesh-Cached") !== "0";
+    return m;
   },
   /**
    * A build and its mesh buffer, asked for side by side: the server builds
@@ -168,22 +178,25 @@ export const api = {
       api.build(draft).then((b) => { buildMs = performance.now() - t0; return b; }),
       api.mesh(draft).then((m) => { meshMs = performance.now() - t0; return m; }),
     ]);
-    return { build, mesh, buildMs, meshMs };
+    // Built now when either request built it (the other then found it cached).
+    return { build: { ...build, cached: build.cached && mesh.cached !== false }, mesh, buildMs, meshMs };
   },
   async surface(part?: string): Promise<SurfaceBuffer | null> {
     const r = await fetch("/api/surface" + query({ part: part ?? session.part }));
     if (r.status === 404) return null;
     return parseSurface(await (await check(r)).arrayBuffer());
   },
-  async quality(metric: string, draft: boolean): Promise<QualityBuffer> {
-    const r = await check(await fetch("/api/quality" + q({ metric, draft })));
+  // `revision` (the X-Femesh-Revision of a mesh drawn): that build's values,
+  // from the server's cache only; a 409 when it is gone (a newer mesh follows).
+  async quality(metric: string, draft: boolean, revision?: number): Promise<QualityBuffer> {
+    const r = await check(await fetch("/api/quality" + q({ metric, draft, revision: rev(revision) })));
     return parseQuality(await r.arrayBuffer());
   },
-  qualitySummary: (draft: boolean) =>
-    getJson<{ part: string; draft: boolean; revision: number; quality: QualitySummary; metrics: string[] }>("/api/quality/summary" + q({ draft })),
+  qualitySummary: (draft: boolean, revision?: number) =>
+    getJson<{ part: string; draft: boolean; revision: number; quality: QualitySummary; metrics: string[] }>("/api/quality/summary" + q({ draft, revision: rev(revision) })),
   model: () => getJson<{ revision: number; model: ModelDef; parts: string[] }>("/api/model"),
   putModel: (model: unknown) => sendJson<Change>("PUT", "/api/model", model),
-  sets: (draft: boolean) => getOptional<SetsReply>("/api/sets" + q({ draft })),
+  sets: (draft: boolean, revision?: number) => getOptional<SetsReply>("/api/sets" + q({ draft, revision: rev(revision) })),
   materials: () => getOptional<{ part: string; materials: Record<string, unknown> | null }>("/api/materials" + q({})),
   putMaterials: (materials: Record<string, unknown> | null) =>
     sendJson<Change & { summary?: unknown }>("PUT", "/api/materials", withPart({ materials })),

@@ -65,6 +65,8 @@ export class App {
     const d: Blocks = { ...b.blocks, valid: b.valid, diagnostics: b.diagnostics };
     this.applyBlocks(d, b.revision);
     this.mesh = null;
+    const h = await api.history().catch(() => null);
+    if (h) this.noteStep(h.revision, h.cursor);
     this.signals.emit("history");
     const surface = await api.surface().catch(() => null);
     if (surface) this.surfaceView.set(surface);
@@ -120,8 +122,22 @@ export class App {
     this.viewer.requestRender();
   }
 
+  /** [server revision, history step] pairs seen, so that what the page shows is numbered as the History list is. */
+  private stepAt: [number, number][] = [];
+  noteStep(revision: number, cursor: number): void {
+    this.stepAt.push([revision, cursor]);
+    if (this.stepAt.length > 1000) this.stepAt.shift();
+  }
+  /** The history step of a server revision (a model change keeps the step), as words: "history step 3". */
+  stepName(revision: number): string {
+    let best: [number, number] | null = null;
+    for (const e of this.stepAt) if (e[0] <= revision && (!best || e[0] >= best[0])) best = e;
+    return best ? `history step ${best[1]}` : `revision ${revision}`;
+  }
+
   applyChange(c: Change): void {
     this.change = c;
+    this.noteStep(c.revision, c.cursor);
     this.applyBlocks(c.blocks, c.revision);
     const bad = c.diagnostics.filter((d) => d.severity === "error");
     const diag = document.getElementById("diagnostics");
@@ -256,12 +272,13 @@ export class App {
       const p = await api.blocks();
       if (this.busyEdits > 0 || this.dragging) return;
       this.applyBlocks(p.blocks, p.revision);
+      this.noteStep(p.revision, h.cursor);
       this.signals.emit("history");
       this.signals.emit("project");
       if (this.liveBuild && p.blocks.valid) this.builder.request(false);
       const el = document.getElementById("stale");
       if (el) {
-        el.textContent = `updated: the project was changed elsewhere (another tab?); now at revision ${p.revision}, history step ${h.cursor}`;
+        el.textContent = `updated: the project was changed elsewhere (another tab?); now at history step ${h.cursor}`;
         el.hidden = false;
         window.clearTimeout(this.staleTimer);
         this.staleTimer = window.setTimeout(() => { el.hidden = true; }, 6000);

@@ -148,6 +148,12 @@ export class MeshView {
     return [a[12 * i], a[12 * i + 1], a[12 * i + 2]];
   }
 
+  /** The drawn corners of faces i .. i + n - 1, 12 numbers each (test hook). */
+  facePositions(i: number, n = 1): number[] {
+    const p = (this.geometry.getAttribute("position") as THREE.BufferAttribute).array as Float32Array;
+    return Array.from(p.subarray(12 * i, 12 * (i + n)));
+  }
+
   bounds(): THREE.Box3 {
     const b = new THREE.Box3();
     const n = this.mesh?.nodes;

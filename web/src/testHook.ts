@@ -31,6 +31,7 @@ export function installTestHook(app: App, quality: QualityPanel, sets: SetsPanel
     exteriorFaces: () => app.blocksView.exteriorFaces.map((f) => ({ block: f.block, side: f.side, vertices: f.vertices })),
     /** Displayed face i: its hex and its colour (RGB bytes). */
     face: (i: number) => ({ hex: app.meshView.faceHex[i], color: app.meshView.faceColor(i) }),
+    facePositions: (i: number, n = 1) => app.meshView.facePositions(i, n),
     /** A hex whose centroid projects inside the canvas, facing the camera (for pixel checks). */
     hexCentroid: (h: number) => app.meshView.hexCentroid(h).toArray(),
     /** True when one of hex h's faces is drawn (not cut away, not filtered out). */

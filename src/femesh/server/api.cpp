@@ -7,9 +7,12 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <initializer_list>
 #include <new>
+#include <optional>
 #include <string_view>
+#include <system_error>
 
 #include "femesh/blocks/blocks_json.hpp"
 #include "femesh/core/error.hpp"
@@ -144,9 +147,13 @@ json build_json(const BuildOutcome& o) {
   return j;
 }
 
-void add_build_headers(ApiResponse& r, const SessionBuild& b) {
-  r.headers.emplace_back("X-Femesh-Revision", std::to_string(b.revision));
-  r.headers.emplace_back("X-Femesh-Draft", b.draft ? "1" : "0");
+// X-Femesh-Cached says whether this request found the build made: the page
+// asks for POST /api/build and GET /api/mesh side by side, and either may be
+// the one that builds (one build at a time; the other finds it cached).
+void add_build_headers(ApiResponse& r, const BuildOutcome& o) {
+  r.headers.emplace_back("X-Femesh-Revision", std::to_string(o.build->revision));
+  r.headers.emplace_back("X-Femesh-Draft", o.build->draft ? "1" : "0");
+  r.headers.emplace_back("X-Femesh-Cached", o.cached ? "1" : "0");
 }
 
 // ---- endpoints ---------------------------------------------------------------
@@ -261,15 +268,31 @@ ApiResponse post_build(EditorSession& s, const ApiRequest&, const json& body) {
       build_json(s.build({.part = body_string(body, "part"), .draft = body_bool(body, "draft")})));
 }
 
+// `revision=N`: the build made at revision N, from the cache only (409 when
+// it is gone): the page asks so for the values of the mesh it draws.
+std::optional<std::uint64_t> query_revision(const ApiRequest& r) {
+  const auto it = r.query.find("revision");
+  if (it == r.query.end()) return std::nullopt;
+  const std::string& v = it->second;
+  std::uint64_t n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (v.empty() || ec != std::errc{} || end != v.data() + v.size()) {
+    throw InputError("revision", "expected a revision number (0, 1, ...), not \"" + v + "\"");
+  }
+  return n;
+}
+
 BuildOutcome build_of_query(EditorSession& s, const ApiRequest& r) {
-  return s.build({.part = query_string(r, "part"), .draft = query_bool(r, "draft")});
+  const BuildRequest request{.part = query_string(r, "part"), .draft = query_bool(r, "draft")};
+  const std::optional<std::uint64_t> revision = query_revision(r);
+  return revision ? s.cached_build(request, *revision) : s.build(request);
 }
 
 ApiResponse get_mesh(EditorSession& s, const ApiRequest& r, const json&) {
-  check_query(r, {"part", "draft"});
+  check_query(r, {"part", "draft", "revision"});
   const BuildOutcome o = build_of_query(s, r);
   ApiResponse out = binary_response(o.build->mesh_buffer);
-  add_build_headers(out, *o.build);
+  add_build_headers(out, o);
   return out;
 }
 
@@ -281,7 +304,7 @@ const std::vector<double>& ct_array(const ElementCtValues& v, const std::string&
 }
 
 ApiResponse get_quality(EditorSession& s, const ApiRequest& r, const json&) {
-  check_query(r, {"metric", "part", "draft"});
+  check_query(r, {"metric", "part", "draft", "revision"});
   const std::string metric = query_string(r, "metric", "scaled_jacobian");
   const auto ct_at = std::find(kCtArrays.begin(), kCtArrays.end(), metric);
   if (ct_at == kCtArrays.end()) {
@@ -303,12 +326,12 @@ ApiResponse get_quality(EditorSession& s, const ApiRequest& r, const json&) {
     out = binary_response(encode_quality_buffer(ct_array(ct->result.values, metric),
                                                 static_cast<std::uint32_t>(index)));
   }
-  add_build_headers(out, *o.build);
+  add_build_headers(out, o);
   return out;
 }
 
 ApiResponse get_quality_summary(EditorSession& s, const ApiRequest& r, const json&) {
-  check_query(r, {"part", "draft"});
+  check_query(r, {"part", "draft", "revision"});
   const BuildOutcome o = build_of_query(s, r);
   json metrics = quality_array_names();
   if (!s.materials(o.build->part).second.is_null()) {
@@ -322,7 +345,7 @@ ApiResponse get_quality_summary(EditorSession& s, const ApiRequest& r, const jso
 }
 
 ApiResponse get_sets(EditorSession& s, const ApiRequest& r, const json&) {
-  check_query(r, {"part", "draft"});
+  check_query(r, {"part", "draft", "revision"});
   const BuildOutcome o = build_of_query(s, r);
   json j;
   s.inspect([&](const ProjectFile& p, const fs::path&, std::uint64_t) {
@@ -609,6 +632,8 @@ ApiResponse handle_api(EditorSession& session, const ApiRequest& request, const 
       throw InputError("body", request.method + " takes no body");
     }
     return route->handler(session, request, body);
+  } catch (const StaleBuild& e) {
+    return error_response(409, e.what());
   } catch (const InputError& e) {
     return error_response(400, e.what());
   } catch (const json::exception& e) {

@@ -67,6 +67,12 @@ class RecentCache {
     }
     return nullptr;
   }
+  template <class Pred>
+  std::shared_ptr<const Value> find_if(Pred pred) const {
+    for (const auto& e : entries_)
+      if (pred(*e.second)) return e.second;
+    return nullptr;
+  }
   void insert(Key key, std::shared_ptr<const Value> value) {
     entries_.insert(entries_.begin(), {std::move(key), std::move(value)});
     if (entries_.size() > capacity_) entries_.resize(capacity_);
@@ -319,6 +325,21 @@ std::shared_ptr<const ProjectSurface> EditorSession::surface(const std::string& 
   }
   PhaseLog log;
   return surface_of(one, project_path, log);
+}
+
+BuildOutcome EditorSession::cached_build(const BuildRequest& request, std::uint64_t revision) {
+  std::string name;
+  {
+    std::lock_guard lock(mutex_);
+    name = project_.part(part_index(project_, request.part)).name;
+  }
+  std::lock_guard build_lock(build_mutex_);
+  auto same = [&](const SessionBuild& b) {
+    return b.revision == revision && b.part == name && b.draft == request.draft;
+  };
+  if (auto b = caches_->builds.find_if(same)) return {b, true};
+  throw StaleBuild(fmt::format("revision {}: its {} build of part '{}' is no longer cached",
+                               revision, request.draft ? "draft" : "full", name));
 }
 
 BuildOutcome EditorSession::build(const BuildRequest& request) {

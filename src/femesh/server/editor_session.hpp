@@ -49,6 +49,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,12 @@ struct SessionChange {
 struct BuildRequest {
   std::string part;    // "" = the first part
   bool draft = false;  // skip optimization
+};
+
+// No cached build of the revision asked for (it was evicted, or never made).
+class StaleBuild : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // A finished build of one part, shared (immutable) between requests.
@@ -173,6 +180,12 @@ class EditorSession {
   std::filesystem::path save_copy(const std::string& relative) const;
 
   BuildOutcome build(const BuildRequest& request = {});
+  // The part's draft or full build made at `revision` (SessionBuild::revision:
+  // the mesh buffer's X-Femesh-Revision), from the cache only: what the page asks for
+  // the mesh it draws (its quality values), so that an edit made meanwhile
+  // neither gives another mesh's values nor starts a build. Throws
+  // StaleBuild when none is cached.
+  BuildOutcome cached_build(const BuildRequest& request, std::uint64_t revision);
   BuildStatus build_status() const;
 
   // The part's surface as meshed (scaled); null if the part has none.

@@ -17,7 +17,7 @@ export class BuildPanel {
       const b = app.lastBuild, m = app.mesh;
       if (!m) return;
       const phases = b ? Object.entries(b.phases).sort((x, y) => y[1] - x[1]).slice(0, 3).map(([k, v]) => `${k} ${v.toFixed(2)} s`).join(", ") : "";
-      q(".b-info").textContent = `${m.draft ? "draft" : "full"} mesh of revision ${m.revision}: ${m.numHexes} hexes, ${m.numNodes} nodes` +
+      q(".b-info").textContent = `${m.draft ? "draft" : "full"} mesh of ${app.stepName(m.revision)}: ${m.numHexes} hexes, ${m.numNodes} nodes` +
         (b ? `; ${b.cached ? "cached" : `built in ${b.seconds.toFixed(2)} s (${phases})`}; min scaled Jacobian ${b.quality.metrics.scaled_jacobian?.min.toFixed(3)}` : "");
     });
   }

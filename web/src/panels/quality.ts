@@ -6,7 +6,7 @@
 // summary line are always of the mesh on screen. The colour range is by
 // default the metric's acceptable range (Verdict's), else the values' range
 // (auto) or one typed in (manual).
-import { api, type QualitySummary } from "../api";
+import { api, isStale, type QualitySummary } from "../api";
 import type { App } from "../app";
 import { colorsFor, defined, drawHistogram, drawLegend, valueRange } from "../colormap";
 import type { Input } from "../input";
@@ -105,7 +105,7 @@ export class QualityPanel {
 
   async refreshMetrics(): Promise<void> {
     if (!this.app.mesh) return;
-    const s = await api.qualitySummary(this.app.mesh.draft);
+    const s = await api.qualitySummary(this.app.mesh.draft, this.app.mesh.revision);
     if (s.metrics.join() === this.metrics.join()) return;
     this.metrics = s.metrics;
     const sel = this.q<HTMLSelectElement>(".q-metric");
@@ -115,7 +115,10 @@ export class QualityPanel {
   }
 
   private async onMesh(): Promise<void> {
-    try { await this.refreshMetrics(); } catch (e) { this.app.status(`quality: ${(e as Error).message}`, "error"); }
+    try { await this.refreshMetrics(); } catch (e) {
+      if (isStale(e)) return; // a newer mesh is drawn or on its way: its own load follows
+      this.app.status(`quality: ${(e as Error).message}`, "error");
+    }
     const b = this.app.meshView.bounds();
     this.bounds = b;
     this.syncWidget();
@@ -134,13 +137,17 @@ export class QualityPanel {
     this.valuesOf = null;
     this.worstList(); // never a list of another mesh, even for the time of a request
     try {
-      const [q, s] = await Promise.all([api.quality(this.metric, m.draft), api.qualitySummary(m.draft)]);
+      // Of the mesh drawn (its revision), never of a structure edited since.
+      const [q, s] = await Promise.all([api.quality(this.metric, m.draft, m.revision), api.qualitySummary(m.draft, m.revision)]);
       if (ticket !== this.loadTicket || this.app.mesh !== m) return;
       if (q.values.length !== m.numHexes) throw new Error(`${q.values.length} values for ${m.numHexes} hexes`);
       this.values = q.values;
       this.valuesOf = m;
       this.summary = s.quality;
-    } catch (e) { this.app.status(`quality ${this.metric}: ${(e as Error).message}`, "error"); return; }
+    } catch (e) {
+      if (!isStale(e)) this.app.status(`quality ${this.metric}: ${(e as Error).message}`, "error");
+      return;
+    }
     this.recolour();
     this.worstList();
     this.summaryLine(m.draft, m.revision);
@@ -185,7 +192,7 @@ export class QualityPanel {
     const s = this.summary, ms = s?.metrics[this.metric];
     const acc = this.acceptable;
     el.classList.toggle("draft", draft);
-    el.textContent = !s ? "" : `${draft ? "DRAFT mesh (not optimized; the full build follows)" : "full mesh"} of revision ${revision}: ` +
+    el.textContent = !s ? "" : `${draft ? "DRAFT mesh (not optimized; the full build follows)" : "full mesh"} of ${this.app.stepName(revision)}: ` +
       `${s.num_hexes} elements` + (ms ? `; ${this.metric} ${fmt(ms.min)} – ${fmt(ms.max)}` : "") +
       (ms && acc ? `; ${ms.num_outside_acceptable} outside the acceptable ${fmt(acc[0])} – ${fmt(acc[1])}` : "") +
       (s.num_invalid ? `; ${s.num_invalid} invalid` : "");

@@ -4,7 +4,7 @@
 // current mesh by the server); without that endpoint, box / ids / nearest
 // rules are evaluated here and other rules are listed without nodes.
 import * as THREE from "three";
-import { api, session, type MeshBuffer, type ModelDef, type NodeSetDef, type SetsReply, type Vec3 } from "../api";
+import { api, isStale, session, type MeshBuffer, type ModelDef, type NodeSetDef, type SetsReply, type Vec3 } from "../api";
 import type { App } from "../app";
 import { surfaceNodes } from "../meshTopology";
 import { ModelGlyphs } from "../modelGlyphs";
@@ -218,7 +218,7 @@ export class SetsPanel {
       notes.push(`${s.name}: ${s.ids.length} ids re-mapped, ${moved} of ${r.ids.length} nodes moved (up to ${maxDistance.toFixed(3)})`);
     }
     if (notes.length) {
-      const text = `explicit ids after the edit (revision ${to.revision}): ${notes.join("; ")}`;
+      const text = `explicit ids after the edit (${this.app.stepName(to.revision)}): ${notes.join("; ")}`;
       (this.root.querySelector(".ids-note") as HTMLElement).textContent = text;
       this.app.status(text, notes.some((n) => n.includes("refused")) ? "error" : "info");
     }
@@ -237,11 +237,12 @@ export class SetsPanel {
     try {
       if (fetchModel || !this.model) this.model = (await api.model()).model;
       if (this.serverSets && this.app.mesh && (this.model.node_sets.length || (this.model.surfaces ?? []).length)) {
-        const r = await api.sets(this.app.mesh.draft);
+        const r = await api.sets(this.app.mesh.draft, this.app.mesh.revision);
         if (r === null) this.serverSets = false;
         this.evaluated = r;
       } else this.evaluated = null;
     } catch (e) {
+      if (isStale(e)) return; // the mesh drawn was replaced: the new one's refresh follows
       this.app.status(`sets: ${(e as Error).message}`, "error");
     }
     if (ticket !== this.refreshing) return;
@@ -526,7 +527,7 @@ export class SetsPanel {
     const r = this.remaps.get(name);
     const base = `<span class="badge" title="explicit node numbers: after an edit that changes the mesh they are re-mapped to the nodes nearest their old positions, or refused">explicit ids</span>`;
     if (!r) return base;
-    if (r.refused) return `${base} <span class="badge refused" title="the mesh changed too much: redefine this set">refused at revision ${r.revision}</span>`;
+    if (r.refused) return `${base} <span class="badge refused" title="the mesh changed too much: redefine this set">refused at ${this.app.stepName(r.revision)}</span>`;
     return `${base} <span class="badge remapped" title="re-mapped to the nearest nodes of their old positions">re-mapped: ${r.moved} of ${r.count} moved</span>`;
   }
 
