@@ -134,22 +134,24 @@ std::string boundary_layer_line(const BoundaryLayerReport& r) {
   return out;
 }
 
-std::string fallback_line(const FallbackReport& f) {
+namespace {
+// "3 invalid, worst scaled Jacobian 0.012: meshed again with WHAT: ..."
+std::string trial_line(const VariantTrial& f, std::string_view what) {
   if (!f.ran) return "";
   return fmt::format(
-      "{} invalid, worst scaled Jacobian {:.3f}: meshed again with the surface quads' worst "
-      "angles opened first: {} invalid, worst {:.3f} ({})\n",
-      f.invalid_first, f.min_first, f.invalid_after, f.min_after,
-      f.kept ? "kept" : "not kept: the first is the result");
+      "{} invalid, worst scaled Jacobian {:.3f}: meshed again with {}: {} invalid, worst {:.3f} "
+      "({})\n",
+      f.first.invalid, f.first.min_scaled_jacobian, what, f.after.invalid,
+      f.after.min_scaled_jacobian, f.kept ? "kept" : "not kept: the first is the result");
+}
+}  // namespace
+
+std::string fallback_line(const FallbackReport& f) {
+  return trial_line(f, "the surface quads' worst angles opened first");
 }
 
 std::string interior_fallback_line(const InteriorFallbackReport& f) {
-  if (!f.ran) return "";
-  return fmt::format(
-      "{} invalid, worst scaled Jacobian {:.3f}: meshed again with the {} interior: {} invalid, "
-      "worst {:.3f} ({})\n",
-      f.invalid_first, f.min_first, interior_method_name(f.interior), f.invalid_after, f.min_after,
-      f.kept ? "kept" : "not kept: the first is the result");
+  return trial_line(f, fmt::format("the {} interior", interior_method_name(f.interior)));
 }
 
 }  // namespace femesh::cli

@@ -98,19 +98,20 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   // The fallback runs only where the first build leaves hexes invalid, and
   // is kept only if it leaves none.
   if (c.by_fallback) EXPECT_EQ(r.fallback.kept, *c.by_fallback);
-  if (r.fallback.kept) EXPECT_GT(r.fallback.invalid_first, 0);
-  if (r.fallback.ran && !r.fallback.kept) EXPECT_EQ(invalid, r.fallback.invalid_first);
-  if (!r.fallback.ran) EXPECT_EQ(r.fallback.invalid_first, 0);
+  if (r.fallback.kept) EXPECT_GT(r.fallback.first.invalid, 0);
+  if (r.fallback.ran && !r.fallback.kept) EXPECT_EQ(invalid, r.fallback.first.invalid);
+  if (!r.fallback.ran) EXPECT_EQ(r.fallback.first.invalid, 0);
   // The other interior runs only where the result is invalid or poor, and
   // is kept only if better; either way the result is the better of the two.
   if (c.by_interior_fallback) EXPECT_EQ(r.interior_fallback.kept, *c.by_interior_fallback);
   if (r.interior_fallback.ran) {
-    EXPECT_TRUE(r.interior_fallback.invalid_first > 0 || r.interior_fallback.min_first < 0.1);
+    EXPECT_TRUE(r.interior_fallback.first.invalid > 0 ||
+                r.interior_fallback.first.min_scaled_jacobian < 0.1);
     const auto& f = r.interior_fallback;
-    EXPECT_EQ(r.summary.num_invalid, f.kept ? f.invalid_after : f.invalid_first);
+    EXPECT_EQ(r.summary.num_invalid, f.kept ? f.after.invalid : f.first.invalid);
     // (Verdict's also looks at the centre: at most the corners' minimum.)
     EXPECT_LE(r.summary[HexMetric::scaled_jacobian].min,
-              (f.kept ? f.min_after : f.min_first) + 1e-12);
+              (f.kept ? f.after : f.first).min_scaled_jacobian + 1e-12);
   }
   if (c.max_invalid == 0) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, 0.0);
   EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);

@@ -24,8 +24,8 @@ TEST(VariantAcceptance, TheFallbackDecidesWithTheReportedFigures) {
   const MeshSurfaceResult r = mesh_surface(surface, options, log);
   const InteriorFallbackReport& f = r.interior_fallback;
   ASSERT_TRUE(f.ran);
-  const VariantScore first{f.invalid_first, f.min_first, f.volume_error_first};
-  const VariantScore after{f.invalid_after, f.min_after, f.volume_error_after};
+  const VariantScore& first = f.first;
+  const VariantScore& after = f.after;
   EXPECT_EQ(f.kept, better_variant(after, first));
   const VariantScore& result = f.kept ? after : first;
   // The report is the kept variant's, figure for figure.

@@ -111,13 +111,13 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   const std::int64_t layer =
       surface != nullptr && options.boundary_layer ? num_boundary_quads(structure) : 0;
   if (blocks + layer > options.max_hexes) {
-    throw InputError(
-        "seeds", fmt::format("the mesh would have {} hexes ({} in the blocks, {} in the "
-                             "boundary layer), over the limit of {} (about {:.1f} GB of "
-                             "memory); coarsen the seeds (femesh mesh and project new also "
-                             "take --max-elements)",
-                             blocks + layer, blocks, layer, options.max_hexes,
-                             static_cast<double>(blocks + layer) * 250e-9));
+    throw InputError("seeds",
+                     fmt::format("the mesh would have {} hexes ({} in the blocks, {} in the "
+                                 "boundary layer), over the limit of {} (about {:.1f} GB of "
+                                 "memory); coarsen the seeds (femesh mesh and project new also "
+                                 "take --max-elements)",
+                                 blocks + layer, blocks, layer, options.max_hexes,
+                                 static_cast<double>(blocks + layer) * 250e-9));
   }
   MeshingResult r = mesh_attempt(structure, surface, options, log);
   // Hexes left invalid stand, as a rule, on surface quads that projection
@@ -146,14 +146,7 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
     again.mesh.surface_quads = options.fallback_surface_quads;
     MeshingResult second = mesh_attempt(structure, surface, again, log);
     const VariantScore second_score = measure(second, target_volume, log);
-    FallbackReport fallback{.ran = true,
-                            .invalid_first = score.invalid,
-                            .min_first = score.min_scaled_jacobian,
-                            .volume_error_first = score.volume_error,
-                            .invalid_after = second_score.invalid,
-                            .min_after = second_score.min_scaled_jacobian,
-                            .volume_error_after = second_score.volume_error,
-                            .kept = better_variant(second_score, score)};
+    const FallbackReport fallback = judge_variant(score, second_score);
     if (fallback.kept) {
       r = std::move(second);
       score = second_score;
@@ -168,15 +161,8 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
                                      : InteriorMethod::elliptic;
     MeshingResult other = mesh_attempt(structure, surface, again, log);
     const VariantScore other_score = measure(other, target_volume, log);
-    InteriorFallbackReport f{.ran = true,
-                             .interior = again.mesh.interior_method,
-                             .invalid_first = score.invalid,
-                             .min_first = score.min_scaled_jacobian,
-                             .volume_error_first = score.volume_error,
-                             .invalid_after = other_score.invalid,
-                             .min_after = other_score.min_scaled_jacobian,
-                             .volume_error_after = other_score.volume_error,
-                             .kept = better_variant(other_score, score)};
+    InteriorFallbackReport f{judge_variant(score, other_score)};
+    f.interior = again.mesh.interior_method;
     if (f.kept) {
       const FallbackReport first_fallback = r.fallback;
       r = std::move(other);

@@ -52,6 +52,7 @@
 #include "femesh/mesh/restore_validity.hpp"
 #include "femesh/mesh/untangle_hexes.hpp"
 #include "femesh/quality/hex_quality.hpp"
+#include "femesh/quality/variant_score.hpp"
 
 namespace femesh {
 
@@ -133,28 +134,11 @@ struct MeshingOptions {
 // The second pass of MeshingOptions::fallback_surface_quads, if it ran.
 // Every figure is the one the acceptance rule judged (variant_score.hpp),
 // from the same quality the report is made of.
-struct FallbackReport {
-  bool ran = false;
-  Index invalid_first = 0;  // invalid hexes the first pass left
-  double min_first = 0;     // ... its minimum scaled Jacobian, volume error
-  double volume_error_first = 0;
-  Index invalid_after = 0;  // ... and the second's
-  double min_after = 0;
-  double volume_error_after = 0;
-  bool kept = false;  // the second is the result (better)
-};
+using FallbackReport = VariantTrial;
 
 // The pass of MeshingOptions::fallback_interior, if it ran.
-struct InteriorFallbackReport {
-  bool ran = false;
+struct InteriorFallbackReport : VariantTrial {
   InteriorMethod interior = InteriorMethod::harmonic;  // the one it tried
-  Index invalid_first = 0;  // the result before it: invalid hexes, minimum,
-  double min_first = 0;     // volume error (the figures the rule judged)
-  double volume_error_first = 0;
-  Index invalid_after = 0;  // ... and its own
-  double min_after = 0;
-  double volume_error_after = 0;
-  bool kept = false;  // it is the result (better)
 };
 
 struct MeshingResult : MultiblockMesh {

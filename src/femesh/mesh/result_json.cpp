@@ -152,27 +152,21 @@ nlohmann::json result_json(const MeshSurfaceResult& r) {
   return j;
 }
 
-nlohmann::json to_json(const FallbackReport& f) {
+nlohmann::json to_json(const VariantTrial& f) {
   return {{"ran", f.ran},
-          {"invalid_first", f.invalid_first},
-          {"min_scaled_jacobian_first", f.min_first},
-          {"volume_error_first", f.volume_error_first},
-          {"invalid_after", f.invalid_after},
-          {"min_scaled_jacobian_after", f.min_after},
-          {"volume_error_after", f.volume_error_after},
+          {"invalid_first", f.first.invalid},
+          {"min_scaled_jacobian_first", f.first.min_scaled_jacobian},
+          {"volume_error_first", f.first.volume_error},
+          {"invalid_after", f.after.invalid},
+          {"min_scaled_jacobian_after", f.after.min_scaled_jacobian},
+          {"volume_error_after", f.after.volume_error},
           {"kept", f.kept}};
 }
 
 nlohmann::json to_json(const InteriorFallbackReport& f) {
-  return {{"ran", f.ran},
-          {"interior", interior_method_name(f.interior)},
-          {"invalid_first", f.invalid_first},
-          {"min_scaled_jacobian_first", f.min_first},
-          {"volume_error_first", f.volume_error_first},
-          {"invalid_after", f.invalid_after},
-          {"min_scaled_jacobian_after", f.min_after},
-          {"volume_error_after", f.volume_error_after},
-          {"kept", f.kept}};
+  nlohmann::json j = to_json(static_cast<const VariantTrial&>(f));
+  j["interior"] = interior_method_name(f.interior);
+  return j;
 }
 
 nlohmann::json meshing_json(const MeshingResult& r) {

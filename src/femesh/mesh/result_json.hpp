@@ -22,7 +22,7 @@ nlohmann::json to_json(const OptimizeReport& o);
 nlohmann::json to_json(const OptimizeSummary& o);
 nlohmann::json to_json(const RestoreValidityReport& r);
 nlohmann::json to_json(const BoundaryLayerReport& r);
-nlohmann::json to_json(const FallbackReport& f);
+nlohmann::json to_json(const VariantTrial& f);  // FallbackReport too
 nlohmann::json to_json(const InteriorFallbackReport& f);
 
 // The stages' reports of mesh_block_structure, as keys of one object:

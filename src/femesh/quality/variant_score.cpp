@@ -14,6 +14,13 @@ bool better_variant(const VariantScore& candidate, const VariantScore& incumbent
   return candidate.volume_error < incumbent.volume_error;
 }
 
+VariantTrial judge_variant(const VariantScore& incumbent, const VariantScore& candidate) {
+  return {.ran = true,
+          .first = incumbent,
+          .after = candidate,
+          .kept = better_variant(candidate, incumbent)};
+}
+
 double total_volume(const HexQuality& quality) {
   double v = 0.0;
   for (double x : quality[HexMetric::volume])

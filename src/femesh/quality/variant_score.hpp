@@ -31,6 +31,18 @@ struct VariantScore {
 // True if candidate is strictly better than incumbent by the rule above.
 bool better_variant(const VariantScore& candidate, const VariantScore& incumbent);
 
+// One retry judged by the rule: the incumbent's figures, the variant's, and
+// whether the variant is the result. Every fallback reports one of these.
+struct VariantTrial {
+  bool ran = false;
+  VariantScore first;  // the result before the retry
+  VariantScore after;  // the retry's own
+  bool kept = false;   // the retry is the result (better_variant)
+};
+
+// The trial of candidate against incumbent (ran = true).
+VariantTrial judge_variant(const VariantScore& incumbent, const VariantScore& candidate);
+
 // The score of a mesh from its quality and summary. target_volume <= 0: no
 // volume error (0).
 VariantScore score_quality(const HexQuality& quality, const QualitySummary& summary,
