@@ -7,6 +7,7 @@ femesh_add_test_exe(test_io
   project_v2_test.cpp
   read_hex_mesh_test.cpp
   read_inp_test.cpp
+  read_vtu_appended_test.cpp
   write_feb_test.cpp
   write_inp_model_test.cpp
   write_inp_test.cpp

@@ -6,6 +6,8 @@ femesh_layer(io
   read_hex_mesh.cpp
   read_inp.cpp
   read_vtk_hex_mesh.cpp
+  read_vtu_appended.cpp
+  vtu_appended_layout.cpp
   text_chunks.cpp
   write_feb.cpp
   write_inp.cpp

@@ -16,31 +16,17 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "femesh/core/check_legacy_vtk.hpp"
 #include "femesh/core/error.hpp"
 #include "femesh/core/vtk_messages.hpp"
+#include "femesh/io/read_vtu_appended.hpp"
+#include "femesh/io/vtk_hex_cells.hpp"
 
 namespace femesh {
 namespace {
-
-// The 8 corners of a VTK cell of this type in VTK_HEXAHEDRON order, or null.
-const int* hex_corner_order(int cell_type) {
-  static constexpr int kHex[8] = {0, 1, 2, 3, 4, 5, 6, 7};
-  static constexpr int kVoxel[8] = {0, 1, 3, 2, 4, 5, 7, 6};
-  switch (cell_type) {
-    case VTK_HEXAHEDRON:
-    case VTK_QUADRATIC_HEXAHEDRON:
-    case VTK_TRIQUADRATIC_HEXAHEDRON:
-    case VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON:
-      return kHex;
-    case VTK_VOXEL:
-      return kVoxel;
-    default:
-      return nullptr;
-  }
-}
 
 // A warning that says "error" means the data was not read as declared: VtkMessages
 // counts it as an error.
@@ -84,6 +70,10 @@ vtkSmartPointer<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path
 
 HexMeshReadResult read_vtk_hex_mesh(const std::filesystem::path& path, VtkFileKind kind) {
   const std::string where = path.string();
+  if (kind == VtkFileKind::xml) {
+    // femesh's own layout without VTK's per-cell objects; any other to VTK.
+    if (std::optional<HexMeshReadResult> fast = read_vtu_appended(path)) return std::move(*fast);
+  }
   const vtkSmartPointer<vtkUnstructuredGrid> grid = read_grid(path, kind);
   if (grid == nullptr) throw InputError(where, "VTK read no unstructured grid");
 
@@ -117,7 +107,7 @@ HexMeshReadResult read_vtk_hex_mesh(const std::filesystem::path& path, VtkFileKi
   mesh.hexes.reserve(static_cast<size_t>(num_cells));
   hex_cell.reserve(static_cast<size_t>(num_cells));
   for (vtkIdType c = 0; c < num_cells; ++c) {
-    const int* order = hex_corner_order(grid->GetCellType(c));
+    const int* order = vtk_hex_corner_order(grid->GetCellType(c));
     vtkIdType npts = 0;
     const vtkIdType* pts = nullptr;
     if (order != nullptr) grid->GetCellPoints(c, npts, pts);
