@@ -71,3 +71,8 @@ add_test(NAME Cli.Stages
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stages_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.Stages PROPERTIES TIMEOUT 600)
+
+add_test(NAME Cli.QualityVsVtk
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/quality_vs_vtk_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
+set_tests_properties(Cli.QualityVsVtk PROPERTIES TIMEOUT 600)

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <sstream>
 
@@ -112,6 +113,72 @@ TEST(QualityHistogram, SingleValueAndEmpty) {
   EXPECT_TRUE(make_histogram(std::vector<double>{}).counts.empty());
   const nlohmann::json j = to_json(one);
   EXPECT_EQ(j["counts"], nlohmann::json::array({3}));
+}
+
+// The definition the histogram follows, written out plainly: the defined
+// values copied, quartiles by nth_element, Tukey's fences, Rice's bins.
+Histogram reference_histogram(const std::vector<double>& values) {
+  Histogram h;
+  std::vector<double> v;
+  for (double x : values) {
+    if (std::abs(x) < verdict::kUndefined) {
+      v.push_back(x);
+    } else {
+      ++h.num_undefined;
+    }
+  }
+  double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
+  const size_t n = v.size();
+  auto at = [&](size_t rank) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(rank), v.end());
+    return v[rank];
+  };
+  const double q1 = at((n - 1) / 4), q3 = at(3 * (n - 1) / 4);
+  if (q3 > q1) {
+    lo = std::max(lo, q1 - 3 * (q3 - q1));
+    hi = std::min(hi, q3 + 3 * (q3 - q1));
+  }
+  const int bins = std::clamp(static_cast<int>(std::ceil(2.0 * std::cbrt(double(n)))), 1, 40);
+  h.lo = lo;
+  h.hi = hi;
+  h.counts.assign(static_cast<size_t>(bins), 0);
+  for (double x : v) {
+    if (x < lo) {
+      ++h.num_below;
+    } else if (x > hi) {
+      ++h.num_above;
+    } else {
+      ++h.counts[static_cast<size_t>(
+          std::min(bins - 1, static_cast<int>((x - lo) * (bins / (hi - lo)))))];
+    }
+  }
+  return h;
+}
+
+// Large samples where selecting the quartiles by buckets is hard: heavy
+// tails (almost every value in the first bucket), many exact ties, values
+// within a few ulps, undefined values mixed in. Every field is as defined.
+TEST(QualityHistogram, QuartilesBySelectionAreTheDefinitionsOnHardSamples) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<double>> samples(5);
+  for (int i = 0; i < 300000; ++i) {
+    const double u = unit(rng);
+    samples[0].push_back(1.0 / (1e-6 + u * u * u));                   // heavy tail up to 1e6
+    samples[1].push_back(std::floor(u * 7) / 7);                      // 7 values, many ties
+    samples[2].push_back(1.0 + std::ldexp(std::floor(u * 64), -52));  // 64 neighbouring doubles
+    samples[3].push_back(u < 0.1 ? verdict::kUndefined : u - 0.5);
+    samples[4].push_back(i % 1000 == 0 ? -1e29 : std::sin(i * 0.001));  // far outliers below
+  }
+  for (size_t s = 0; s < samples.size(); ++s) {
+    const Histogram got = make_histogram(samples[s]), want = reference_histogram(samples[s]);
+    EXPECT_EQ(got.lo, want.lo) << "sample " << s;
+    EXPECT_EQ(got.hi, want.hi) << "sample " << s;
+    EXPECT_EQ(got.counts, want.counts) << "sample " << s;
+    EXPECT_EQ(got.num_below, want.num_below) << "sample " << s;
+    EXPECT_EQ(got.num_above, want.num_above) << "sample " << s;
+    EXPECT_EQ(got.num_undefined, want.num_undefined) << "sample " << s;
+  }
 }
 
 TEST(QualityFormat, NumbersAndRanges) {

@@ -12,7 +12,8 @@
 //     when every value is the same;
 //   * Verdict's undefined values (1e30) and NaNs are counted in num_undefined,
 //     never binned: a bar at 1e30 would flatten the rest.
-// Input: #H values. Cost: O(#H) (two nth_element on a copy).
+// Input: #H values. Cost: O(#H): a few passes that only read the values (the
+// quartiles by selection on buckets), no copy of them.
 #pragma once
 
 #include <nlohmann/json.hpp>
