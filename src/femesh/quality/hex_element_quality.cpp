@@ -175,6 +175,19 @@ PrincipalAxes principal_axes(const HexCorners& p) {
 
 }  // namespace
 
+HexSizeMetrics hex_size_metrics(double corner_det_sum, double shape, double shear,
+                                double reference_volume) {
+  // Verdict's D = sum alpha_i / (8 Vbar), then min(D, 1/D)^2.
+  double relative_size = 0.0;
+  if (reference_volume >= kMin && corner_det_sum > kMin) {
+    const double d = corner_det_sum / (8.0 * reference_volume);
+    const double tau = std::min(d, 1.0 / d);
+    relative_size = tau * tau;
+  }
+  return {clamp_verdict(relative_size), clamp_verdict(relative_size * shape),
+          clamp_verdict(relative_size * shear)};
+}
+
 double hex_verdict_volume(const HexCorners& x) {
   const PrincipalAxes a = principal_axes(x);
   return clamp_verdict(a.x1.dot(a.x2.cross(a.x3)) / 64.0);
@@ -279,16 +292,11 @@ HexElementQuality hex_element_quality(const HexCorners& x, double reference_volu
   set(HexMetric::shape, shape);
   set(HexMetric::shear, shear);
 
-  // Size: Verdict's D = sum alpha_i / (8 Vbar), then min(D, 1/D)^2.
-  double relative_size = 0.0;
-  if (reference_volume >= kMin && det_sum > kMin) {
-    const double d = det_sum / (8.0 * reference_volume);
-    const double tau = std::min(d, 1.0 / d);
-    relative_size = tau * tau;
-  }
-  set(HexMetric::relative_size_squared, relative_size);
-  set(HexMetric::shape_and_size, relative_size * shape);
-  set(HexMetric::shear_and_size, relative_size * shear);
+  q.corner_det_sum = det_sum;
+  const HexSizeMetrics size = hex_size_metrics(det_sum, shape, shear, reference_volume);
+  q.values[index_of(HexMetric::relative_size_squared)] = size.relative_size_squared;
+  q.values[index_of(HexMetric::shape_and_size)] = size.shape_and_size;
+  q.values[index_of(HexMetric::shear_and_size)] = size.shear_and_size;
 
   // Principal axes: max edge ratio, skew, taper.
   const double l1 = axes.x1.norm(), l2 = axes.x2.norm(), l3 = axes.x3.norm();

@@ -57,11 +57,22 @@ struct HexElementQuality {
   std::array<double, kHexMetrics.size()> values;  // by index_of(HexMetric)
   double min_corner_det;
   double min_jacobian_bound;
+  double corner_det_sum;  // alpha_0 + ... + alpha_7: what the size metrics measure
 
   double operator[](HexMetric m) const { return values[index_of(m)]; }
 };
 
 HexElementQuality hex_element_quality(const HexCorners& x, double reference_volume);
+
+// The three size metrics from the corner determinants' sum, shape and shear
+// (the element's own values) and the reference volume, as hex_element_quality
+// computes them: for a mesh whose reference is its mean volume, which is
+// known only once every element has been measured.
+struct HexSizeMetrics {
+  double relative_size_squared, shape_and_size, shear_and_size;
+};
+HexSizeMetrics hex_size_metrics(double corner_det_sum, double shape, double shear,
+                                double reference_volume);
 
 // Verdict's volume alone (alpha_8 / 64, the centre determinant), which the
 // mean volume of a mesh, the reference of the size metrics, is made of.

@@ -88,27 +88,18 @@ HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector
     }
   });
 
-  if (options.reference_volume) {
-    q.reference_volume = *options.reference_volume;
-  } else {
-    // vtkMeshQuality's average hex size: the mean of Verdict's volumes, summed
-    // in hex order so that the result does not depend on the thread count.
-    std::vector<double>& volume = q.values[index_of(HexMetric::volume)];
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, kGrain),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        for (size_t h = range.begin(); h != range.end(); ++h) {
-                          volume[h] = hex_verdict_volume(corners_of(nodes, hexes[h]));
-                        }
-                      });
-    double sum = 0.0;
-    for (double v : volume) sum += v;
-    q.reference_volume = num_hexes > 0 ? sum / static_cast<double>(num_hexes) : 0.0;
-  }
-
+  // With the mesh's own mean volume as the reference (vtkMeshQuality's
+  // choice), the size metrics wait for every volume: one pass measures all
+  // the rest and keeps each hex's corner determinant sum where its relative
+  // size goes, a second pass over those arrays (not the corners) finishes.
+  // Why not a pass of volumes first: it gathered every hex's corners twice.
+  const bool mean_reference = !options.reference_volume;
+  q.reference_volume = mean_reference ? 0.0 : *options.reference_volume;
   std::array<double*, kHexMetrics.size()> out;
   for (size_t m = 0; m < out.size(); ++m) out[m] = q.values[m].data();
   double* min_corner_det = q.min_corner_det.data();
   double* min_jacobian_bound = q.min_jacobian_bound.data();
+  double* corner_det_sum = out[index_of(HexMetric::relative_size_squared)];
   const double reference_volume = q.reference_volume;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, kGrain),
                     [&](const tbb::blocked_range<size_t>& range) {
@@ -118,8 +109,31 @@ HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector
                         for (size_t m = 0; m < out.size(); ++m) out[m][h] = e.values[m];
                         min_corner_det[h] = e.min_corner_det;
                         min_jacobian_bound[h] = e.min_jacobian_bound;
+                        if (mean_reference) corner_det_sum[h] = e.corner_det_sum;
                       }
                     });
+  if (mean_reference) {
+    // The mean of Verdict's volumes, summed in hex order so that the result
+    // does not depend on the thread count.
+    double sum = 0.0;
+    for (double v : q.values[index_of(HexMetric::volume)]) sum += v;
+    q.reference_volume = num_hexes > 0 ? sum / static_cast<double>(num_hexes) : 0.0;
+    double* shape_and_size = out[index_of(HexMetric::shape_and_size)];
+    double* shear_and_size = out[index_of(HexMetric::shear_and_size)];
+    const double* shape = out[index_of(HexMetric::shape)];
+    const double* shear = out[index_of(HexMetric::shear)];
+    const double mean_volume = q.reference_volume;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, 8 * kGrain),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        for (size_t h = range.begin(); h != range.end(); ++h) {
+                          const HexSizeMetrics s =
+                              hex_size_metrics(corner_det_sum[h], shape[h], shear[h], mean_volume);
+                          corner_det_sum[h] = s.relative_size_squared;
+                          shape_and_size[h] = s.shape_and_size;
+                          shear_and_size[h] = s.shear_and_size;
+                        }
+                      });
+  }
   return q;
 }
 
