@@ -3,9 +3,11 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -244,7 +246,16 @@ std::optional<HexMeshReadResult> read_vtu_appended(const std::filesystem::path& 
   HexMesh& mesh = r.mesh;
   mesh.nodes.resize(static_cast<size_t>(num_points));
   if (layout.points.type == VtuScalar::float64) {
-    f.read(mesh.nodes.data(), mesh.nodes.size() * sizeof(Vec3), *points_at);
+    // In chunks on every core: the kernel's copy from the page cache is most
+    // of the read.
+    auto* into = reinterpret_cast<char*>(mesh.nodes.data());
+    const std::uint64_t num_bytes = mesh.nodes.size() * sizeof(Vec3);
+    tbb::parallel_for(
+        std::uint64_t{0}, (num_bytes + kChunkBytes - 1) / kChunkBytes, [&](std::uint64_t chunk) {
+          const std::uint64_t first = chunk * kChunkBytes;
+          f.read(into + first, std::min<std::uint64_t>(kChunkBytes, num_bytes - first),
+                 *points_at + first);
+        });
   } else {
     double* xyz = mesh.nodes.front().data();
     for_each_value(f, *points_at, layout.points.type, 3 * mesh.nodes.size(),
@@ -267,21 +278,33 @@ std::optional<HexMeshReadResult> read_vtu_appended(const std::filesystem::path& 
   if (all_hexes) {
     mesh.hexes.resize(static_cast<size_t>(num_cells));
     Index* ids = mesh.hexes.front().data();
-    if (conn.type == VtuScalar::int32) {
-      f.read(ids, num_ids * sizeof(Index), *connectivity_at);
-      for (std::uint64_t i = 0; i < num_ids; ++i) {
-        if (ids[i] < 0 || ids[i] >= num_points) {
-          throw_point_outside(where, static_cast<std::int64_t>(i / 8), ids[i], num_points);
-        }
-      }
-    } else {
-      for_each_value(f, *connectivity_at, conn.type, num_ids, [&](std::uint64_t i, auto v) {
-        const std::int64_t p = as_id(v);
-        if (p < 0 || p >= num_points) {
-          throw_point_outside(where, static_cast<std::int64_t>(i / 8), p, num_points);
-        }
-        ids[i] = static_cast<Index>(p);
-      });
+    // Chunks read and converted on every core; an id outside the points is
+    // reported for the first cell that has one, as a serial read would.
+    const size_t id_size = vtu_scalar_size(conn.type);
+    const std::uint64_t per_chunk = kChunkBytes / id_size;
+    std::atomic<std::uint64_t> first_outside{UINT64_MAX};
+    tbb::parallel_for(
+        std::uint64_t{0}, (num_ids + per_chunk - 1) / per_chunk, [&](std::uint64_t chunk) {
+          const std::uint64_t first = chunk * per_chunk;
+          const std::uint64_t n = std::min(per_chunk, num_ids - first);
+          std::uint64_t outside = UINT64_MAX;
+          for_each_value(f, *connectivity_at + first * id_size, conn.type, n,
+                         [&](std::uint64_t i, auto v) {
+                           const std::int64_t p = as_id(v);
+                           if (p < 0 || p >= num_points) {
+                             outside = std::min(outside, first + i);
+                           }
+                           ids[first + i] = static_cast<Index>(p);
+                         });
+          for (std::uint64_t seen = first_outside.load();
+               outside < seen && !first_outside.compare_exchange_weak(seen, outside);) {
+          }
+        });
+    if (const std::uint64_t i = first_outside.load(); i != UINT64_MAX) {
+      std::int64_t p = 0;
+      for_each_value(f, *connectivity_at + i * id_size, conn.type, 1,
+                     [&](std::uint64_t, auto v) { p = as_id(v); });
+      throw_point_outside(where, static_cast<std::int64_t>(i / 8), p, num_points);
     }
   } else {
     std::vector<std::int64_t> ids(num_ids);
