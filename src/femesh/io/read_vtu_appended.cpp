@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "femesh/core/error.hpp"
+#include "femesh/core/huge_pages.hpp"
 #include "femesh/io/vtk_hex_cells.hpp"
 #include "femesh/io/vtu_appended_layout.hpp"
 
@@ -230,7 +231,8 @@ std::optional<HexMeshReadResult> read_vtu_appended(const std::filesystem::path& 
 
   std::vector<std::uint8_t> types(static_cast<size_t>(num_cells));
   f.read(types.data(), types.size(), *types_at);
-  std::vector<std::int64_t> offsets(static_cast<size_t>(num_cells));
+  std::vector<std::int64_t> offsets;
+  resize_with_huge_pages(offsets, static_cast<size_t>(num_cells));
   bool increasing = true;
   for_each_value(f, *offsets_at, offs.type, offsets.size(), [&](std::uint64_t i, auto v) {
     const std::int64_t o = as_id(v);
@@ -244,7 +246,7 @@ std::optional<HexMeshReadResult> read_vtu_appended(const std::filesystem::path& 
 
   HexMeshReadResult r;
   HexMesh& mesh = r.mesh;
-  mesh.nodes.resize(static_cast<size_t>(num_points));
+  resize_with_huge_pages(mesh.nodes, static_cast<size_t>(num_points));
   if (layout.points.type == VtuScalar::float64) {
     // In chunks on every core: the kernel's copy from the page cache is most
     // of the read.
@@ -276,7 +278,7 @@ std::optional<HexMeshReadResult> read_vtu_appended(const std::filesystem::path& 
   }
   std::vector<std::int64_t> hex_cell;  // the file's cell of each hex, when not all are
   if (all_hexes) {
-    mesh.hexes.resize(static_cast<size_t>(num_cells));
+    resize_with_huge_pages(mesh.hexes, static_cast<size_t>(num_cells));
     Index* ids = mesh.hexes.front().data();
     // Chunks read and converted on every core; an id outside the points is
     // reported for the first cell that has one, as a serial read would.

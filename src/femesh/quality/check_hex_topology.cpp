@@ -16,6 +16,7 @@
 
 #include "femesh/core/error.hpp"
 #include "femesh/core/hex_convention.hpp"
+#include "femesh/core/huge_pages.hpp"
 
 namespace femesh {
 namespace {
@@ -68,7 +69,7 @@ Index smallest_face_node(const Hex& hex, size_t face) {
 template <class BucketOf>
 Buckets bucket_items(size_t num_nodes, size_t num_items, BucketOf&& bucket_of) {
   Buckets b;
-  b.offsets.assign(num_nodes + 1, 0);
+  resize_with_huge_pages(b.offsets, num_nodes + 1);
   constexpr size_t kGrain = 1 << 14;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, num_items, kGrain),
                     [&](const tbb::blocked_range<size_t>& r) {
@@ -78,7 +79,7 @@ Buckets bucket_items(size_t num_nodes, size_t num_items, BucketOf&& bucket_of) {
                     });
   for (size_t n = 0; n < num_nodes; ++n) b.offsets[n + 1] += b.offsets[n];
   std::vector<Index> fill(b.offsets.begin(), b.offsets.end() - 1);
-  b.items.resize(num_items);
+  resize_with_huge_pages(b.items, num_items);
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, num_items, kGrain), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t i = r.begin(); i != r.end(); ++i) {

@@ -10,11 +10,8 @@
 #include <limits>
 #include <string>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "femesh/core/error.hpp"
+#include "femesh/core/huge_pages.hpp"
 #include "femesh/quality/hex_element_quality.hpp"
 
 namespace femesh {
@@ -43,29 +40,6 @@ HexCorners corners_of(const std::vector<Vec3>& nodes, const Hex& hex) {
 
 bool undefined(double x) { return !(std::abs(x) < verdict::kUndefined); }  // NaN too
 
-// Sizes v to n zeros, asking Linux to back the large buffer with 2 MB pages.
-// Why: the 22 arrays are 176 MB at 10^6 hexes, and on this project's 2-core
-// VM first touching fresh memory 4 KB at a time costs 0.5 to 0.9 s for them (a
-// page fault each), as much as computing every metric; with transparent huge
-// pages (the kernel's "madvise" mode, Debian's default) 0.45 s on the first
-// call in a process, 0.16 to 0.19 s on later ones. Only the 2 MB-aligned
-// interior of the buffer can use them; the advice changes nothing else, and
-// nothing where it is not supported.
-void resize_zeroed(std::vector<double>& v, size_t n) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  if (n * sizeof(double) >= 2 * kHugePage) {
-    v.reserve(n);  // allocated, not yet touched
-    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-    const std::uintptr_t end = begin + n * sizeof(double);
-    const std::uintptr_t lo = (begin + kHugePage - 1) / kHugePage * kHugePage;
-    const std::uintptr_t hi = end / kHugePage * kHugePage;
-    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-  }
-#endif
-  v.resize(n);
-}
-
 }  // namespace
 
 bool HexQuality::valid(size_t h) const {
@@ -79,12 +53,14 @@ HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector
   check_node_indices(nodes, hexes);
   const size_t num_hexes = hexes.size();
   HexQuality q;
-  // 22 arrays of #H doubles (176 MB at 10^6 hexes): zeroed by both threads.
+  // 22 arrays of #H doubles (176 MB at 10^6 hexes): zeroed by both threads,
+  // on huge pages (first touching them 4 kB at a time cost 0.5 to 0.9 s).
   tbb::parallel_for(size_t{0}, kHexMetrics.size() + 2, [&](size_t i) {
     if (i < kHexMetrics.size()) {
-      resize_zeroed(q.values[i], num_hexes);
+      resize_with_huge_pages(q.values[i], num_hexes);
     } else {
-      resize_zeroed(i == kHexMetrics.size() ? q.min_corner_det : q.min_jacobian_bound, num_hexes);
+      resize_with_huge_pages(i == kHexMetrics.size() ? q.min_corner_det : q.min_jacobian_bound,
+                             num_hexes);
     }
   });
 
