@@ -1,7 +1,9 @@
 // Reading a hex mesh file: femesh's own output or another mesher's.
 //
 // read_hex_mesh(path) chooses the reader by the extension (case-insensitive):
-//   .vtu  VTK XML unstructured grid (vtkXMLUnstructuredGridReader); restores
+//   .vtu  VTK XML unstructured grid: raw appended data (what femesh writes)
+//         by read_vtu_appended.hpp, any other layout by
+//         vtkXMLUnstructuredGridReader, with the same result; restores
 //         mesh.node_on_surface from point data "on_surface", mesh.hex_block from
 //         cell data "block_id" and mesh.hex_ijk from "block_ijk" when present;
 //   .vtk  legacy VTK unstructured grid (vtkUnstructuredGridReader), e.g.
