@@ -10,11 +10,8 @@
 #include <limits>
 #include <string>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "femesh/core/error.hpp"
+#include "femesh/core/huge_pages.hpp"
 #include "femesh/quality/hex_element_quality.hpp"
 
 namespace femesh {
@@ -43,29 +40,6 @@ HexCorners corners_of(const std::vector<Vec3>& nodes, const Hex& hex) {
 
 bool undefined(double x) { return !(std::abs(x) < verdict::kUndefined); }  // NaN too
 
-// Sizes v to n zeros, asking Linux to back the large buffer with 2 MB pages.
-// Why: the 22 arrays are 176 MB at 10^6 hexes, and on this project's 2-core
-// VM first touching fresh memory 4 KB at a time costs 0.5 to 0.9 s for them (a
-// page fault each), as much as computing every metric; with transparent huge
-// pages (the kernel's "madvise" mode, Debian's default) 0.45 s on the first
-// call in a process, 0.16 to 0.19 s on later ones. Only the 2 MB-aligned
-// interior of the buffer can use them; the advice changes nothing else, and
-// nothing where it is not supported.
-void resize_zeroed(std::vector<double>& v, size_t n) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  if (n * sizeof(double) >= 2 * kHugePage) {
-    v.reserve(n);  // allocated, not yet touched
-    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-    const std::uintptr_t end = begin + n * sizeof(double);
-    const std::uintptr_t lo = (begin + kHugePage - 1) / kHugePage * kHugePage;
-    const std::uintptr_t hi = end / kHugePage * kHugePage;
-    if (hi > lo) ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-  }
-#endif
-  v.resize(n);
-}
-
 }  // namespace
 
 bool HexQuality::valid(size_t h) const {
@@ -79,36 +53,29 @@ HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector
   check_node_indices(nodes, hexes);
   const size_t num_hexes = hexes.size();
   HexQuality q;
-  // 22 arrays of #H doubles (176 MB at 10^6 hexes): zeroed by both threads.
+  // 22 arrays of #H doubles (176 MB at 10^6 hexes): zeroed by both threads,
+  // on huge pages (first touching them 4 kB at a time cost 0.5 to 0.9 s).
   tbb::parallel_for(size_t{0}, kHexMetrics.size() + 2, [&](size_t i) {
     if (i < kHexMetrics.size()) {
-      resize_zeroed(q.values[i], num_hexes);
+      resize_with_huge_pages(q.values[i], num_hexes);
     } else {
-      resize_zeroed(i == kHexMetrics.size() ? q.min_corner_det : q.min_jacobian_bound, num_hexes);
+      resize_with_huge_pages(i == kHexMetrics.size() ? q.min_corner_det : q.min_jacobian_bound,
+                             num_hexes);
     }
   });
 
-  if (options.reference_volume) {
-    q.reference_volume = *options.reference_volume;
-  } else {
-    // vtkMeshQuality's average hex size: the mean of Verdict's volumes, summed
-    // in hex order so that the result does not depend on the thread count.
-    std::vector<double>& volume = q.values[index_of(HexMetric::volume)];
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, kGrain),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        for (size_t h = range.begin(); h != range.end(); ++h) {
-                          volume[h] = hex_verdict_volume(corners_of(nodes, hexes[h]));
-                        }
-                      });
-    double sum = 0.0;
-    for (double v : volume) sum += v;
-    q.reference_volume = num_hexes > 0 ? sum / static_cast<double>(num_hexes) : 0.0;
-  }
-
+  // With the mesh's own mean volume as the reference (vtkMeshQuality's
+  // choice), the size metrics wait for every volume: one pass measures all
+  // the rest and keeps each hex's corner determinant sum where its relative
+  // size goes, a second pass over those arrays (not the corners) finishes.
+  // Why not a pass of volumes first: it gathered every hex's corners twice.
+  const bool mean_reference = !options.reference_volume;
+  q.reference_volume = mean_reference ? 0.0 : *options.reference_volume;
   std::array<double*, kHexMetrics.size()> out;
   for (size_t m = 0; m < out.size(); ++m) out[m] = q.values[m].data();
   double* min_corner_det = q.min_corner_det.data();
   double* min_jacobian_bound = q.min_jacobian_bound.data();
+  double* corner_det_sum = out[index_of(HexMetric::relative_size_squared)];
   const double reference_volume = q.reference_volume;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, kGrain),
                     [&](const tbb::blocked_range<size_t>& range) {
@@ -118,8 +85,31 @@ HexQuality compute_hex_quality(const std::vector<Vec3>& nodes, const std::vector
                         for (size_t m = 0; m < out.size(); ++m) out[m][h] = e.values[m];
                         min_corner_det[h] = e.min_corner_det;
                         min_jacobian_bound[h] = e.min_jacobian_bound;
+                        if (mean_reference) corner_det_sum[h] = e.corner_det_sum;
                       }
                     });
+  if (mean_reference) {
+    // The mean of Verdict's volumes, summed in hex order so that the result
+    // does not depend on the thread count.
+    double sum = 0.0;
+    for (double v : q.values[index_of(HexMetric::volume)]) sum += v;
+    q.reference_volume = num_hexes > 0 ? sum / static_cast<double>(num_hexes) : 0.0;
+    double* shape_and_size = out[index_of(HexMetric::shape_and_size)];
+    double* shear_and_size = out[index_of(HexMetric::shear_and_size)];
+    const double* shape = out[index_of(HexMetric::shape)];
+    const double* shear = out[index_of(HexMetric::shear)];
+    const double mean_volume = q.reference_volume;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, num_hexes, 8 * kGrain),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        for (size_t h = range.begin(); h != range.end(); ++h) {
+                          const HexSizeMetrics s =
+                              hex_size_metrics(corner_det_sum[h], shape[h], shear[h], mean_volume);
+                          corner_det_sum[h] = s.relative_size_squared;
+                          shape_and_size[h] = s.shape_and_size;
+                          shear_and_size[h] = s.shear_and_size;
+                        }
+                      });
+  }
   return q;
 }
 
