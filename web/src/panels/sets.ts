@@ -4,7 +4,7 @@
 // current mesh by the server); without that endpoint, box / ids / nearest
 // rules are evaluated here and other rules are listed without nodes.
 import * as THREE from "three";
-import { api, session, type MeshBuffer, type ModelDef, type NodeSetDef, type SetsReply, type Vec3 } from "../api";
+import { api, isStale, session, type MeshBuffer, type ModelDef, type NodeSetDef, type SetsReply, type Vec3 } from "../api";
 import type { App } from "../app";
 import { surfaceNodes } from "../meshTopology";
 import { ModelGlyphs } from "../modelGlyphs";
@@ -16,7 +16,7 @@ export function ruleOf(s: NodeSetDef): string {
   return "?";
 }
 
-/** Nodes of a rule evaluated on the page's mesh (box, ids, nearest), or null. */
+/** Nodes of a rule evaluated on the page's mesh (box, sphere, frustum, ids, nearest), or null. */
 export function evaluateLocally(app: App, s: NodeSetDef): number[] | null {
   const m = app.mesh;
   if (!m) return null;
@@ -40,6 +40,16 @@ export function evaluateLocally(app: App, s: NodeSetDef): number[] | null {
       if (surf && !surf[i]) continue;
       const x = n[3 * i], y = n[3 * i + 1], z = n[3 * i + 2];
       if (pl.every((p) => p[0] * x + p[1] * y + p[2] * z <= p[3])) out.push(i);
+    }
+    return out;
+  }
+  if (s.sphere) {
+    const surf = s.sphere.surface_only ? surfaceNodes(m) : null;
+    const out: number[] = [];
+    const c = s.sphere.centre, r2 = s.sphere.radius * s.sphere.radius;
+    for (let i = 0; i < m.numNodes; i++) {
+      if (surf && !surf[i]) continue;
+      if ((n[3 * i] - c[0]) ** 2 + (n[3 * i + 1] - c[1]) ** 2 + (n[3 * i + 2] - c[2]) ** 2 <= r2) out.push(i);
     }
     return out;
   }
@@ -116,6 +126,8 @@ export class SetsPanel {
   glyphs: ModelGlyphs;
   /** Called after every render (the model editor's selects follow the model). */
   afterRender: () => void = () => {};
+  /** The node (0-based) last clicked with the Nodes tool, for the rule forms' points; -1: none. */
+  lastClickedNode = -1;
   /** The item the forms edit (its Add button saves it in place), or null: Add appends. */
   editing: { kind: "bc" | "load" | "pressure"; step: number; index: number } | null = null;
   private materials: THREE.PointsMaterial[] = [];
@@ -206,7 +218,7 @@ export class SetsPanel {
       notes.push(`${s.name}: ${s.ids.length} ids re-mapped, ${moved} of ${r.ids.length} nodes moved (up to ${maxDistance.toFixed(3)})`);
     }
     if (notes.length) {
-      const text = `explicit ids after the edit (revision ${to.revision}): ${notes.join("; ")}`;
+      const text = `explicit ids after the edit (${this.app.stepName(to.revision)}): ${notes.join("; ")}`;
       (this.root.querySelector(".ids-note") as HTMLElement).textContent = text;
       this.app.status(text, notes.some((n) => n.includes("refused")) ? "error" : "info");
     }
@@ -225,11 +237,12 @@ export class SetsPanel {
     try {
       if (fetchModel || !this.model) this.model = (await api.model()).model;
       if (this.serverSets && this.app.mesh && (this.model.node_sets.length || (this.model.surfaces ?? []).length)) {
-        const r = await api.sets(this.app.mesh.draft);
+        const r = await api.sets(this.app.mesh.draft, this.app.mesh.revision);
         if (r === null) this.serverSets = false;
         this.evaluated = r;
       } else this.evaluated = null;
     } catch (e) {
+      if (isStale(e)) return; // the mesh drawn was replaced: the new one's refresh follows
       this.app.status(`sets: ${(e as Error).message}`, "error");
     }
     if (ticket !== this.refreshing) return;
@@ -343,10 +356,11 @@ export class SetsPanel {
   }
 
   /** Adds a surface (a block face's boundary faces) to the model. */
-  async addSurface(def: { name: string; block_face: { block: number; side: number } }): Promise<boolean> {
+  async addSurface(def: { name: string; part?: string; block_face: { block: number; side: number } }): Promise<boolean> {
     if (!this.model) this.model = (await api.model()).model;
     const model = structuredClone(this.model);
-    model.surfaces = [...((model.surfaces ?? []) as { name: string }[]).filter((s) => s.name !== def.name), def];
+    if (session.part) def.part = session.part;
+    model.surfaces = [...((model.surfaces ?? []) as { name: string; part?: string }[]).filter((s) => !(s.name === def.name && this.ofPart(s))), def];
     return this.put(model, `surface ${def.name}`);
   }
 
@@ -513,7 +527,7 @@ export class SetsPanel {
     const r = this.remaps.get(name);
     const base = `<span class="badge" title="explicit node numbers: after an edit that changes the mesh they are re-mapped to the nodes nearest their old positions, or refused">explicit ids</span>`;
     if (!r) return base;
-    if (r.refused) return `${base} <span class="badge refused" title="the mesh changed too much: redefine this set">refused at revision ${r.revision}</span>`;
+    if (r.refused) return `${base} <span class="badge refused" title="the mesh changed too much: redefine this set">refused at ${this.app.stepName(r.revision)}</span>`;
     return `${base} <span class="badge remapped" title="re-mapped to the nearest nodes of their old positions">re-mapped: ${r.moved} of ${r.count} moved</span>`;
   }
 
