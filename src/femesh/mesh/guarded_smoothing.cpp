@@ -20,15 +20,22 @@
 
 namespace femesh {
 
+namespace {
+
+// The scaled Jacobian at corner c (-1 if an edge there has length 0).
+double corner_scaled_jacobian(const std::vector<Vec3>& x, const Hex& h, int c) {
+  const auto& f = hex::kCornerFrames[c];
+  const Vec3& o = x[h[c]];
+  const Vec3 a = x[h[f[0]]] - o, b = x[h[f[1]]] - o, d = x[h[f[2]]] - o;
+  const double norm = a.norm() * b.norm() * d.norm();
+  return norm > 0 ? a.cross(b).dot(d) / norm : -1.0;
+}
+
+}  // namespace
+
 double hex_scaled_jacobian(const std::vector<Vec3>& x, const Hex& h) {
   double m = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 8; ++c) {
-    const auto& f = hex::kCornerFrames[c];
-    const Vec3& o = x[h[c]];
-    const Vec3 a = x[h[f[0]]] - o, b = x[h[f[1]]] - o, d = x[h[f[2]]] - o;
-    const double norm = a.norm() * b.norm() * d.norm();
-    m = std::min(m, norm > 0 ? a.cross(b).dot(d) / norm : -1.0);
-  }
+  for (int c = 0; c < 8; ++c) m = std::min(m, corner_scaled_jacobian(x, h, c));
   return m;
 }
 
@@ -121,10 +128,39 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
 
   // The worst scaled Jacobian around node n, and whether a hex there that is
   // in `was_valid` order stays proven valid.
-  auto local_min = [&](Index n) {
+  // A move of n changes only the corners whose frame has n in it (4 of a
+  // hex's 8): the others' minimum per hex is taken once per node (`still`,
+  // if n has at most kStill hexes) and each trial measures only the 4, the
+  // same minimum for half the work.
+  constexpr Index kStill = 32;
+  using Still = std::array<double, kStill>;
+  auto moves_with = [&](const Hex& h, int c, Index n) {
+    const auto& f = hex::kCornerFrames[c];
+    return h[c] == n || h[f[0]] == n || h[f[1]] == n || h[f[2]] == n;
+  };
+  auto take_still = [&](Index n, Still& still) {
+    if (incidence.degree(n) > kStill) return false;
+    for (Index s = incidence.offsets[n], k = 0; s < incidence.offsets[n + 1]; ++s, ++k) {
+      const Hex& h = mesh.hexes[incidence.slots[s] / 8];
+      double m = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < 8; ++c)
+        if (!moves_with(h, c, n)) m = std::min(m, corner_scaled_jacobian(mesh.nodes, h, c));
+      still[k] = m;
+    }
+    return true;
+  };
+  auto local_min = [&](Index n, const Still* still) {
     double m = std::numeric_limits<double>::infinity();
-    for (Index s = incidence.offsets[n]; s < incidence.offsets[n + 1]; ++s)
-      m = std::min(m, hex_scaled_jacobian(mesh.nodes, mesh.hexes[incidence.slots[s] / 8]));
+    for (Index s = incidence.offsets[n], k = 0; s < incidence.offsets[n + 1]; ++s, ++k) {
+      const Hex& h = mesh.hexes[incidence.slots[s] / 8];
+      if (still == nullptr) {
+        m = std::min(m, hex_scaled_jacobian(mesh.nodes, h));
+        continue;
+      }
+      m = std::min(m, (*still)[k]);
+      for (int c = 0; c < 8; ++c)
+        if (moves_with(h, c, n)) m = std::min(m, corner_scaled_jacobian(mesh.nodes, h, c));
+    }
     return m;
   };
   auto validity = [&](Index n, std::uint32_t& mask) {
@@ -141,7 +177,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   // where `place` says; the best trial that raises the local minimum wins.
   auto pattern_search = [&](Index n, const Vec3& x0, double before,
                             const std::array<Vec3, 40>& dirs, int num_dirs, double length,
-                            const auto& place, const auto& allowed) {
+                            const auto& place, const auto& allowed, const Still* still) {
     for (double step : {0.25, 0.0625, 0.015625}) {
       double best = before;
       Vec3 best_x = x0;
@@ -150,7 +186,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
         if (trial == x0) continue;
         // The scaled Jacobian first: it is cheaper than proving validity.
         mesh.nodes[n] = trial;
-        const double m = local_min(n);
+        const double m = local_min(n, still);
         if (m > best && allowed(trial)) best = m, best_x = trial;
       }
       mesh.nodes[n] = best_x;
@@ -164,7 +200,8 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   // moves folded boundary quads over each other, even when no corner of a
   // boundary face could turn over (the CT femur's volume grew by 1-4 %, and
   // no bone lost an invalid hex for good).
-  auto search_worst = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
+  auto search_worst = [&](Index n, const Vec3& x0, double before, const auto& allowed,
+                          const Still* still) {
     std::array<Vec3, 40> dirs;
     int num_dirs = 0;
     double length = 0;
@@ -184,7 +221,8 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     }
     if (count == 0) return false;
     return pattern_search(
-        n, x0, before, dirs, num_dirs, length / count, [](const Vec3& x) { return x; }, allowed);
+        n, x0, before, dirs, num_dirs, length / count, [](const Vec3& x) { return x; }, allowed,
+        still);
   };
 
   // The same search for a surface node, in its tangent plane (to and from
@@ -202,7 +240,8 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     return on_edge ? sharp->locate(hit.point, hit.triangle).place == SharpEdges::Place::off
                    : sharp->normal(hit.triangle).dot(normal) < SharpEdges::kCos45;
   };
-  auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed) {
+  auto search_on_surface = [&](Index n, const Vec3& x0, double before, const auto& allowed,
+                               const Still* still) {
     const auto at = surface->index.closest(x0);
     const SharpEdges::Location where = sharp->locate(at.point, at.triangle);
     if (where.place == SharpEdges::Place::pinned) return false;
@@ -239,7 +278,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       const auto hit = surface->index.closest(x, at.triangle);
       return left_place(hit, on_edge, normal) ? x0 : hit.point;
     };
-    return pattern_search(n, x0, before, dirs, num_dirs, length / count, place, allowed);
+    return pattern_search(n, x0, before, dirs, num_dirs, length / count, place, allowed, still);
   };
 
   // One node's step: 0 if it stays, 1 for a Laplacian move, 2 for a search's.
@@ -255,7 +294,9 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     }
     if (count == 0) return 0;
     const Vec3 x0 = mesh.nodes[n];
-    const double before = local_min(n);
+    Still still_corners;
+    const Still* still = take_still(n, still_corners) ? &still_corners : nullptr;
+    const double before = local_min(n, still);
     const bool worst = options.search_below > 0 && before < options.search_below;
     const bool search = worst && (!slide || options.surface_search);
     if (!search && options.search_only) return 0;
@@ -280,9 +321,9 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       const Index around = incidence.offsets[n + 1] - incidence.offsets[n];
       const std::uint32_t all = around >= 32 ? ~0u : (1u << around) - 1;
       if (valid_before != all) return 0;
-      return search_on_surface(n, x0, before, allowed) ? 2 : 0;
+      return search_on_surface(n, x0, before, allowed, still) ? 2 : 0;
     }
-    if (search) return search_worst(n, x0, before, allowed) ? 2 : 0;
+    if (search) return search_worst(n, x0, before, allowed, still) ? 2 : 0;
     Vec3 move = mean / count - x0;
     ClosestPointIndex::Hit at{};
     Vec3 normal = Vec3::Zero();
@@ -307,7 +348,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
         trial = hit.point;
       }
       mesh.nodes[n] = trial;
-      if (local_min(n) >= before && allowed(trial)) return trial != x0 ? 1 : 0;
+      if (local_min(n, still) >= before && allowed(trial)) return trial != x0 ? 1 : 0;
       mesh.nodes[n] = x0;
     }
     return 0;

@@ -71,14 +71,17 @@ inline double cube_root(double c) {
 }
 
 // det J at the 27 points {0, 1/2, 1}^3, the columns of J there, and the
-// cofactor column v x w of each point (the gradient of det J in u).
+// cofactor column v x w of each point (the gradient of det J in u). Per
+// point and per coordinate (structure of arrays), so that the loops over
+// the 27 points are plain loops over arrays, which the compiler vectorises.
 struct Jacobians {
   Vec3 col[3][9];  // column a at (t1, t2) of the other two axes: [a][t1 + 3 t2]
-  Vec3 vw[27];     // at i + 3 j + 9 k
+  // At point i + 3 j + 9 k: the columns u, v, w and v x w, coordinate by coordinate.
+  double u[3][27], v[3][27], w[3][27], vw[3][27];
   double det[27];
-  const Vec3& u(int, int j, int k) const { return col[0][j + 3 * k]; }
-  const Vec3& v(int i, int, int k) const { return col[1][k + 3 * i]; }
-  const Vec3& w(int i, int j, int) const { return col[2][i + 3 * j]; }
+  double length2(const double (&c)[3][27], int at) const {
+    return c[0][at] * c[0][at] + c[1][at] * c[1][at] + c[2][at] * c[2][at];
+  }
 
   // x(c): corner c's position (read straight from the mesh's nodes, no copy).
   template <class Corner>
@@ -101,9 +104,19 @@ struct Jacobians {
       for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i) {
           const int at = i + 3 * j + 9 * k;
-          vw[at] = v(i, j, k).cross(w(i, j, k));
-          det[at] = u(i, j, k).dot(vw[at]);
+          for (int d = 0; d < 3; ++d) {
+            u[d][at] = col[0][j + 3 * k][d];
+            v[d][at] = col[1][k + 3 * i][d];
+            w[d][at] = col[2][i + 3 * j][d];
+          }
         }
+    for (int at = 0; at < 27; ++at) {
+      vw[0][at] = v[1][at] * w[2][at] - v[2][at] * w[1][at];
+      vw[1][at] = v[2][at] * w[0][at] - v[0][at] * w[2][at];
+      vw[2][at] = v[0][at] * w[1][at] - v[1][at] * w[0][at];
+    }
+    for (int at = 0; at < 27; ++at)
+      det[at] = u[0][at] * vw[0][at] + u[1][at] * vw[1][at] + u[2][at] * vw[2][at];
   }
 };
 
@@ -145,10 +158,6 @@ inline void bernstein_transpose(double g[27]) {
   bernstein_transpose_axis<9, 1, 3>(g);
 }
 
-int point_i(int at) { return at % 3; }
-int point_j(int at) { return (at / 3) % 3; }
-int point_k(int at) { return at / 9; }
-
 // The Bernstein coefficients (into b) and the smallest of them.
 double min_coefficient_of(const Jacobians& J, std::array<double, 27>& b) {
   for (int q = 0; q < 27; ++q) b[q] = J.det[q];
@@ -162,9 +171,7 @@ double min_coefficient_of(const Jacobians& J, std::array<double, 27>& b) {
 double scaled_jacobian_of(const Jacobians& J) {
   double sj = std::numeric_limits<double>::infinity();
   for (int at : kShapePoints) {
-    const int i = point_i(at), j = point_j(at), k = point_k(at);
-    const double lu = J.u(i, j, k).squaredNorm(), lv = J.v(i, j, k).squaredNorm(),
-                 lw = J.w(i, j, k).squaredNorm();
+    const double lu = J.length2(J.u, at), lv = J.length2(J.v, at), lw = J.length2(J.w, at);
     if (lu <= kDegenerateLength2 || lv <= kDegenerateLength2 || lw <= kDegenerateLength2) {
       sj = -1.0;  // Verdict's 1e30, which femesh's summaries count as -1
       break;
@@ -224,9 +231,7 @@ HexBarrierValue energy_impl(const Corner& x, double inverse_size, const HexBarri
   double shape = 0;
   double alpha[27] = {};
   for (int at : kShapePoints) {
-    const int i = point_i(at), j = point_j(at), k = point_k(at);
-    const double t =
-        J.u(i, j, k).squaredNorm() + J.v(i, j, k).squaredNorm() + J.w(i, j, k).squaredNorm();
+    const double t = J.length2(J.u, at) + J.length2(J.v, at) + J.length2(J.w, at);
     const Chi c = chi(J.det[at], eps);
     const double c13 = cube_root(c.value);
     const double c23 = c13 * c13;
@@ -239,24 +244,52 @@ HexBarrierValue energy_impl(const Corner& x, double inverse_size, const HexBarri
   if (gradient == nullptr) return r;
 
   // Back to the 27 columns (each shared by the 3 points along its own axis),
-  // then to the 12 edges and the 8 corners.
+  // then to the 12 edges and the 8 corners. dE/du at a point is
+  // g_det v x w + alpha u, and so on for v (w x u) and w (u x v); each term
+  // first per point (a plain loop over arrays), then summed per column in
+  // point order.
+  double gu[2][3][27], gv[2][3][27], gw[2][3][27];  // [g_det term, alpha term]
+  for (int at = 0; at < 27; ++at) {
+    const double gd = g_det[at], al = alpha[at];
+    const double ux = J.u[0][at], uy = J.u[1][at], uz = J.u[2][at];
+    const double vx = J.v[0][at], vy = J.v[1][at], vz = J.v[2][at];
+    const double wx = J.w[0][at], wy = J.w[1][at], wz = J.w[2][at];
+    gu[0][0][at] = gd * J.vw[0][at];
+    gu[0][1][at] = gd * J.vw[1][at];
+    gu[0][2][at] = gd * J.vw[2][at];
+    gv[0][0][at] = gd * (wy * uz - wz * uy);
+    gv[0][1][at] = gd * (wz * ux - wx * uz);
+    gv[0][2][at] = gd * (wx * uy - wy * ux);
+    gw[0][0][at] = gd * (uy * vz - uz * vy);
+    gw[0][1][at] = gd * (uz * vx - ux * vz);
+    gw[0][2][at] = gd * (ux * vy - uy * vx);
+    gu[1][0][at] = al * ux;
+    gu[1][1][at] = al * uy;
+    gu[1][2][at] = al * uz;
+    gv[1][0][at] = al * vx;
+    gv[1][1][at] = al * vy;
+    gv[1][2][at] = al * vz;
+    gw[1][0][at] = al * wx;
+    gw[1][1][at] = al * wy;
+    gw[1][2][at] = al * wz;
+  }
+  // The 3 points of a column: u's (j, k) = (t1, t2) along i, v's (k, i)
+  // along j, w's (i, j) along k.
+  auto column_sum = [](const double(&t)[2][3][27], int d, int first, int stride) {
+    double sum = 0;
+    for (int p = 0; p < 3; ++p) {
+      sum += t[0][d][first + p * stride];
+      sum += t[1][d][first + p * stride];
+    }
+    return sum;
+  };
   Vec3 g_col[3][9];
-  for (auto& axis : g_col)
-    for (Vec3& g : axis) g.setZero();
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) {
-        const int at = i + 3 * j + 9 * k;
-        const Vec3 &u = J.u(i, j, k), &v = J.v(i, j, k), &w = J.w(i, j, k);
-        const double gd = g_det[at];
-        g_col[0][j + 3 * k] += gd * J.vw[at];
-        g_col[1][k + 3 * i] += gd * w.cross(u);
-        g_col[2][i + 3 * j] += gd * u.cross(v);
-        if (alpha[at] != 0.0) {
-          g_col[0][j + 3 * k] += alpha[at] * u;
-          g_col[1][k + 3 * i] += alpha[at] * v;
-          g_col[2][i + 3 * j] += alpha[at] * w;
-        }
+  for (int t2 = 0; t2 < 3; ++t2)
+    for (int t1 = 0; t1 < 3; ++t1)
+      for (int d = 0; d < 3; ++d) {
+        g_col[0][t1 + 3 * t2][d] = column_sum(gu, d, 3 * t1 + 9 * t2, 1);
+        g_col[1][t1 + 3 * t2][d] = column_sum(gv, d, t2 + 9 * t1, 3);
+        g_col[2][t1 + 3 * t2][d] = column_sum(gw, d, t1 + 3 * t2, 9);
       }
   HexGradient& g = *gradient;
   g.fill(Vec3::Zero());

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -76,16 +77,22 @@ Index surface_euler_characteristic(const TriangleSurface& s) {
 
 Index boundary_euler_characteristic(const HexMesh& mesh) {
   const auto quads = boundary_quads(mesh.hexes);
-  std::unordered_set<Index> points;
-  std::unordered_set<std::uint64_t> edges;
-  for (const auto& q : quads) {
+  // Sorted keys, not hash sets: one pass to collect, a parallel sort (the
+  // sets cost most of the topology check at 10^6 hexes).
+  std::vector<std::uint8_t> used(mesh.nodes.size(), 0);
+  std::vector<std::uint64_t> edges(4 * quads.size());
+  Index points = 0;
+  for (size_t f = 0; f < quads.size(); ++f) {
+    const auto& q = quads[f];
     for (int c = 0; c < 4; ++c) {
-      points.insert(q[c]);
-      edges.insert(edge_key(q[c], q[(c + 1) % 4]));
+      points += used[q[c]] ? 0 : 1;
+      used[q[c]] = 1;
+      edges[4 * f + c] = edge_key(q[c], q[(c + 1) % 4]);
     }
   }
-  return static_cast<Index>(points.size()) - static_cast<Index>(edges.size()) +
-         static_cast<Index>(quads.size());
+  tbb::parallel_sort(edges.begin(), edges.end());
+  const auto num_edges = std::unique(edges.begin(), edges.end()) - edges.begin();
+  return points - static_cast<Index>(num_edges) + static_cast<Index>(quads.size());
 }
 
 MeshTopology mesh_topology(const TriangleSurface& surface, const HexMesh& mesh) {

@@ -59,6 +59,8 @@ nlohmann::json to_json(const OptimizeReport& o) {
           {"improve_passes", o.improve_passes},
           {"iterations", o.iterations},
           {"evaluations", o.evaluations},
+          {"hex_evaluations", o.hex_evaluations},
+          {"max_region_hexes", o.max_region_hexes},
           {"nodes_put_back", o.nodes_put_back},
           {"seconds", o.seconds}};
 }
