@@ -30,7 +30,7 @@ femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp fuzz_mesh_readers vtk)
 # image targets do not wait for the layers between (mesh, blocks, ...).
 set(image_dir ${PROJECT_SOURCE_DIR}/src/femesh/image)
 add_library(fuzz_image_readers STATIC
-  ${image_dir}/ct_image.cpp ${image_dir}/image_frame.cpp ${image_dir}/image_header_fields.cpp
+  ${image_dir}/check_dicom_file.cpp ${image_dir}/ct_image.cpp ${image_dir}/image_frame.cpp ${image_dir}/image_header_fields.cpp
   ${image_dir}/read_dicom_series.cpp ${image_dir}/read_image.cpp ${image_dir}/read_metaimage.cpp
   ${image_dir}/read_nifti.cpp ${image_dir}/read_nrrd.cpp)
 target_include_directories(fuzz_image_readers PUBLIC ${PROJECT_BINARY_DIR}/layer-include/image

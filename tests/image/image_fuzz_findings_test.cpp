@@ -1,17 +1,20 @@
 // The inputs fuzz_dicom and fuzz_nii found (make fuzz, docs/security.md),
 // byte for byte: each made a library end the process (GDCM's assert() on a
 // malformed file meta group, and a 4 GB allocation of a declared element
-// length, an assert() on SamplesPerPixel, and one on a file ending inside its meta group; VTK's
+// length, an assert() on SamplesPerPixel, and one on a file ending inside its meta group, a 1.9 GB
+// pixel-data fragment allocated; VTK's
 // NIfTI reader SIGBUS on a header of zero dimensions and on an Analyze-style header of unknown
 // datatype 23552, and std::length_error thrown inside its pipeline on datatype -850). Each must now
 // be an InputError naming the file.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 
 #include "femesh/core/error.hpp"
+#include "femesh/image/check_dicom_file.hpp"
 #include "femesh/image/read_image.hpp"
 
 namespace femesh {
@@ -223,6 +226,28 @@ const char* const kDicomUnknownVr =
     "524f4d4532202800100055530200040028001100555302000400280000015553020008002800010155530200080028"
     "00"
     "020155530200070028000301555302000000e07f10004f4200001000000000102030405060708090a0b0c0d0e0f0";
+// fuzz_dicom's eighth finding (an out-of-memory): the pixel data (7fe0,0010)
+// of undefined length holds no item tag, and what GDCM read there as a
+// fragment declared 1.9 GB, which it allocated.
+const char* const kDicomFragmentLength =
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+    "0000000000000000000000000000f9000000000000000000000000000000000000004449434d02000000554c0400f2"
+    "000000020001004f4200000200000000010200020055491a00312e322e3834302e31303030382e352e312e342e312e"
+    "312e37000200030055494000312e322e3832362e302e312e3336383030343330322e313134332e3932383734333637"
+    "30303933343330323136333435363234353833373737303332343339360200100055491400312e322e3834302e3130"
+    "3030382e312e322e31000200120055493200312e322e3832362e302e312e333638303034332e322e313134332e3130"
+    "372e3130342e3130332e3131352e332e302e3231000200130053480c004744434d20332e302e323120020016004145"
+    "08006764636d696d67200800160055491a00312e322e3834302e31303030382e352e312e342e312e312e3700080018"
+    "0055494000312e322e3832362e302e312e333638303034332e322e313134332e393238373433363730303933343330"
+    "3231363334353632343538333737373033313530353820000d0055494000312e322e3832362e302e312e3336383030"
+    "34332e322e313134332e38353338333531343038323830323333353532393636303932363838333136393836383031"
+    "20000e0055494000312e322e3832362e302e312e333638303034332e322e313134332e373132303139373939333337"
+    "30373434373132303134303036343732373633353031383633280002005553020001002800040043530c004d4f4e4f"
+    "4348524f4d453220280010005553020000281100000455530200040028000001555302000800280001015553020008"
+    "002800020155530200f40028000301555302000000e07f10004f420000ffffffff00102030405060708090a0b0c0d0"
+    "e0f0";
+
 const char* const kNiftiZeroDims =
     "5c010000000000000000000000000000005c0100000000000000005c01000000000000000000000000000000000000"
     "00"
@@ -363,58 +388,103 @@ const char* const kDicomFramesVr =
     "00"
     "020155530200070028000301555302000000e07f10004f4200001000000000102030405060708090a0b0c0d0e0f0";
 
-// Reads `bytes` as `name` (a DICOM file goes in a folder of its own) and
-// returns the refusal's reason.
-std::string refusal(const std::string& name, const std::string& bytes, bool folder) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("femesh_fuzz_found_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary) << bytes;
-  const fs::path input = folder ? dir : dir / name;
-  std::string reason;
-  try {
-    (void)read_image(input);
-    ADD_FAILURE() << name << " was read";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.where().find(name), std::string::npos) << e.what();
-    reason = e.reason();
+// Each finding, read as `name` (a DICOM file in a folder of its own), must be
+// refused naming the file, for a reason holding `reason` (if not empty).
+struct Finding {
+  const char* name;
+  const char* hex;
+  bool folder;
+  const char* reason;
+};
+constexpr Finding kFindings[] = {
+    {"slice.dcm", kDicomAssert, true, ""},
+    {"slice.dcm", kDicomHugeLength, true, ""},
+    {"slice.dcm", kDicomHugeLength2, true, ""},
+    {"slice.dcm", kDicomSamplesPerPixel, true, ""},
+    {"slice.dcm", kDicomMetaLength, true, ""},
+    {"slice.dcm", kDicomUnknownVr, true, "VR"},
+    {"slice.dcm", kDicomBigEndian, true, "DICOM"},
+    {"slice.dcm", kDicomFramesVr, true, "dictionary"},
+    {"slice.dcm", kDicomEndsInMeta, true, "meta group"},
+    {"slice.dcm", kDicomFragmentLength, true, "not a fragment"},
+    {"zero.nii", kNiftiZeroDims, false, "dim"},
+    {"type.nii", kNiftiDatatype, false, ""},
+    {"analyze.nii", kNiftiAnalyze, false, ""},
+};
+
+// A private folder for the inputs, removed after each test.
+class ImageFuzzFindings : public ::testing::Test {
+ protected:
+  ImageFuzzFindings()
+      : dir_(fs::temp_directory_path() / ("femesh_fuzz_found_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
   }
-  fs::remove_all(dir);
-  return reason;
+  ~ImageFuzzFindings() override { fs::remove_all(dir_); }
+
+  // Writes `bytes` as `name`, alone in the folder, and returns the path read_image is given: the
+  // folder for a DICOM file, else the file.
+  fs::path write(const std::string& name, const std::string& bytes, bool folder) const {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / name, std::ios::binary | std::ios::trunc) << bytes;
+    return folder ? dir_ : dir_ / name;
+  }
+
+  // read_image's refusal of `bytes` as `name`: its reason, after checking
+  // that it names the file.
+  std::string refusal(const std::string& name, const std::string& bytes, bool folder) const {
+    try {
+      (void)read_image(write(name, bytes, folder));
+      ADD_FAILURE() << name << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.where().find(name), std::string::npos) << e.what();
+      return e.reason();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ImageFuzzFindings, EachIsRefusedNamingTheFile) {
+  for (const Finding& f : kFindings) {
+    SCOPED_TRACE(std::string(f.name) + ", expecting \"" + f.reason + "\"");
+    const std::string reason = refusal(f.name, from_hex(f.hex), f.folder);
+    EXPECT_NE(reason, "");
+    EXPECT_NE(reason.find(f.reason), std::string::npos) << reason;
+  }
 }
 
-TEST(ImageFuzzFindings, EachIsRefusedNamingTheFile) {
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomAssert), true), "");
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomHugeLength), true), "");
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomHugeLength2), true), "");
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomSamplesPerPixel), true), "");
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomMetaLength), true), "");
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomUnknownVr), true).find("VR"), std::string::npos);
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomBigEndian), true), "");
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomBigEndian), true).find("DICOM"), std::string::npos);
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomFramesVr), true).find("dictionary"),
-            std::string::npos);
-  EXPECT_NE(refusal("slice.dcm", from_hex(kDicomEndsInMeta), true).find("meta group"),
-            std::string::npos);
-  EXPECT_NE(refusal("zero.nii", from_hex(kNiftiZeroDims), false).find("dim"), std::string::npos);
-  EXPECT_NE(refusal("type.nii", from_hex(kNiftiDatatype), false), "");
-  EXPECT_NE(refusal("analyze.nii", from_hex(kNiftiAnalyze), false), "");
+// Little endian bytes of `v`, `n` of them.
+std::string bytes_of(std::uint32_t v, int n) {
+  std::string b;
+  for (int i = 0; i < n; ++i) b += static_cast<char>((v >> (8 * i)) & 0xff);
+  return b;
 }
 
-// Explicit VR little endian element bytes: tag, VR, 16-bit length, value.
+// Explicit VR little endian element bytes: tag, VR, its length (16 bits, or
+// 32 after two zero bytes for the long VRs; `length` overrides the value's
+// size, 0xffffffff is undefined), value.
 std::string element(std::uint16_t group, std::uint16_t number, const std::string& vr,
-                    const std::string& value) {
-  std::string e;
-  for (const std::uint16_t v : {group, number}) {
-    e += static_cast<char>(v & 0xff);
-    e += static_cast<char>(v >> 8);
-  }
-  e += vr;
-  e += static_cast<char>(value.size() & 0xff);
-  e += static_cast<char>(value.size() >> 8);
-  return e + value;
+                    const std::string& value, std::int64_t length = -1) {
+  const auto n =
+      static_cast<std::uint32_t>(length < 0 ? static_cast<std::int64_t>(value.size()) : length);
+  const bool long_vr =
+      vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN";
+  return bytes_of(group, 2) + bytes_of(number, 2) + vr +
+         (long_vr ? bytes_of(0, 2) + bytes_of(n, 4) : bytes_of(n, 2)) + value;
 }
+
+// A sequence item or delimiter: the tag (fffe,`number`), a 32-bit length, `value`.
+std::string item(std::uint16_t number, std::uint32_t length, const std::string& value = "") {
+  return bytes_of(0xfffe, 2) + bytes_of(number, 2) + bytes_of(length, 4) + value;
+}
+std::string item(const std::string& value) {
+  return item(0xe000, static_cast<std::uint32_t>(value.size()), value);
+}
+const std::string kItemDelimiter = item(0xe00d, 0), kSequenceDelimiter = item(0xe0dd, 0);
+constexpr std::uint32_t kUndefined = 0xffffffffu;
 
 // A preamble and a file meta group holding `meta` after its group length.
 std::string dicom_with_meta(const std::string& meta) {
@@ -423,11 +493,12 @@ std::string dicom_with_meta(const std::string& meta) {
                            '\0'};
   return std::string(128, '\0') + "DICM" + element(0x0002, 0x0000, "UL", length) + meta;
 }
+const std::string kExplicitLittle =
+    element(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1") + '\0');
 
 // What GDCM's file meta reader would assert() on, checked before it runs.
-TEST(ImageFuzzFindings, MalformedFileMetaGroupsAreRefusedBeforeGdcmReadsThem) {
-  const std::string syntax =
-      element(0x0002, 0x0010, "UI", std::string("1.2.840.10008.1.2.1") + '\0');
+TEST_F(ImageFuzzFindings, MalformedFileMetaGroupsAreRefusedBeforeGdcmReadsThem) {
+  const std::string& syntax = kExplicitLittle;
   const std::string rows = element(0x0028, 0x0010, "US", std::string{'\x02', '\0'});
   // A sequence inside group 2.
   const std::string sq = syntax + std::string{'\x02', '\0', '\x20', '\0'} + "SQ" +
@@ -440,6 +511,57 @@ TEST(ImageFuzzFindings, MalformedFileMetaGroupsAreRefusedBeforeGdcmReadsThem) {
   // The file ends 5 bytes into the data set's first element.
   EXPECT_NE(refusal("slice.dcm", dicom_with_meta(syntax) + rows.substr(0, 5), true)
                 .find("ends inside a DICOM element"),
+            std::string::npos);
+}
+
+// Sequences and encapsulated pixel data are walked to their last item:
+// every item and fragment whole within what holds it (GDCM allocates each
+// declared length), each undefined length closed by its delimiter.
+TEST_F(ImageFuzzFindings, NestedLengthsBeyondWhatHoldsThemAreRefused) {
+  const std::string meta = dicom_with_meta(kExplicitLittle);
+  const std::string rows = element(0x0028, 0x0010, "US", std::string{'\x02', '\0'});
+  const std::string code = element(0x0008, 0x0100, "SH", "T-12345 ");
+  // A well-formed file of both kinds of sequence, nested, and fragments.
+  const std::string nested =
+      element(0x0040, 0xa730, "SQ", item(code), kUndefined) + item(code) + kSequenceDelimiter;
+  const std::string sequences =
+      element(0x0008, 0x1140, "SQ",
+              item(code) + item(0xe000, kUndefined, nested + code) + kItemDelimiter) +
+      element(0x0008, 0x1150, "SQ", "", kUndefined) + item(code) + kSequenceDelimiter;
+  const std::string pixels = element(0x7fe0, 0x0010, "OB", "", kUndefined) + item("") +
+                             item(std::string(16, '\x7f')) + kSequenceDelimiter;
+  EXPECT_NO_THROW(
+      detail::check_dicom_file(write("ok.dcm", meta + rows + sequences + pixels, false)));
+
+  auto reason = [&](const std::string& data_set) {
+    return refusal("slice.dcm", meta + rows + data_set, true);
+  };
+  // A fragment declaring more than the file holds (the finding's second half).
+  EXPECT_NE(reason(element(0x7fe0, 0x0010, "OB", "", kUndefined) + item(0xe000, 0x70605040, "abcd"))
+                .find("fragment"),
+            std::string::npos);
+  // Pixel data whose fragments never end.
+  EXPECT_NE(reason(element(0x7fe0, 0x0010, "OB", "", kUndefined) + item("abcd")).find("pixel data"),
+            std::string::npos);
+  // An item longer than its sequence, an element longer than its item.
+  EXPECT_NE(reason(element(0x0008, 0x1140, "SQ", item(0xe000, 64, code))).find("sequence item"),
+            std::string::npos);
+  EXPECT_NE(reason(element(0x0008, 0x1140, "SQ", item(code.substr(0, 8) + "T-1")))
+                .find("its sequence item holds"),
+            std::string::npos);
+  // A sequence of undefined length that ends with the file; one holding an
+  // element where an item belongs.
+  EXPECT_NE(reason(element(0x0008, 0x1140, "SQ", "", kUndefined) + item(code)).find("sequence"),
+            std::string::npos);
+  EXPECT_NE(reason(element(0x0008, 0x1140, "SQ", "", kUndefined) + code + kSequenceDelimiter)
+                .find("not an item"),
+            std::string::npos);
+  // Sequences nested deeper than any real file.
+  std::string deep = code;
+  for (int level = 0; level < 40; ++level) deep = element(0x0008, 0x1140, "SQ", item(deep));
+  EXPECT_NE(reason(deep).find("nested"), std::string::npos);
+  // An undefined length on an element that is not a sequence or pixel data.
+  EXPECT_NE(reason(element(0x0008, 0x0016, "UT", "", kUndefined)).find("undefined length"),
             std::string::npos);
 }
 

@@ -1,6 +1,7 @@
 # image: CT images (NIfTI, MetaImage, NRRD, DICOM through GDCM), per-element bone materials,
 # label maps and the surfaces of their labels.
 femesh_layer(image
+  check_dicom_file.cpp
   ct_image.cpp
   ct_materials.cpp
   ct_materials_json.cpp

@@ -34,17 +34,15 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <numeric>
 #include <set>
 
 #include "femesh/core/error.hpp"
+#include "femesh/image/check_dicom_file.hpp"
 #include "femesh/image/image_readers.hpp"
 
 namespace femesh::detail {
@@ -74,167 +72,8 @@ bool has_value(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
   return ds.FindDataElement(tag) && !ds.GetDataElement(tag).IsEmpty();
 }
 
-// The dictionary VR of the elements GDCM's ImageHelper reads for an image's
-// geometry and pixel format, or nullptr for any other element.
-const char* image_element_vr(unsigned group, unsigned element) {
-  struct Entry {
-    unsigned group, element;
-    const char* vr;
-  };
-  static constexpr Entry kEntries[] = {
-      {0x0018, 0x0050, "DS"}, {0x0018, 0x0088, "DS"}, {0x0020, 0x0032, "DS"},
-      {0x0020, 0x0037, "DS"}, {0x0028, 0x0002, "US"}, {0x0028, 0x0004, "CS"},
-      {0x0028, 0x0006, "US"}, {0x0028, 0x0008, "IS"}, {0x0028, 0x0010, "US"},
-      {0x0028, 0x0011, "US"}, {0x0028, 0x0030, "DS"}, {0x0028, 0x0100, "US"},
-      {0x0028, 0x0101, "US"}, {0x0028, 0x0102, "US"}, {0x0028, 0x0103, "US"},
-      {0x0028, 0x1052, "DS"}, {0x0028, 0x1053, "DS"}};
-  for (const Entry& e : kEntries) {
-    if (e.group == group && e.element == element) return e.vr;
-  }
-  return nullptr;
-}
-
-// The file meta group (0002) checked element by element before GDCM reads
-// the file (found by fuzz_dicom: a malformed group made GDCM fall back to its
-// old-format reader, whose assert() ends the process): the preamble's "DICM"
-// at byte 128, then explicit-VR little-endian elements of group 2, each whole
-// within the file, with a two-letter VR. Files without the preamble (ACR-NEMA)
-// are refused.
-void check_file_meta(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  const std::string head{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (head.size() < 132 || head.compare(128, 4, "DICM") != 0) {
-    throw InputError(file, "not a DICOM file (no \"DICM\" at byte 128)");
-  }
-  bool big_endian = false;  // the data set's byte order (the meta group is little endian)
-  auto u16 = [&](std::size_t at) {
-    const auto b0 = static_cast<unsigned>(static_cast<unsigned char>(head[at]));
-    const auto b1 = static_cast<unsigned>(static_cast<unsigned char>(head[at + 1]));
-    return big_endian ? b0 << 8 | b1 : b0 | b1 << 8;
-  };
-  auto u32 = [&](std::size_t at) -> std::uint64_t {
-    return big_endian ? std::uint64_t{u16(at)} << 16 | u16(at + 2)
-                      : u16(at) | std::uint64_t{u16(at + 2)} << 16;
-  };
-  auto long_vr = [](const std::string& vr) {
-    return vr == "OB" || vr == "OW" || vr == "OF" || vr == "SQ" || vr == "UT" || vr == "UN" ||
-           vr == "UC" || vr == "UR" || vr == "OD" || vr == "OL" || vr == "OV" || vr == "SV" ||
-           vr == "UV";
-  };
-  std::size_t at = 132;
-  std::string transfer_syntax;
-  bool meta = true;
-  // The file meta group (always explicit VR little endian), then the data
-  // set's top-level elements in explicit or implicit VR little endian: each
-  // declared length must fit in the file (GDCM allocates it first: found by
-  // fuzz_dicom, a length of 4 GB). An undefined length (a sequence, the
-  // encapsulated pixels) ends the walk: GDCM reads those item by item.
-  std::size_t meta_end = 0;  // from the group length (0002,0000), if given
-  while (at + 8 <= head.size()) {
-    if (meta && u16(at) != 0x0002) {
-      // The meta group ends: where its group length says, with a transfer
-      // syntax (GDCM reads on from its own idea of both otherwise).
-      if ((meta_end != 0 && at != meta_end) || transfer_syntax.empty()) {
-        throw InputError(file, "a malformed DICOM file meta group (its length or transfer syntax)");
-      }
-      meta = false;
-      // Explicit VR big endian (retired) is walked too: GDCM read a little
-      // endian data set declared big endian as lengths of gigabytes
-      // (fuzz_dicom, a timeout).
-      big_endian = transfer_syntax == "1.2.840.10008.1.2.2";
-    }
-    const bool implicit = !meta && transfer_syntax == "1.2.840.10008.1.2";
-    if (!meta && transfer_syntax == "1.2.840.10008.1.2.1.99") break;  // deflated: GDCM's
-    if (!meta && transfer_syntax != "1.2.840.10008.1.2" && !big_endian &&
-        transfer_syntax.rfind("1.2.840.10008.1.2.1", 0) != 0 &&
-        transfer_syntax.rfind("1.2.840.10008.1.2.4", 0) != 0 &&
-        transfer_syntax.rfind("1.2.840.10008.1.2.5", 0) != 0) {
-      // GDCM guesses the encoding of a syntax it does not know.
-      throw InputError(
-          file, "an unknown DICOM transfer syntax \"" + transfer_syntax.substr(0, 64) + "\"");
-    }
-    std::uint64_t length = 0;
-    std::size_t value = at + 8;
-    if (implicit) {
-      length = u32(at + 4);
-    } else {
-      const char v0 = head[at + 4], v1 = head[at + 5];
-      // A VR GDCM does not know sends it to its old-format reader, whose
-      // assert() ends the process (fuzz_dicom: "EL").
-      static const std::string kVrs =
-          "AE AS AT CS DA DS DT FL FD IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM UC UI "
-          "UL UN UR US UT UV";
-      const std::string vr{v0, v1};
-      if (!std::isupper(static_cast<unsigned char>(v0)) ||
-          !std::isupper(static_cast<unsigned char>(v1)) ||
-          (kVrs.find(vr + " ") == std::string::npos && kVrs.substr(kVrs.size() - 2) != vr)) {
-        const bool printable = std::isprint(static_cast<unsigned char>(v0)) &&
-                               std::isprint(static_cast<unsigned char>(v1));
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02x%02x", static_cast<unsigned char>(v0),
-                      static_cast<unsigned char>(v1));
-        throw InputError(file, "a malformed DICOM element at byte " + std::to_string(at) + " (VR " +
-                                   (printable ? "\"" + vr + "\"" : std::string(hex)) +
-                                   " is not one of DICOM's)");
-      }
-      // GDCM's meta reader assert()s on a sequence in group 2 (fuzz_dicom).
-      if (meta && vr == "SQ") throw InputError(file, "a sequence in the DICOM file meta group");
-      // GDCM's ImageHelper assert()s that the elements it reads have their
-      // dictionary VR (fuzz_dicom: NumberOfFrames given as something else).
-      const char* expected = meta ? nullptr : image_element_vr(u16(at), u16(at + 2));
-      if (expected != nullptr && vr != expected) {
-        char tag[16];
-        std::snprintf(tag, sizeof tag, "(%04x,%04x)", u16(at), u16(at + 2));
-        throw InputError(file, std::string("DICOM element ") + tag + " has VR \"" + vr +
-                                   "\", not its dictionary's \"" + expected + "\"");
-      }
-      if (long_vr(vr)) {
-        if (at + 12 > head.size()) {
-          throw InputError(file,
-                           "the file ends inside a DICOM element at byte " + std::to_string(at));
-        }
-        length = u32(at + 8);
-        value = at + 12;
-      } else {
-        length = u16(at + 6);
-      }
-    }
-    if (length == 0xffffffffu) {
-      if (meta) throw InputError(file, "a DICOM file meta element of undefined length");
-      break;
-    }
-    if (value + length > head.size()) {
-      throw InputError(file, "a DICOM element at byte " + std::to_string(at) + " declares " +
-                                 std::to_string(length) + " bytes, more than the file holds");
-    }
-    if (meta && u16(at + 2) == 0x0000 && length == 4) {
-      meta_end = value + 4 + static_cast<std::size_t>(u32(value));
-    }
-    if (meta && u16(at + 2) == 0x0010) {
-      transfer_syntax = head.substr(value, static_cast<std::size_t>(length));
-      while (!transfer_syntax.empty() &&
-             (transfer_syntax.back() == '\0' || transfer_syntax.back() == ' ')) {
-        transfer_syntax.pop_back();
-      }
-    }
-    at = value + static_cast<std::size_t>(length);
-  }
-  // The walk ran out of bytes: inside the meta group (GDCM's meta reader
-  // assert()s reading the next tag: fuzz_dicom's fifth finding, a file ending
-  // one byte after its last meta element), right after it (no data set), or a
-  // few bytes into a data set element (GDCM's readers trust a whole tag).
-  if (meta && (meta_end == 0 || at < meta_end)) {
-    throw InputError(file, "the file ends inside its DICOM file meta group (at byte " +
-                               std::to_string(at) + ")");
-  }
-  if (at < head.size() && at + 8 > head.size()) {
-    throw InputError(file, "the file ends inside a DICOM element at byte " + std::to_string(at));
-  }
-  if (meta) throw InputError(file, "no DICOM data set after the file meta group");
-}
-
 SliceHeader read_slice_header(const std::string& file) {
-  check_file_meta(file);
+  check_dicom_file(file);
   gdcm::Reader reader;
   reader.SetFileName(file.c_str());
   const std::set<gdcm::Tag> no_skip;
