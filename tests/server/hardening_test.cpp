@@ -16,6 +16,7 @@
 
 #include "femesh/server/api.hpp"
 #include "femesh/server/http_server.hpp"
+#include "running_server.hpp"
 #include "server_test_support.hpp"
 // After the femesh headers: httplib.h brings <resolv.h>, whose macro _res
 // breaks Eigen's headers included after it.
@@ -28,6 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::RunningServer;
 using test::ServerTempDir;
 using Clock = std::chrono::steady_clock;
 
@@ -107,26 +109,6 @@ TEST(ServerHardening, StringFieldsAreBounded) {
           .status,
       200);
 }
-
-class RunningServer {
- public:
-  RunningServer(EditorSession& session, const HttpServerOptions& options)
-      : server_(session, options), thread_([this] { server_.run(); }) {
-    const auto give_up = Clock::now() + std::chrono::seconds(10);
-    while (!server_.running() && Clock::now() < give_up) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-  }
-  ~RunningServer() {
-    server_.stop();
-    thread_.join();
-  }
-  HttpServer& server() { return server_; }
-
- private:
-  HttpServer server_;
-  std::thread thread_;
-};
 
 TEST(ServerHardening, ARebindingHostIsRefusedOverTheWire) {
   ServerTempDir dir;

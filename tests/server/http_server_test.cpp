@@ -6,11 +6,9 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
-#include <chrono>
-#include <thread>
-
 #include "femesh/core/error.hpp"
 #include "femesh/server/safe_path.hpp"
+#include "running_server.hpp"
 #include "server_test_support.hpp"
 
 namespace femesh {
@@ -18,28 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using test::RunningServer;
 using test::ServerTempDir;
-
-// The server running on its own thread for the life of the object.
-class RunningServer {
- public:
-  RunningServer(EditorSession& session, HttpServerOptions options)
-      : server_(session, options), thread_([this] { server_.run(); }) {
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (!server_.running() && std::chrono::steady_clock::now() < give_up) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-  }
-  ~RunningServer() {
-    server_.stop();
-    thread_.join();
-  }
-  HttpServer& server() { return server_; }
-
- private:
-  HttpServer server_;
-  std::thread thread_;
-};
 
 TEST(ServerHttp, RoundTrip) {
   ServerTempDir dir;
@@ -122,7 +100,7 @@ TEST(ServerHttp, RoundTrip) {
         << path << ": " << r->get_header_value("Content-Encoding");
   }
   EXPECT_EQ(r->get_header_value("Content-Type"), "application/json; charset=utf-8");
-  EXPECT_NO_THROW((void)nlohmann::json::parse(r->body));
+  EXPECT_TRUE(json::accept(r->body)) << r->body;
   r = client.Get("/");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);  // no index.html in web/: the built-in page
