@@ -8,7 +8,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-seeds, shared, femesh = Path(sys.argv[1]), Path(sys.argv[2]), sys.argv[3]
+seeds, shared = Path(sys.argv[1]), Path(sys.argv[2])
+femesh = os.path.abspath(sys.argv[3])  # run from the projects' temporary folders
 MAX_SHARED = 512 * 1024
 
 
@@ -206,6 +207,23 @@ with tempfile.TemporaryDirectory() as tmp:
         if os.access(femesh, os.X_OK) and subprocess.run([femesh] + args, cwd=tmp,
                                                          capture_output=True).returncode == 0:
             put("project_json", "project_%d.json" % i, out.read_bytes())
+    # A project with a model (node sets, a material, a section, a fixed set,
+    # a step with a load) and an edit history, kept after each command.
+    model = "c.femesh.json"
+    steps = [["project", "new", str(surface), "--divisions", "2", "-o", model],
+             ["project", "nset", model, "--name", "fixed", "--box", "-1", "-1", "-1", "2", "2", "0.1"],
+             ["project", "nset", model, "--name", "top", "--box", "-1", "-1", "0.9", "2", "2", "2"],
+             ["project", "material", model, "--name", "bone", "--E", "17000", "--nu", "0.3"],
+             ["project", "section", model, "--elset", "elements", "--material", "bone"],
+             ["project", "bc", model, "--nset", "fixed", "--dofs", "1-3"],
+             ["project", "step", model, "--name", "load"],
+             ["project", "load", model, "--nset", "top", "--force", "0", "0", "-100"],
+             ["project", "edit", model, "divisions", "--all", "--count", "3"]]
+    for i, args in enumerate(steps):
+        if not os.access(femesh, os.X_OK) or subprocess.run(
+                [femesh] + args, cwd=tmp, capture_output=True).returncode != 0:
+            break
+        put("project_json", "model_%d.json" % i, (Path(tmp) / model).read_bytes())
 put("project_json", "empty_object.json", "{}")
 
 # handle_api: one request per endpoint, and one edit of each kind.
