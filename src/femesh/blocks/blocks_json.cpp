@@ -43,7 +43,9 @@ const json* optional_field(const json& j, const std::string& pointer, const char
 void only_keys(const json& j, const std::string& pointer,
                std::initializer_list<const char*> valid) {
   if (!j.is_object()) fail(pointer, "expected an object");
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& entry : j.items()) {
+    // Not a structured binding: clang 14 (make sanitize) cannot capture one.
+    const std::string& key = entry.key();
     if (std::none_of(valid.begin(), valid.end(), [&](const char* v) { return key == v; })) {
       std::string list;
       for (const char* v : valid) list += (list.empty() ? "" : ", ") + std::string(v);
