@@ -86,8 +86,8 @@ SliceHeader read_slice_header(const std::string& file) {
     throw InputError(file, "not a DICOM image (no Rows / Columns)");
   }
   // GDCM assert()s on pixel formats outside DICOM's (found by fuzz_dicom:
-  // SamplesPerPixel), ending the process: a CT slice is one sample of 8, 16
-  // or 32 bits, checked here first.
+  // SamplesPerPixel, 8 bits allocated of which 2 stored), ending the
+  // process: a CT slice is one sample of 8, 16 or 32 bits, checked here first.
   auto us_value = [&](std::uint16_t element) -> long {
     const gdcm::Tag tag(0x0028, element);
     if (!ds.FindDataElement(tag)) return -1;
@@ -100,6 +100,8 @@ SliceHeader read_slice_header(const std::string& file) {
   const long stored = us_value(0x0101), high = us_value(0x0102), sign = us_value(0x0103);
   if ((samples != -1 && samples != 1) || (allocated != 8 && allocated != 16 && allocated != 32) ||
       (stored != -1 && (stored < 1 || stored > allocated)) ||
+      // GDCM's RAW codec assert()s that 8 bits allocated are 8 stored (fuzz_dicom).
+      (allocated == 8 && stored != -1 && stored != 8) ||
       (high != -1 && (high < 0 || high >= allocated)) || (sign != -1 && sign != 0 && sign != 1)) {
     throw InputError(file, "not a CT slice's pixel format (samples per pixel " +
                                std::to_string(samples) + ", bits allocated " +
