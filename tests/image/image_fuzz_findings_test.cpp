@@ -418,7 +418,7 @@ struct Finding {
   bool folder;
   const char* reason;
 };
-constexpr Finding kFindings[] = {
+const Finding kFindings[] = {
     {"slice.dcm", kDicomAssert, true, ""},
     {"slice.dcm", kDicomHugeLength, true, ""},
     {"slice.dcm", kDicomHugeLength2, true, ""},
