@@ -28,8 +28,8 @@ test: deps build
 # `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer (clang, its own
 # build folder, through ccache like the Release build), then the unit and
 # integration tests but these (SANITIZE_EXCLUDE), so that make test + make
-# sanitize can fit the CI's 60 minutes once .ci/run takes it (it does not yet:
-# its cold build is unmeasured here; docs/security.md):
+# sanitize, which .ci/run runs one after the other, fit the CI's 60 minutes on
+# an idle machine (the cold and loaded figures: docs/security.md):
 # - the browser tests (the editor page's Web.*, Chromium's Cli.QualityReport);
 # - Python.*: an ASan-built module cannot be loaded into Debian's python3
 #   (the ASan runtime must come first), so the module is not built here;
