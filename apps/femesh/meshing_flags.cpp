@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace femesh::cli {
@@ -16,7 +17,9 @@ nlohmann::json number_or_text(const std::string& text) {
   char* end = nullptr;
   const double d = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size() || errno == ERANGE) return text;
-  if (d == static_cast<double>(static_cast<std::int64_t>(d)) && std::abs(d) < 9e15) {
+  // The range first: converting NaN, inf or 1e300 to an integer is undefined
+  // (UBSan, make sanitize: "--smooth nan").
+  if (std::abs(d) < 9e15 && d == std::trunc(d)) {
     return static_cast<std::int64_t>(d);
   }
   return d;
