@@ -15,6 +15,6 @@ femesh_add_test_exe(test_mesh
   boundary_layer_options_test.cpp
   improve_surface_quads_test.cpp
   variant_acceptance_test.cpp)
-femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp)
+femesh_add_test_exe(test_optimize_hexes optimize_hexes_test.cpp edge_length_bounds_test.cpp)
 femesh_add_test_exe(test_default_pipeline default_pipeline_bones_test.cpp)
 femesh_add_test_exe(test_grid_method grid_method_test.cpp)

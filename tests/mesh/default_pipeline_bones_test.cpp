@@ -58,9 +58,19 @@ class DefaultPipeline : public ::testing::TestWithParam<Case> {};
 // layer_thickness.hpp) with 20 % / 25 % of slack, bounds a regression fails.
 // The phalanx and the lunate's shortest edges are layer edges (0.014 and
 // 0.10 before the restoration); the others' are not the layer's.
+// Issue 18's targets themselves are checked on the rows that meet them
+// (targets_met); on 2026-12-22 none does (docs/pipeline.md, "Thickness":
+// shortest / median, boundary edge ratio): phalanx 0.107, 14.5; lowres_open
+// 0.0028, 477; lunate 0.104, 13.6; femur 0.00036, 9134; ct_femur 0.0018,
+// 3570; iafemesh_surface2 0.00045, 1049. The femurs', the IA-FEMesh
+// bone's and the open phalanx's worst edges are not the layer's: surface quads collapsed where the
+// box's corners and edges project, the copies' edges behind them, interior
+// edges at the bones' ends.
 struct LayerFigures {
   double shortest_over_median, boundary_edge_ratio;
+  bool targets_met = false;
 };
+constexpr double kShortestOverMedianTarget = 0.2, kBoundaryEdgeRatioTarget = 6;
 const std::map<std::string, LayerFigures> kLayerFigures = {
     {"phalanx", {0.8 * 0.107, 1.25 * 14.52}},
     {"lowres_open", {0.8 * 0.0028, 1.25 * 477.2}},
@@ -140,6 +150,10 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   if (const auto it = kLayerFigures.find(c.name); it != kLayerFigures.end()) {
     EXPECT_GE(edges.shortest / edges.median, it->second.shortest_over_median);
     EXPECT_LE(edges.boundary_max_edge_ratio, it->second.boundary_edge_ratio);
+    if (it->second.targets_met) {
+      EXPECT_GE(edges.shortest / edges.median, kShortestOverMedianTarget);
+      EXPECT_LE(edges.boundary_max_edge_ratio, kBoundaryEdgeRatioTarget);
+    }
   }
   std::cout << fmt::format(
       "{}: shortest edge {:.4g} = {:.5f} x the median {:.4g}; boundary hexes' edge ratio max "

@@ -12,3 +12,8 @@ add_test(NAME Solver.CalculixIterativePhalanx
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_iterative_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Solver.CalculixIterativePhalanx PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The same on the default femur deck (issue 18 saw 0.33 % sideways there).
+add_test(NAME Solver.CalculixIterativeFemur
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_iterative_test.py
+          --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA} --surface femur_r.vtp)
+set_tests_properties(Solver.CalculixIterativeFemur PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

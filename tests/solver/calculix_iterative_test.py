@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""CalculiX's iterative solver balances the default phalanx deck.
+"""CalculiX's iterative solver balances the default phalanx (and femur) deck.
 
-The real phalanx (../shared/data, --scale 1000) meshed at default options by
+The real phalanx (../shared/data, --scale 1000; or another shared surface,
+--surface, e.g. femur_r.vtp) meshed at default options by
 `femesh mesh` (boundary layer included), its proximal 5 % of nodes fixed and
 a 100 N load (axial, with a 30 N sideways part) spread over its distal 5 %:
 solved with `*STATIC, SOLVER=ITERATIVE CHOLESKY`, the reaction at the fixed
@@ -76,16 +77,18 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--femesh", required=True)
     ap.add_argument("--data", required=True)
+    ap.add_argument("--surface", default="phalanx_index_proximal.vtp",
+                    help="a file of the shared data's surfaces/, in metres")
     args = ap.parse_args()
     if shutil.which("ccx") is None:
         print("SKIP: CalculiX (ccx) is not installed; run scripts/install-deps.sh")
         sys.exit(SKIP)
-    surface = os.path.join(args.data, "surfaces", "phalanx_index_proximal.vtp")
+    surface = os.path.join(args.data, "surfaces", args.surface)
     if not os.path.exists(surface):
         print(f"SKIP: shared data absent ({surface})")
         sys.exit(SKIP)
     with tempfile.TemporaryDirectory() as work:
-        mesh = os.path.join(work, "phalanx.inp")
+        mesh = os.path.join(work, "bone.inp")
         run([args.femesh, "mesh", surface, "--scale", "1000", "-o", mesh, "--quiet"])
         nodes, _ = read_inp(mesh)
         extents = [max(p[a] for p in nodes.values()) - min(p[a] for p in nodes.values())

@@ -1,6 +1,7 @@
 # mesh: the meshing stages, from a block structure and a surface to a hex mesh.
 femesh_layer(mesh
   block_grid.cpp
+  edge_length_bounds.cpp
   equalize_edge_chain.cpp
   fill_transfinite.cpp
   generate_multiblock_mesh.cpp

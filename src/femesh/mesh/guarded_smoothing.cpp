@@ -72,6 +72,11 @@ GuardedSmoothReport guarded_smooth_region(HexMesh& mesh, const SurfaceConstraint
   HexSubmesh sub = extract_hex_submesh(mesh, incidence, region, fixed);
   GuardedSmoothOptions whole = options;
   whole.region_below = std::numeric_limits<double>::infinity();
+  EdgeLengthBounds sub_bounds;
+  if (options.edge_bounds != nullptr) {
+    sub_bounds = bounds_in_submesh(*options.edge_bounds, sub.node_of, mesh.num_nodes());
+    whole.edge_bounds = &sub_bounds;
+  }
   const GuardedSmoothReport r = guarded_smooth(sub.mesh, surface, sub.fixed, whole);
   write_back(sub, mesh);
   // Hexes outside the region did not change.
@@ -118,6 +123,8 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   const NodeHexIncidence incidence = node_hex_incidence(num_nodes, mesh.hexes);
   const auto classes = colour_classes(hex_node_adjacency(num_nodes, mesh.hexes), free_nodes);
   std::vector<std::uint8_t> moved_flag(free_nodes.size(), 0);
+  const EdgeLengthGuard guard(options.edge_bounds ? *options.edge_bounds : EdgeLengthBounds{},
+                              mesh.nodes);
 
   // The worst scaled Jacobian around node n, and whether a hex there that is
   // in `was_valid` order stays proven valid.
@@ -270,6 +277,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
         validity(n, valid_before);
         have_before = true;
       }
+      if (!guard.admits_at(mesh.nodes, n, trial)) return false;
       mesh.nodes[n] = trial;
       validity(n, valid_after);
       return (valid_after & valid_before) == valid_before;

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "femesh/core/hex_mesh.hpp"
+#include "femesh/mesh/edge_length_bounds.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 
 namespace femesh {
@@ -51,6 +52,10 @@ struct GuardedSmoothOptions {
   // nothing below it: one pass. +infinity: every node, the whole mesh.
   double region_below = std::numeric_limits<double>::infinity();
   int region_rings = 2;
+  // If set: no trial may make a bounded edge shorter than its bound (or than
+  // it was at the start, if shorter; edge_length_bounds.hpp). Node indices
+  // of this mesh; it must outlive the call.
+  const EdgeLengthBounds* edge_bounds = nullptr;
 };
 
 struct GuardedSmoothReport {

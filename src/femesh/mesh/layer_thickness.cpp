@@ -48,6 +48,44 @@ double shortest_edge_at(const HexMesh& mesh, const NodeHexIncidence& inc, Index 
 
 }  // namespace
 
+EdgeLengthBounds layer_edge_bounds(const HexMesh& mesh, const BoundaryLayer& layer,
+                                   const LayerThicknessOptions& options) {
+  EdgeLengthBounds bounds;
+  const size_t B = layer.outer_nodes.size();
+  const size_t Q = layer.base_hex.size();
+  if (layer.thickness.size() != B || layer.first_copy + static_cast<Index>(B) > mesh.num_nodes() ||
+      layer.first_hex + static_cast<Index>(Q) > mesh.num_hexes())
+    throw InputError("boundary layer", "its copies, hexes or thicknesses do not fit the mesh");
+  if (options.min_fraction > 0) {
+    for (size_t k = 0; k < B; ++k) {
+      bounds.edges.push_back({layer.first_copy + static_cast<Index>(k), layer.outer_nodes[k]});
+      bounds.min_length.push_back(options.min_fraction * layer.thickness[k]);
+    }
+  }
+  if (options.keep_edge_fraction > 0) {
+    // Corners 0-3 of a layer hex are the copies, 4-7 the surface face;
+    // each edge once (neighbouring layer hexes share it).
+    std::vector<std::array<Index, 2>> edges;
+    edges.reserve(8 * Q);
+    for (size_t q = 0; q < Q; ++q) {
+      const Hex& h = mesh.hexes[layer.first_hex + static_cast<Index>(q)];
+      for (int face : {0, 4})
+        for (int c = 0; c < 4; ++c) {
+          const Index a = h[face + c], b = h[face + (c + 1) % 4];
+          edges.push_back({std::min(a, b), std::max(a, b)});
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for (const auto& e : edges) {
+      bounds.edges.push_back(e);
+      bounds.min_length.push_back(options.keep_edge_fraction *
+                                  (mesh.nodes[e[0]] - mesh.nodes[e[1]]).norm());
+    }
+  }
+  return bounds;
+}
+
 LayerThicknessReport restore_layer_thickness(HexMesh& mesh, const BoundaryLayer& layer,
                                              const LayerThicknessOptions& options) {
   const size_t B = layer.outer_nodes.size();

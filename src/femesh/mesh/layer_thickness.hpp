@@ -17,6 +17,7 @@
 #pragma once
 
 #include "femesh/core/hex_mesh.hpp"
+#include "femesh/mesh/edge_length_bounds.hpp"
 #include "femesh/mesh/insert_boundary_layer.hpp"
 
 namespace femesh {
@@ -24,6 +25,20 @@ namespace femesh {
 struct LayerThicknessOptions {
   double min_fraction = 0.8;  // of the target thickness; <= 0: off
   int sweeps = 4;
+  // The minimum kept during the stages after the layer too (its
+  // optimization, guarded smoothing, the searches): no move makes a copy
+  // closer to its surface node than min_fraction x its target, or than it
+  // is if closer already (layer_edge_bounds, edge_length_bounds.hpp).
+  // Off by default: on the shared bones it cut the shortest edges' and edge
+  // ratios' extremes but lowered the minimum scaled Jacobian by far more
+  // than 0.05 (docs/pipeline.md, "Thickness"); the targets need the node
+  // behind the copy to move too.
+  bool during_stages = false;
+  // ... and the layer's other edges (its hexes' edges on the surface and on
+  // its inner face) no shorter than this fraction of their length at the
+  // layer's insertion (<= 0: not bounded): sliding surface nodes and their
+  // copies otherwise collapse whole edges where a poor hex gains by it.
+  double keep_edge_fraction = 0.5;
 };
 
 struct LayerThicknessReport {
@@ -33,6 +48,14 @@ struct LayerThicknessReport {
   double min_ratio_before = 0;  // smallest thickness / target over the copies
   double min_ratio_after = 0;
 };
+
+// The layer's edges as bounds the stages keep: each copy and its surface
+// node at min_fraction x the copy's target thickness (none where
+// min_fraction <= 0), and each edge of a layer hex's surface face and inner
+// face at keep_edge_fraction x its length in `mesh` now (call it right after
+// insert_boundary_layer). Throws InputError if the layer does not fit the mesh.
+EdgeLengthBounds layer_edge_bounds(const HexMesh& mesh, const BoundaryLayer& layer,
+                                   const LayerThicknessOptions& options = {});
 
 // layer: what insert_boundary_layer returned for this mesh (its thickness
 // filled in). Throws InputError if the layer does not fit the mesh.

@@ -251,8 +251,16 @@ class Optimizer {
     report.max_region_hexes =
         std::max(report.max_region_hexes, static_cast<Index>(problem.energy_hexes().size()));
     problem.set_budget(budget);
-    const LbfgsReport lr = minimize_lbfgs(
-        problem, x, {.max_iterations = max_iterations, .memory = options_.lbfgs_memory});
+    const LbfgsOptions lbfgs{.max_iterations = max_iterations, .memory = options_.lbfgs_memory};
+    LbfgsReport lr;
+    if (options_.edge_bounds != nullptr && !options_.edge_bounds->empty()) {
+      // The bounded edges as a wall too (edge_length_bounds.hpp).
+      const EdgeLengthGuard guard(*options_.edge_bounds, mesh_.nodes);
+      EdgeBoundedProblem bounded(problem, guard, problem.variables(), mesh_.nodes);
+      lr = minimize_lbfgs(bounded, x, lbfgs);
+    } else {
+      lr = minimize_lbfgs(problem, x, lbfgs);
+    }
     problem.store(x);  // trial positions may be left in the nodes
     budget -= problem.hex_evaluations();
     report.hex_evaluations += problem.hex_evaluations();
@@ -422,7 +430,13 @@ OptimizeReport optimize_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
   HexSubmesh sub = extract_hex_submesh(mesh, incidence, region, fixed);
   Summary sub_before, sub_after;
   double sub_sum_before = 0, sub_sum_after = 0;
-  run_optimizer(sub.mesh, surface, sub.fixed, options,
+  OptimizeOptions sub_options = options;
+  EdgeLengthBounds sub_bounds;
+  if (options.edge_bounds != nullptr) {
+    sub_bounds = bounds_in_submesh(*options.edge_bounds, sub.node_of, mesh.num_nodes());
+    sub_options.edge_bounds = &sub_bounds;
+  }
+  run_optimizer(sub.mesh, surface, sub.fixed, sub_options,
                 static_cast<double>(num_hexes) / static_cast<double>(region.size()), report,
                 sub_before, sub_after, sub_sum_before, sub_sum_after);
   write_back(sub, mesh);

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "femesh/core/hex_mesh.hpp"
+#include "femesh/mesh/edge_length_bounds.hpp"
 #include "femesh/mesh/surface_constraint.hpp"
 
 namespace femesh {
@@ -87,6 +88,11 @@ struct OptimizeOptions {
   double max_move = 0.3;
   double wall_margin = 4.0;
   int lbfgs_memory = 8;
+  // If set: edges no step may make shorter than their bound (or than they
+  // were at a pass's start, if shorter): a wall to the line search like an
+  // invalid hex (edge_length_bounds.hpp; the boundary layer's thickness).
+  // Node indices of this mesh; it must outlive the call.
+  const EdgeLengthBounds* edge_bounds = nullptr;
 };
 
 struct OptimizeReport {

@@ -194,7 +194,22 @@ PostMeshReport run_post_mesh_stages(HexMesh& mesh, const SurfaceConstraint& surf
     r.layer.inserted = true;
     r.layer.nodes = static_cast<Index>(r.inserted->outer_nodes.size());
     r.layer.hexes = static_cast<Index>(r.inserted->base_hex.size());
-    after_layer(mesh, surface, options, r.layer, log);
+    // The layer's thickness is part of its definition: every stage below
+    // keeps each copy at least the layer's minimum from its surface node
+    // (layer_thickness.hpp, edge_length_bounds.hpp).
+    PostMeshOptions bounded = options;
+    const EdgeLengthBounds layer_bounds =
+        options.layer_thickness.during_stages
+            ? layer_edge_bounds(mesh, *r.inserted, options.layer_thickness)
+            : EdgeLengthBounds{};
+    if (!layer_bounds.empty()) {
+      for (OptimizeOptions* o : {&bounded.layer_optimizer, &bounded.interior_optimizer})
+        o->edge_bounds = &layer_bounds;
+      for (GuardedSmoothOptions* g :
+           {&bounded.layer_guarded, &bounded.interior_search, &bounded.surface_search})
+        g->edge_bounds = &layer_bounds;
+    }
+    after_layer(mesh, surface, bounded, r.layer, log);
     // The stages above move the layer's copies toward the surface where that
     // raises a poor hex (the searches most); the layer's thickness is put
     // back wherever that keeps the mesh valid and its minimum scaled Jacobian
