@@ -18,11 +18,12 @@ endfunction()
 foreach(format stl obj ply vtk vtp)
   femesh_fuzz(${format} fuzz_surface.cpp femesh_surface ${format})
 endforeach()
-# The hex-mesh readers (.vtk, .inp) need only core too: compiled here on their
+# The hex-mesh readers (.vtk, .vtu, .inp) need only core too: compiled here on their
 # own, so that mesh_vtk does not wait for the layers below io.
 set(io_dir ${PROJECT_SOURCE_DIR}/src/femesh/io)
 add_library(fuzz_mesh_readers STATIC ${io_dir}/read_hex_mesh.cpp ${io_dir}/read_inp.cpp
-                                     ${io_dir}/read_vtk_hex_mesh.cpp)
+                                     ${io_dir}/read_vtk_hex_mesh.cpp ${io_dir}/read_vtu_appended.cpp
+                                     ${io_dir}/vtu_appended_layout.cpp)
 target_include_directories(fuzz_mesh_readers PUBLIC ${PROJECT_BINARY_DIR}/layer-include/io)
 target_link_libraries(fuzz_mesh_readers PUBLIC femesh_core PRIVATE ${VTK_LIBRARIES})
 femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp fuzz_mesh_readers vtk)
