@@ -27,9 +27,9 @@ test: deps build
 
 # `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer (clang, its own
 # build folder, through ccache like the Release build), then the unit and
-# integration tests but these (SANITIZE_EXCLUDE), so that make test + make
-# sanitize, which .ci/run runs one after the other, fit the CI's 60 minutes on
-# an idle machine (the cold and loaded figures: docs/security.md):
+# integration tests but these (SANITIZE_EXCLUDE). .ci/run does not run it:
+# even without them the sanitized test run takes longer than the CI's 60
+# minutes leave after make test (the figures: docs/security.md):
 # - the browser tests (the editor page's Web.*, Chromium's Cli.QualityReport);
 # - Python.*: an ASan-built module cannot be loaded into Debian's python3
 #   (the ASan runtime must come first), so the module is not built here;
@@ -40,13 +40,16 @@ test: deps build
 #   non-browser tests take), which run the whole pipeline on real bones whose
 #   readers, stages and writers the unit tests and the shorter CLI tests
 #   (Cli.Hardening, Cli.Options, Cli.Materials, Cli.LabelMaps, ...) reach too;
-#   under ASan they would take 15 to 25 minutes more.
+#   under ASan they would take 15 to 25 minutes more;
+# - the bones pin test's 25 rows (Bones/*): 54 to 145 s each under ASan + UBSan
+#   at -j2 on an idle machine (the phalanx rows; the femurs' are longer), and
+#   the stages they run are the ones the shorter tests above reach.
 # The same build, instrumented for libFuzzer too, holds the fuzz targets:
 # `make fuzz` builds them, makes their seed corpora from ../shared/data and
 # generated files, and runs each for FUZZ_SECONDS (docs/security.md).
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
-SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$|^Python\.|^FemurCt\.|^BlockMethod\.ReportsTheLostHoleOfATorus$$|^Cli\.(Grid|CommandLine|ProjectMaterials|Batch|BatchSlurm|Project|ProjectModel)$$
+SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$|^Python\.|^FemurCt\.|^BlockMethod\.ReportsTheLostHoleOfATorus$$|^Cli\.(Grid|CommandLine|ProjectMaterials|Batch|BatchSlurm|Project|ProjectModel)$$|^Bones/
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp
