@@ -43,13 +43,15 @@ test: deps build
 #   under ASan they would take 15 to 25 minutes more;
 # - the bones pin test's 25 rows (Bones/*): 54 to 145 s each under ASan + UBSan
 #   at -j2 on an idle machine (the phalanx rows; the femurs' are longer), and
-#   the stages they run are the ones the shorter tests above reach.
+#   the stages they run are the ones the shorter tests above reach; the grid
+#   method's shape rows (Shapes/GridMethod.*: 108 s, 135 s, and the double
+#   torus over its 300 s timeout).
 # The same build, instrumented for libFuzzer too, holds the fuzz targets:
 # `make fuzz` builds them, makes their seed corpora from ../shared/data and
 # generated files, and runs each for FUZZ_SECONDS (docs/security.md).
 SANITIZE_BUILD ?= build-sanitize
 FUZZ_SECONDS ?= 60
-SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$|^Python\.|^FemurCt\.|^BlockMethod\.ReportsTheLostHoleOfATorus$$|^Cli\.(Grid|CommandLine|ProjectMaterials|Batch|BatchSlurm|Project|ProjectModel)$$|^Bones/
+SANITIZE_EXCLUDE ?= ^Web\.|^Cli\.QualityReport$$|^Python\.|^FemurCt\.|^BlockMethod\.ReportsTheLostHoleOfATorus$$|^Cli\.(Grid|CommandLine|ProjectMaterials|Batch|BatchSlurm|Project|ProjectModel)$$|^Bones/|^Shapes/GridMethod\.
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp
