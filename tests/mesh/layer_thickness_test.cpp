@@ -91,6 +91,62 @@ TEST(LayerThickness, AMoveThatWouldSpoilTheMeshIsNotMade) {
             std::min(0.29, 0.8 * layer.thickness[k]) - 1e-12);
 }
 
+// Where the block mesh's outer hex is thinner than the layer's target, the
+// copy alone cannot go out to it (it would pass the interior node behind
+// it and fold the hexes between): the node behind follows.
+TEST(LayerThickness, TheNodeBehindFollowsWhereTheCopyAloneWouldFold) {
+  for (const double follows : {1.0, 0.0}) {
+    HexMesh m = test::structured_hex_grid(4, 4, 4);
+    const BoundaryLayer layer = insert_boundary_layer(m);
+    const size_t k = bottom_centre(m, layer);
+    const Index copy = layer.first_copy + static_cast<Index>(k);
+    const Vec3 outer = m.nodes[layer.outer_nodes[k]];
+    const Index above = 2 + 5 * (2 + 5 * 1);  // grid node (2, 2, 1), behind the copy
+    m.nodes[copy] = outer + Vec3(0, 0, 0.1 * layer.thickness[k]);
+    m.nodes[above] = outer + Vec3(0, 0, 0.5 * layer.thickness[k]);
+    ASSERT_EQ(invalid_hexes(m), 0);
+    const double min_before = mesh_min_scaled_jacobian(m);
+    const Vec3 above_before = m.nodes[above];
+    const LayerThicknessReport r = restore_layer_thickness(m, layer, {.behind_follows = follows});
+    EXPECT_EQ(r.thin_before, 1);
+    EXPECT_EQ(invalid_hexes(m), 0);
+    EXPECT_GE(mesh_min_scaled_jacobian(m), min_before - 1e-12);
+    if (follows > 0) {
+      // Out to its target, the node behind moved up as far, so the edge
+      // between them kept its length.
+      EXPECT_EQ(r.thin_after, 0);
+      EXPECT_NEAR(thickness(m, layer, k), layer.thickness[k], 1e-12);
+      EXPECT_NEAR((m.nodes[above] - m.nodes[copy]).norm(), 0.4 * layer.thickness[k], 1e-12);
+      EXPECT_GT(m.nodes[above].z(), above_before.z());
+    } else {
+      // Alone the copy stops short of its target.
+      EXPECT_EQ(r.thin_after, 1);
+      EXPECT_LT(thickness(m, layer, k), 0.8 * layer.thickness[k]);
+      EXPECT_EQ(m.nodes[above], above_before);
+    }
+  }
+}
+
+// A copy that slid sideways, its own edge nearly along the surface, goes
+// back along the surface's inward normal.
+TEST(LayerThickness, ASlidCopyGoesBackAlongTheInwardNormal) {
+  HexMesh m = test::structured_hex_grid(4, 4, 4);
+  const BoundaryLayer layer = insert_boundary_layer(m);
+  const size_t k = bottom_centre(m, layer);
+  const Index copy = layer.first_copy + static_cast<Index>(k);
+  const Vec3 outer = m.nodes[layer.outer_nodes[k]];
+  m.nodes[copy] = outer + Vec3(0.1, 0, 0.05);
+  ASSERT_EQ(invalid_hexes(m), 0);
+  const double min_before = mesh_min_scaled_jacobian(m);
+  const LayerThicknessReport r = restore_layer_thickness(m, layer);
+  EXPECT_EQ(r.thin_after, 0);
+  EXPECT_EQ(invalid_hexes(m), 0);
+  EXPECT_GE(mesh_min_scaled_jacobian(m), min_before - 1e-12);
+  EXPECT_GE(thickness(m, layer, k), 0.8 * layer.thickness[k]);
+  // The surface is z = 0, inward +z: the copy stands off it by its thickness.
+  EXPECT_GE(m.nodes[copy].z() - outer.z(), 0.8 * layer.thickness[k] * 0.7);
+}
+
 TEST(LayerThickness, OffAndMismatchedLayer) {
   HexMesh m = test::structured_hex_grid(3, 3, 3);
   BoundaryLayer layer = insert_boundary_layer(m);

@@ -25,6 +25,22 @@ namespace femesh {
 struct LayerThicknessOptions {
   double min_fraction = 0.8;  // of the target thickness; <= 0: off
   int sweeps = 4;
+  // Where the copy alone cannot go back, the interior nodes behind it (its
+  // edge neighbours neither on the surface nor copies) follow this fraction
+  // of its move, half of it first (<= 0: the copy alone).
+  double behind_follows = 1.0;
+  // Whether a position may take the hexes at the moved nodes below their
+  // worst before the move (down to the mesh's minimum scaled Jacobian), or
+  // not at all (the restoration at insertion).
+  bool keep_local_worst = false;
+  // Restored right after insertion too, before the stages that follow (the
+  // centroid placement leaves copies short of their target wherever the
+  // block mesh's outer hexes are thin: on the default phalanx 874 of 3018,
+  // the thinnest at 0.19 of its target). Off by default: it brought the
+  // phalanx and the lunate closer to issue 18's targets, but the femur's
+  // stages then ended far below their minimum scaled Jacobian
+  // (docs/pipeline.md, "Thickness").
+  bool at_insertion = false;
   // The minimum kept during the stages after the layer too (its
   // optimization, guarded smoothing, the searches): no move makes a copy
   // closer to its surface node than min_fraction x its target, or than it

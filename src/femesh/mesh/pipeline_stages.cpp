@@ -159,9 +159,11 @@ const std::vector<PipelineStage>& table() {
        "O(k H_region)"},
       {"boundary layer",
        M::all,
-       {"boundary layer"},
-       "mesh/insert_boundary_layer",
-       "pillowing: one layer of hexes along the whole surface",
+       {"boundary layer", "boundary layer thickness, at insertion"},
+       "mesh/insert_boundary_layer, mesh/layer_thickness",
+       "pillowing: one layer of hexes along the whole surface (with "
+       "LayerThicknessOptions::at_insertion, off by default: each copy short of its thickness "
+       "target then moved out to it at once)",
        "no hex may have two faces on the surface (a corner hex of a block cannot be good)",
        {"boundary_layer"},
        {"boundary_layer.inserted", "boundary_layer.hexes"},
@@ -185,8 +187,9 @@ const std::vector<PipelineStage>& table() {
        {"boundary layer thickness"},
        "mesh/layer_thickness",
        "each layer copy thinner than 0.8 of its target (0.3 of its node's mean boundary edge) "
-       "moved back out along its layer edge, to the target or part of the way, where every hex "
-       "at it stays valid and above the mesh's minimum scaled Jacobian",
+       "moved back out, along its layer edge or the surface's inward normal, to the target or "
+       "part of the way, the interior nodes behind it following where needed, where every hex "
+       "at them stays valid and above the mesh's minimum scaled Jacobian",
        "the stages after the layer pull copies toward the surface: a sliver layer has "
        "tiny edges, which cost solvers accuracy and explicit ones their time step",
        {"boundary_layer"},

@@ -198,6 +198,15 @@ PostMeshReport run_post_mesh_stages(HexMesh& mesh, const SurfaceConstraint& surf
     // keeps each copy at least the layer's minimum from its surface node
     // (layer_thickness.hpp, edge_length_bounds.hpp).
     PostMeshOptions bounded = options;
+    // Off by default (LayerThicknessOptions::at_insertion): where the block
+    // mesh's outer hexes are thinner than the layer's target, the copies go
+    // out to it and the nodes behind them follow.
+    if (options.layer_thickness.at_insertion) {
+      LayerThicknessOptions at_insertion = options.layer_thickness;
+      at_insertion.keep_local_worst = true;
+      log.run("boundary layer thickness, at insertion",
+              [&] { return restore_layer_thickness(mesh, *r.inserted, at_insertion); });
+    }
     const EdgeLengthBounds layer_bounds =
         options.layer_thickness.during_stages
             ? layer_edge_bounds(mesh, *r.inserted, options.layer_thickness)
