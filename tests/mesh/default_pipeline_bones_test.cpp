@@ -59,8 +59,10 @@ class DefaultPipeline : public ::testing::TestWithParam<Case> {};
 // The phalanx and the lunate's shortest edges are layer edges (0.014 and
 // 0.10 before the restoration); the others' are not the layer's.
 // Issue 18's targets themselves are checked on the rows that meet them
-// (targets_met); on 2026-12-22 none does (docs/pipeline.md, "Thickness":
-// shortest / median, boundary edge ratio): phalanx 0.107, 14.5; lowres_open
+// (targets_met; a listed row that meets them unflagged fails too); on
+// 2026-12-22 no default row does, the lunate's O-grid does
+// (docs/pipeline.md, "Thickness": shortest / median, boundary edge ratio):
+// phalanx 0.107, 14.5; lowres_open
 // 0.0028, 477; lunate 0.104, 13.6; femur 0.00036, 9134; ct_femur 0.0018,
 // 3570; iafemesh_surface2 0.00045, 1049. The femurs', the IA-FEMesh
 // bone's and the open phalanx's worst edges are not the layer's: surface quads collapsed where the
@@ -78,6 +80,9 @@ const std::map<std::string, LayerFigures> kLayerFigures = {
     {"femur", {0.8 * 0.000355, 1.25 * 9134}},
     {"ct_femur", {0.8 * 0.00182, 1.25 * 3570}},
     {"iafemesh_surface2", {0.8 * 0.000447, 1.25 * 1049}},
+    // Not a default row, but one that meets both targets (2026-12-22: 0.245,
+    // 5.82): pinned so that losing them fails.
+    {"lunate_ogrid", {0.8 * 0.245, 1.25 * 5.82, true}},
 };
 
 TEST_P(DefaultPipeline, MeetsTheTargets) {
@@ -153,6 +158,12 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
     if (it->second.targets_met) {
       EXPECT_GE(edges.shortest / edges.median, kShortestOverMedianTarget);
       EXPECT_LE(edges.boundary_max_edge_ratio, kBoundaryEdgeRatioTarget);
+    } else {
+      // A row that reaches both is pinned as reaching them (targets_met), so
+      // that losing them again fails.
+      EXPECT_FALSE(edges.shortest / edges.median >= kShortestOverMedianTarget &&
+                   edges.boundary_max_edge_ratio <= kBoundaryEdgeRatioTarget)
+          << c.name << " meets issue 18's layer targets: set its targets_met";
     }
   }
   std::cout << fmt::format(
