@@ -128,7 +128,8 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   }
   const NodeAdjacency edges = hex_edge_adjacency(num_nodes, mesh.hexes);
   const NodeHexIncidence incidence = node_hex_incidence(num_nodes, mesh.hexes);
-  const auto classes = colour_classes(hex_node_adjacency(num_nodes, mesh.hexes), free_nodes);
+  const NodeAdjacency around = hex_node_adjacency(num_nodes, mesh.hexes);
+  const auto classes = colour_classes(around, free_nodes);
   std::vector<std::uint8_t> moved_flag(free_nodes.size(), 0);
   const EdgeLengthGuard guard(options.edge_bounds ? *options.edge_bounds : EdgeLengthBounds{},
                               mesh.nodes);
@@ -362,13 +363,42 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
     return 0;
   };
 
+  // A node's step depends only on its own position and those of the nodes
+  // it shares a hex with (and its bounded edges' other ends): where none of
+  // them has moved since the node was last tried, it would stay again, so it
+  // is not tried. Later sweeps cost what still moves, not the whole region;
+  // the result is the same. Times count colour classes over all sweeps;
+  // nodes of one class share no hex, so none reads a time another writes.
+  const std::int64_t never = -1;
+  std::vector<std::int64_t> moved_at(num_nodes, never);
+  std::vector<std::int64_t> tried_at(free_nodes.size(), never);
+  auto changed_since = [&](Index n, std::int64_t t) {
+    for (Index a = around.offsets[n]; a < around.offsets[n + 1]; ++a)
+      if (moved_at[around.neighbours[a]] > t) return true;
+    if (!guard.empty())
+      for (Index m : guard.others(n))
+        if (moved_at[m] > t) return true;
+    return false;
+  };
+  std::int64_t now = 0;
   for (int sweep = 0; sweep < options.sweeps; ++sweep) {
     for (const std::vector<size_t>& cls : classes) {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, cls.size(), 64),
                         [&](const tbb::blocked_range<size_t>& r) {
-                          for (size_t q = r.begin(); q != r.end(); ++q)
-                            moved_flag[cls[q]] = step_node(free_nodes[cls[q]]);
+                          for (size_t q = r.begin(); q != r.end(); ++q) {
+                            const size_t k = cls[q];
+                            const Index n = free_nodes[k];
+                            if (tried_at[k] != never && !changed_since(n, tried_at[k])) {
+                              moved_flag[k] = 0;
+                              continue;
+                            }
+                            moved_flag[k] = step_node(n);
+                            // A node that moved is tried again next sweep.
+                            tried_at[k] = moved_flag[k] != 0 ? never : now;
+                            if (moved_flag[k] != 0) moved_at[n] = now;
+                          }
                         });
+      ++now;
     }
     report.sweeps = sweep + 1;
     const Index searched = static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 2));

@@ -141,7 +141,12 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   const double target_volume = surface != nullptr ? std::abs(signed_volume(surface->surface)) : 0;
   const bool judged = can_fall_back || can_try_interior;
   VariantScore score = judged ? measure(r, target_volume, log) : VariantScore{};
+  // While a variant is built, the incumbent's per-hex quality (22 numbers a
+  // hex, 190 MB at 10^6 hexes) is not needed: its score decides; it is
+  // measured again at the end if it stands.
+  auto drop_quality = [](MeshingResult& m) { m.quality = HexQuality{}; };
   if (can_fall_back && score.invalid > 0) {
+    drop_quality(r);
     MeshingOptions again = options;
     again.mesh.surface_quads = options.fallback_surface_quads;
     MeshingResult second = mesh_attempt(structure, surface, again, log);
@@ -155,6 +160,7 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
   }
   if (can_try_interior &&
       (score.invalid > 0 || score.min_scaled_jacobian < options.fallback_below)) {
+    drop_quality(r);
     MeshingOptions again = options;
     again.mesh.interior_method = options.mesh.interior_method == InteriorMethod::elliptic
                                      ? InteriorMethod::harmonic
@@ -182,7 +188,8 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
           r.restore.nodes_off_surface, r.restore.max_off_surface));
     }
   }
-  if (!judged || r.restore.ran) measure(r, target_volume, log);
+  const bool measured = r.quality.num_hexes() == static_cast<size_t>(r.mesh.num_hexes());
+  if (!judged || r.restore.ran || !measured) measure(r, target_volume, log);
   if (r.summary.num_invalid > 0) {
     r.warnings.push_back(fmt::format(
         "{} of {} elements are invalid (det J is not positive everywhere in them); try another "
