@@ -118,6 +118,41 @@ TEST(MeshGuardedSmoothing, RegionBelowMovesOnlyNearThePoorHexes) {
   EXPECT_EQ(m.nodes, settled);
 }
 
+// After the first sweep a node is tried again only if a node of one of its
+// hexes has moved since its last try (the others would stay): the same
+// result, bit for bit, as sweeps run one call at a time (each call tries
+// every node), at a fraction of the tries where few nodes move.
+TEST(MeshGuardedSmoothing, LaterSweepsTryOnlyNodesNearAMoveWithTheSameResult) {
+  const BlockGrid g{{12, 12, 12}};
+  HexMesh start = jittered_grid(12, 0.05, 5);
+  start.nodes[g.node(3, 3, 3)] += Vec3(0.45, 0.4, 0.35);
+  start.nodes[g.node(8, 7, 8)] += Vec3(-0.4, 0.35, -0.3);
+  std::vector<std::uint8_t> fixed(start.nodes.size(), 0);
+  for (Index n : g.boundary_nodes()) fixed[n] = 1;
+  const Index free = start.num_nodes() - static_cast<Index>(g.boundary_nodes().size());
+  const GuardedSmoothOptions search{.sweeps = 10, .search_below = 0.6, .search_only = true};
+  const GuardedSmoothOptions laplacian{.sweeps = 6};
+  for (const GuardedSmoothOptions& o : {search, laplacian}) {
+    HexMesh once = start, stepwise = start;
+    const GuardedSmoothReport r = guarded_smooth(once, nullptr, fixed, o);
+    GuardedSmoothOptions one = o;
+    one.sweeps = 1;
+    Index moves = 0;
+    for (int s = 0; s < o.sweeps; ++s) {
+      const GuardedSmoothReport step = guarded_smooth(stepwise, nullptr, fixed, one);
+      EXPECT_EQ(step.tries, free);
+      moves += step.moves;
+      if (step.moves == 0) break;
+    }
+    ASSERT_GT(r.moves, 0);
+    EXPECT_EQ(r.moves, moves);
+    EXPECT_EQ(once.nodes, stepwise.nodes);
+    EXPECT_GE(r.tries, free);  // the first sweep tries every node
+    EXPECT_LE(r.tries, static_cast<Index>(r.sweeps) * free);
+    if (o.search_only) EXPECT_LT(r.tries, 2 * free) << r.sweeps << " sweeps";
+  }
+}
+
 // The pattern search maximises the worst hex around a node directly: on a
 // jittered grid it raises the minimum to about its threshold (and no
 // further: nodes above it stay), moves nothing it must not, and keeps every

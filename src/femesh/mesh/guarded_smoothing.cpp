@@ -98,6 +98,7 @@ GuardedSmoothReport guarded_smooth_region(HexMesh& mesh, const SurfaceConstraint
   report.sweeps = r.sweeps;
   report.moves = r.moves;
   report.search_moves = r.search_moves;
+  report.tries = r.tries;
   report.min_scaled_jacobian_after = std::min(outside, r.min_scaled_jacobian_after);
   report.region_hexes = static_cast<Index>(region.size());
   return report;
@@ -372,6 +373,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
   const std::int64_t never = -1;
   std::vector<std::int64_t> moved_at(num_nodes, never);
   std::vector<std::int64_t> tried_at(free_nodes.size(), never);
+  std::vector<std::uint8_t> tried(free_nodes.size(), 0);  // in this sweep
   auto changed_since = [&](Index n, std::int64_t t) {
     for (Index a = around.offsets[n]; a < around.offsets[n + 1]; ++a)
       if (moved_at[around.neighbours[a]] > t) return true;
@@ -390,8 +392,10 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
                             const Index n = free_nodes[k];
                             if (tried_at[k] != never && !changed_since(n, tried_at[k])) {
                               moved_flag[k] = 0;
+                              tried[k] = 0;
                               continue;
                             }
+                            tried[k] = 1;
                             moved_flag[k] = step_node(n);
                             // A node that moved is tried again next sweep.
                             tried_at[k] = moved_flag[k] != 0 ? never : now;
@@ -401,6 +405,7 @@ GuardedSmoothReport guarded_smooth(HexMesh& mesh, const SurfaceConstraint* surfa
       ++now;
     }
     report.sweeps = sweep + 1;
+    report.tries += static_cast<Index>(std::count(tried.begin(), tried.end(), 1));
     const Index searched = static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 2));
     const Index moves =
         searched + static_cast<Index>(std::count(moved_flag.begin(), moved_flag.end(), 1));

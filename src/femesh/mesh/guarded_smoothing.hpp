@@ -60,8 +60,11 @@ struct GuardedSmoothOptions {
 
 struct GuardedSmoothReport {
   int sweeps = 0;
-  Index moves = 0;                        // accepted moves, all sweeps
-  Index search_moves = 0;                 // ... of which by the pattern search
+  Index moves = 0;         // accepted moves, all sweeps
+  Index search_moves = 0;  // ... of which by the pattern search
+  // Nodes tried, all sweeps: after the first, only those with a node of one
+  // of their hexes moved since their last try (the others would stay).
+  Index tries = 0;
   double min_scaled_jacobian_before = 0;  // over the mesh
   double min_scaled_jacobian_after = 0;
   Index region_hexes = 0;  // the hexes it worked on (all of them without a region)
