@@ -7,11 +7,16 @@
 // The rule: copy k's target thickness is BoundaryLayer::thickness[k] (a
 // fraction of the local element size, set at insertion); its minimum is
 // min_fraction of that. A copy below its minimum tries the target, then
-// positions a half and a quarter of the way there from where it is; a
-// position is kept only if every hex at the copy stays valid (27 Bernstein
-// coefficients of det J positive) and none ends below the mesh's worst
-// scaled Jacobian before the stage (or below its own, if that was worse):
-// the mesh stays valid and its minimum scaled Jacobian never decreases.
+// positions a half and a quarter of the way there from where it is, each
+// along its own edge, along the surface's inward normal at its node, and
+// halfway between, the copy alone or with the interior nodes behind it
+// following half or all of its move (behind_follows); of the longest step
+// some way admits, the way with the best worst hex is kept. A position is
+// admitted only if every hex at the moved nodes stays valid (27 Bernstein
+// coefficients of det J positive), none ends below the mesh's worst scaled
+// Jacobian before the stage (or below its own, if that was worse), and no
+// edge at them gets shorter than the layer's minimum (or than it was): the
+// mesh stays valid and its minimum scaled Jacobian never decreases.
 // Sweeps repeat while some copy moved. Cost O(B) per sweep plus the hexes
 // at the thin copies; no allocation per move.
 #pragma once
