@@ -7,10 +7,13 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
+#include "femesh/core/error.hpp"
 #include "femesh/mesh/block_grid.hpp"
 #include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
+#include "femesh/mesh/winslow_levels.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
 
 namespace femesh {
@@ -162,6 +165,100 @@ TEST(MeshWinslow, OverRelaxationReachesTheSameGridInFewerSweeps) {
   EXPECT_GT(min_bound(relaxed), 0);
   std::cout << "ring 16^3: " << a.iterations << " sweeps at relax 1, " << b.iterations
             << " at 1.8; grids " << apart << " apart\n";
+}
+
+TEST(MeshWinslow, CoarserLevelsAreEveryOtherNodeOfEachBlock) {
+  // Two 16 x 8 x 8 blocks sharing a face (the second's nodes numbered apart,
+  // the face's shared): levels of 8 x 4 x 4 and 4 x 2 x 2 hexes per block
+  // at min_divisions 2, only the first at 4, none at 16 (one axis has 8).
+  const BlockGrid g{{16, 8, 8}};
+  std::vector<Index> first(g.num_nodes()), second(g.num_nodes());
+  Index next = 0;
+  for (Index n = 0; n < g.num_nodes(); ++n) first[n] = next++;
+  for (Index k = 0; k < g.nk(); ++k)
+    for (Index j = 0; j < g.nj(); ++j)
+      for (Index i = 0; i < g.ni(); ++i)
+        second[g.node(i, j, k)] = i == 0 ? first[g.node(16, j, k)] : next++;
+  const std::vector<StructuredBlockNodes> blocks = {{&g, false, &first}, {&g, false, &second}};
+  const std::vector<WinslowLevel> levels = coarser_block_levels(blocks, next, 2);
+  ASSERT_EQ(levels.size(), 2u);
+  EXPECT_EQ(levels[0].hexes.size(), 2u * 8 * 4 * 4);
+  EXPECT_EQ(levels[1].hexes.size(), 2u * 4 * 2 * 2);
+  EXPECT_EQ(coarser_block_levels(blocks, next, 4).size(), 1u);
+  EXPECT_TRUE(coarser_block_levels({{&g, false, &first}}, g.num_nodes(), 16).empty());
+  for (size_t l = 0; l < levels.size(); ++l) {
+    const WinslowLevel& L = levels[l];
+    const Index stride = Index{2} << l;
+    std::set<Index> on;
+    for (const Hex& h : L.hexes) on.insert(h.begin(), h.end());
+    // (9 x 5 x 5 nodes per block at stride 2, one face shared.)
+    const Index per_axis[3] = {16 / stride + 1, 8 / stride + 1, 8 / stride + 1};
+    EXPECT_EQ(static_cast<Index>(on.size()), (2 * per_axis[0] - 1) * per_axis[1] * per_axis[2]);
+    // Each node of the level below appears once: on the level or as a child.
+    const Index below[3] = {16 / (stride / 2) + 1, 8 / (stride / 2) + 1, 8 / (stride / 2) + 1};
+    EXPECT_EQ(static_cast<Index>(on.size() + L.fine.size()),
+              (2 * below[0] - 1) * below[1] * below[2]);
+    for (size_t q = 0; q < L.fine.size(); ++q) {
+      EXPECT_FALSE(on.count(L.fine[q]));
+      const Index count = L.parent_offsets[q + 1] - L.parent_offsets[q];
+      EXPECT_TRUE(count == 2 || count == 4 || count == 8);
+      for (Index a = L.parent_offsets[q]; a < L.parent_offsets[q + 1]; ++a)
+        EXPECT_TRUE(on.count(L.parents[a]));
+    }
+  }
+}
+
+TEST(MeshWinslow, NestedStartMeetsTheToleranceInFewerSweepsAndCloserToTheSolution) {
+  // The bent ring at 32^3 from the harmonic interior, at the default
+  // tolerance: sweeps on the grid alone, and sweeps after the coarser levels
+  // (16^3, 8^3, 4^3). The nested start meets the tolerance in far fewer
+  // sweeps on the fine grid, in less work in all (a coarse sweep costs about
+  // 1/8 of the level below's), and ends closer to the converged grid.
+  auto ring = [](const Vec3& p, bool) {
+    const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
+    return Vec3(r * std::cos(a), r * std::sin(a), p.z());
+  };
+  Grid plain = make_grid(32, 0.0, ring);
+  harmonic_nodes(hex_edge_adjacency(static_cast<Index>(plain.x.size()), plain.hexes), plain.inner,
+                 {.max_iterations = 1000, .tolerance = 1e-10}, plain.x);
+  Grid nested = plain, exact = plain;
+  std::vector<Index> global(plain.g.num_nodes());
+  for (Index n = 0; n < plain.g.num_nodes(); ++n) global[n] = n;
+  const std::vector<WinslowLevel> levels =
+      coarser_block_levels({{&plain.g, false, &global}}, plain.g.num_nodes(), 4);
+  ASSERT_EQ(levels.size(), 3u);
+  const WinslowReport converged = winslow_nodes(
+      exact.hexes, exact.inner, {.max_iterations = 20000, .tolerance = 1e-9}, exact.x, levels);
+  ASSERT_LT(converged.relative_residual, 1e-9);
+  const WinslowOptions options{.max_iterations = 5000};  // the default tolerance
+  const WinslowReport a = winslow_nodes(plain.hexes, plain.inner, options, plain.x);
+  const WinslowReport b = winslow_nodes(nested.hexes, nested.inner, options, nested.x, levels);
+  EXPECT_EQ(a.levels, 1);
+  EXPECT_EQ(b.levels, 4);
+  EXPECT_GT(b.coarse_sweeps, 0);
+  EXPECT_LT(a.relative_residual, options.tolerance);
+  EXPECT_LT(b.relative_residual, options.tolerance);
+  EXPECT_LT(2 * b.iterations, a.iterations);
+  EXPECT_LT(b.iterations + b.coarse_sweeps / 8.0, 0.6 * a.iterations);
+  double off_plain = 0, off_nested = 0;
+  for (Index n : plain.inner) {
+    off_plain = std::max(off_plain, (plain.x[n] - exact.x[n]).norm());
+    off_nested = std::max(off_nested, (nested.x[n] - exact.x[n]).norm());
+  }
+  EXPECT_LT(off_nested, off_plain);
+  EXPECT_GT(min_bound(nested), 0);
+  std::cout << "ring 32^3 to the default tolerance: " << a.iterations << " sweeps alone, "
+            << off_plain << " from the solution; nested " << b.iterations << " fine + "
+            << b.coarse_sweeps << " coarse, " << off_nested << " from it\n";
+}
+
+TEST(MeshWinslow, RejectsALevelWithMismatchedParents) {
+  Grid G = make_grid(4, 0.0, [](const Vec3& p, bool) { return p; });
+  WinslowLevel bad;
+  bad.fine = {G.inner[0]};
+  bad.parent_offsets = {0, 2};
+  bad.parents = {0};
+  EXPECT_THROW(winslow_nodes(G.hexes, G.inner, {}, G.x, {bad}), InputError);
 }
 
 }  // namespace

@@ -38,4 +38,5 @@ femesh_layer(mesh
   voxel_hex_mesh.cpp
   surface_fit.cpp
   untangle_hexes.cpp
+  winslow_levels.cpp
   winslow_nodes.cpp)

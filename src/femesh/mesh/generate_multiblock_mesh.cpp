@@ -14,6 +14,7 @@
 #include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/mesh/project_nodes.hpp"
+#include "femesh/mesh/winslow_levels.hpp"
 #include "femesh/mesh/winslow_nodes.hpp"
 
 namespace femesh {
@@ -527,7 +528,8 @@ void record_exterior_face_hexes(const std::vector<BlockLayout>& layouts,
 
 // The interior nodes relaxed from the transfinite interpolation: harmonic,
 // then (InteriorMethod::elliptic) Winslow's equations.
-void relax_interior(const std::vector<std::uint8_t>& exterior, const MultiblockMeshOptions& options,
+void relax_interior(const std::vector<BlockLayout>& layouts,
+                    const std::vector<std::uint8_t>& exterior, const MultiblockMeshOptions& options,
                     MultiblockMesh& out, PhaseLog& log) {
   HexMesh& mesh = out.mesh;
   std::vector<Index> inner;
@@ -541,8 +543,15 @@ void relax_interior(const std::vector<std::uint8_t>& exterior, const MultiblockM
     });
   }
   if (options.interior_method == InteriorMethod::elliptic) {
-    log.run("elliptic interior",
-            [&] { out.elliptic = winslow_nodes(mesh.hexes, inner, options.winslow, mesh.nodes); });
+    log.run("elliptic interior", [&] {
+      // The blocks' coarser grids for the nested start (winslow_levels.hpp).
+      std::vector<StructuredBlockNodes> blocks;
+      for (const BlockLayout& L : layouts) blocks.push_back({&L.grid, L.flip, &L.global});
+      const std::vector<WinslowLevel> levels = options.winslow.nested
+                                                   ? coarser_block_levels(blocks, mesh.num_nodes())
+                                                   : std::vector<WinslowLevel>{};
+      out.elliptic = winslow_nodes(mesh.hexes, inner, options.winslow, mesh.nodes, levels);
+    });
   }
 }
 
@@ -599,7 +608,7 @@ MultiblockMesh generate_multiblock_mesh(const BlockStructure& s, const SurfaceCo
   mesh.node_on_surface.assign(mesh.nodes.size(), 0);
   if (surface != nullptr) {
     for (Index n = 0; n < mesh.num_nodes(); ++n) mesh.node_on_surface[n] = ext.node[n];
-    relax_interior(ext.node, options, out, log);
+    relax_interior(layouts, ext.node, options, out, log);
   }
   return out;
 }

@@ -7,6 +7,21 @@
 
 #include "femesh/core/hex_convention.hpp"
 
+// The hot loops over the 27 points are plain loops over arrays: with AVX2
+// they run 4 doubles at a time instead of SSE2's 2. The build targets plain
+// x86-64, so the entry points are compiled twice and the loader picks the
+// AVX2 one where the processor has it (GCC's function multi-versioning),
+// with the energy and validity code inlined into each.
+// The results are the same bit for bit: no fused multiply-add (ISO C++ mode
+// does not contract), no reassociation.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define FEMESH_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#define FEMESH_INLINE_IN_CLONES inline __attribute__((always_inline))
+#else
+#define FEMESH_AVX2_CLONES
+#define FEMESH_INLINE_IN_CLONES inline
+#endif
+
 namespace femesh {
 namespace {
 
@@ -193,7 +208,7 @@ double hex_mean_edge(const HexCorners& x) {
 namespace {
 
 template <class Corner>
-HexBarrierValue validity_impl(const Corner& x, double inverse_size) {
+FEMESH_INLINE_IN_CLONES HexBarrierValue validity_impl(const Corner& x, double inverse_size) {
   const Jacobians J(x, inverse_size);
   std::array<double, 27> b;
   HexBarrierValue r;
@@ -203,8 +218,9 @@ HexBarrierValue validity_impl(const Corner& x, double inverse_size) {
 }
 
 template <class Corner>
-HexBarrierValue energy_impl(const Corner& x, double inverse_size, const HexBarrierParams& params,
-                            HexGradient* gradient) {
+FEMESH_INLINE_IN_CLONES HexBarrierValue energy_impl(const Corner& x, double inverse_size,
+                                                    const HexBarrierParams& params,
+                                                    HexGradient* gradient) {
   const Jacobians J(x, inverse_size);
   std::array<double, 27> b;
   HexBarrierValue r;
@@ -324,7 +340,8 @@ HexBarrierValue hex_validity(const HexCorners& x, double inverse_size) {
   return validity_impl([&](int c) -> const Vec3& { return x[c]; }, inverse_size);
 }
 
-HexBarrierValue hex_validity(const std::vector<Vec3>& nodes, const Hex& hex, double inverse_size) {
+FEMESH_AVX2_CLONES HexBarrierValue hex_validity(const std::vector<Vec3>& nodes, const Hex& hex,
+                                                double inverse_size) {
   return validity_impl([&](int c) -> const Vec3& { return nodes[hex[c]]; }, inverse_size);
 }
 
@@ -333,9 +350,10 @@ HexBarrierValue hex_barrier_energy(const HexCorners& x, double inverse_size,
   return energy_impl([&](int c) -> const Vec3& { return x[c]; }, inverse_size, params, gradient);
 }
 
-HexBarrierValue hex_barrier_energy(const std::vector<Vec3>& nodes, const Hex& hex,
-                                   double inverse_size, const HexBarrierParams& params,
-                                   HexGradient* gradient) {
+FEMESH_AVX2_CLONES HexBarrierValue hex_barrier_energy(const std::vector<Vec3>& nodes,
+                                                      const Hex& hex, double inverse_size,
+                                                      const HexBarrierParams& params,
+                                                      HexGradient* gradient) {
   return energy_impl([&](int c) -> const Vec3& { return nodes[hex[c]]; }, inverse_size, params,
                      gradient);
 }

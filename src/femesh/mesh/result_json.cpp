@@ -31,6 +31,8 @@ nlohmann::json smoothing_json(const MultiblockMesh& m) {
           {"interior_residual", m.interior_smoothing.relative_residual},
           {"elliptic_iterations", m.elliptic.iterations},
           {"elliptic_residual", m.elliptic.relative_residual},
+          {"elliptic_levels", m.elliptic.levels},
+          {"elliptic_coarse_sweeps", m.elliptic.coarse_sweeps},
           {"elliptic_irregular_nodes", m.elliptic.irregular_nodes},
           {"projection_fallbacks", m.projection_fallbacks},
           {"surface_quads",

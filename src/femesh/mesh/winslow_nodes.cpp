@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "femesh/core/error.hpp"
 #include "femesh/core/hex_convention.hpp"
@@ -133,14 +134,9 @@ Vec3 winslow_point(const Stencil& st, const std::vector<Vec3>& x) {
   return sum / (2 * diag);
 }
 
-}  // namespace
-
-WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Index>& which,
-                            const WinslowOptions& options, std::vector<Vec3>& nodes) {
-  if (options.max_iterations < 0) throw InputError("elliptic interior", "iterations must be >= 0");
-  if (!(options.relax > 0 && options.relax < 2)) {
-    throw InputError("elliptic interior", "relax must be in (0, 2)");
-  }
+// Point Gauss-Seidel sweeps on one level (its hexes, its free nodes).
+WinslowReport sweep_level(const std::vector<Hex>& hexes, const std::vector<Index>& which,
+                          const WinslowOptions& options, std::vector<Vec3>& nodes) {
   WinslowReport report;
   if (which.empty() || options.max_iterations == 0) return report;
   const Index num_nodes = static_cast<Index>(nodes.size());
@@ -197,6 +193,81 @@ WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Ind
     report.relative_residual = std::sqrt(sum / double(which.size())) / mean_edge;
     if (report.relative_residual < options.tolerance) break;
   }
+  return report;
+}
+
+// The free nodes of `which` that are corners of `hexes`.
+std::vector<Index> free_nodes_of(const std::vector<Hex>& hexes, const std::vector<Index>& which,
+                                 Index num_nodes) {
+  std::vector<std::uint8_t> on(static_cast<size_t>(num_nodes), 0);
+  for (const Hex& h : hexes)
+    for (Index n : h) on[n] = 1;
+  std::vector<Index> out;
+  for (Index n : which)
+    if (on[n]) out.push_back(n);
+  return out;
+}
+
+// The nodes of the level below that are not on `level` take the mean move
+// of their parents (from `start`); fixed nodes stay.
+void prolongate(const WinslowLevel& level, const std::vector<std::uint8_t>& is_free,
+                const std::vector<Vec3>& start, std::vector<Vec3>& nodes) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, level.fine.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t q = r.begin(); q != r.end(); ++q) {
+                        const Index n = level.fine[q];
+                        if (!is_free[n]) continue;
+                        const Index b = level.parent_offsets[q], e = level.parent_offsets[q + 1];
+                        Vec3 move = Vec3::Zero();
+                        for (Index a = b; a < e; ++a)
+                          move += nodes[level.parents[a]] - start[level.parents[a]];
+                        nodes[n] = start[n] + move / double(e - b);
+                      }
+                    });
+}
+
+}  // namespace
+
+WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Index>& which,
+                            const WinslowOptions& options, std::vector<Vec3>& nodes,
+                            const std::vector<WinslowLevel>& coarser) {
+  if (options.max_iterations < 0) throw InputError("elliptic interior", "iterations must be >= 0");
+  if (!(options.relax > 0 && options.relax < 2)) {
+    throw InputError("elliptic interior", "relax must be in (0, 2)");
+  }
+  const Index num_nodes = static_cast<Index>(nodes.size());
+  for (const WinslowLevel& level : coarser) {
+    if (level.parent_offsets.size() != level.fine.size() + 1 ||
+        level.parent_offsets.back() != static_cast<Index>(level.parents.size()))
+      throw InputError("elliptic interior", "a coarser level's parents do not match its nodes");
+    for (const Hex& h : level.hexes)
+      for (Index n : h)
+        if (n < 0 || n >= num_nodes)
+          throw InputError("elliptic interior", "a coarser level names a node out of range");
+    for (Index n : level.fine)
+      if (n < 0 || n >= num_nodes)
+        throw InputError("elliptic interior", "a coarser level names a node out of range");
+    for (Index n : level.parents)
+      if (n < 0 || n >= num_nodes)
+        throw InputError("elliptic interior", "a coarser level names a node out of range");
+  }
+  if (which.empty() || options.max_iterations == 0 || coarser.empty())
+    return sweep_level(hexes, which, options, nodes);
+  // Coarsest first; each level's moves carried to the next finer one.
+  std::vector<std::uint8_t> is_free(static_cast<size_t>(num_nodes), 0);
+  for (Index n : which) is_free[n] = 1;
+  const std::vector<Vec3> start = nodes;
+  int coarse_sweeps = 0;
+  for (size_t l = coarser.size(); l-- > 0;) {
+    const WinslowLevel& level = coarser[l];
+    coarse_sweeps +=
+        sweep_level(level.hexes, free_nodes_of(level.hexes, which, num_nodes), options, nodes)
+            .iterations;
+    prolongate(level, is_free, start, nodes);
+  }
+  WinslowReport report = sweep_level(hexes, which, options, nodes);
+  report.coarse_sweeps = coarse_sweeps;
+  report.levels = static_cast<int>(coarser.size()) + 1;
   return report;
 }
 

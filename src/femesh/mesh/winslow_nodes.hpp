@@ -21,6 +21,18 @@
 // (the pipeline starts from the harmonic interior); they stop when the RMS
 // update falls below tolerance mean edge lengths or after max_iterations.
 // Cost: O(iterations * #which * 27), parallel.
+//
+// Nested start (with `coarser` levels, mesh/winslow_levels.hpp): point
+// sweeps damp the short waves of the error at once but the long ones in
+// sweeps proportional to the grid's width squared (a sphere's 80^3 block hit
+// the 300-sweep cap 24x above tolerance). So the same equations are first
+// solved on the coarsest level (every 2^s-th node of each block), its moves
+// interpolated to the next finer level's other nodes, and so on up: each
+// level starts with its long waves already right, and the fine sweeps only
+// have the short ones left (the sphere's 80^3 block: 169 sweeps to
+// tolerance, and 312 on its 40^3 to 5^3 levels, where alone it stopped at
+// the 300-sweep cap 24x above it). A coarse sweep costs 1/8 of one on the
+// level below.
 #pragma once
 
 #include <vector>
@@ -40,16 +52,35 @@ struct WinslowOptions {
   // 0.107) and four times slower, as the stages after it had more to repair,
   // so the default stays 1. With irregular nodes at most 1 in any case.
   double relax = 1.0;
+  // Where the caller has coarser levels: start from them (see above).
+  bool nested = true;
 };
 
 struct WinslowReport {
-  int iterations = 0;
+  int iterations = 0;              // sweeps on the mesh itself
+  int coarse_sweeps = 0;           // sweeps on the coarser levels, all levels summed
+  int levels = 1;                  // the mesh and its coarser levels
   double relative_residual = 0.0;  // the last RMS update / mean edge length
   Index regular_nodes = 0;         // with a full 27-node stencil
   Index irregular_nodes = 0;       // Laplacian instead
 };
 
+// A coarser level of the mesh for the nested start: its hexes, whose corners
+// are nodes of the mesh (every other node of the level below, block by
+// block), and, for each node of the level below that is not on this level,
+// the nodes of this level whose mean move it takes: fine[q] takes the mean
+// of parents[parent_offsets[q] .. parent_offsets[q + 1]) (2, 4 or 8).
+struct WinslowLevel {
+  std::vector<Hex> hexes;
+  std::vector<Index> fine;
+  std::vector<Index> parent_offsets{0};
+  std::vector<Index> parents;
+};
+
+// which: the free nodes; the others stay. coarser: levels from the one just
+// coarser than `hexes` to the coarsest (empty: sweeps on the mesh alone).
 WinslowReport winslow_nodes(const std::vector<Hex>& hexes, const std::vector<Index>& which,
-                            const WinslowOptions& options, std::vector<Vec3>& nodes);
+                            const WinslowOptions& options, std::vector<Vec3>& nodes,
+                            const std::vector<WinslowLevel>& coarser = {});
 
 }  // namespace femesh
