@@ -76,3 +76,18 @@ add_test(NAME Cli.QualityVsVtk
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/quality_vs_vtk_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA})
 set_tests_properties(Cli.QualityVsVtk PROPERTIES TIMEOUT 600)
+
+# ctest -j starts the costliest tests first; a build folder's first run has
+# no measured costs yet (Testing/Temporary/CTestCostData.txt), and these
+# scripts come last in the list, so without a COST the longest would start
+# last. The COSTs are seconds measured under the sanitizers (make sanitize,
+# docs/security.md); only their order matters.
+set_tests_properties(Cli.LabelMaps PROPERTIES COST 445)
+set_tests_properties(Cli.Stages PROPERTIES COST 297)
+set_tests_properties(Cli.Materials PROPERTIES COST 291)
+set_tests_properties(Cli.Options PROPERTIES COST 267)
+set_tests_properties(Cli.FrustumNodeSet PROPERTIES COST 138)
+set_tests_properties(Cli.Grid Cli.CommandLine PROPERTIES COST 300)
+set_tests_properties(Cli.ProjectMaterials Cli.Batch Cli.BatchSlurm Cli.Project Cli.ProjectModel
+                     PROPERTIES COST 200)
+femesh_scale_test_timeouts()

@@ -11,6 +11,9 @@ import sys
 import tempfile
 import unittest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from fe_testing import SANITIZED  # noqa: E402,F401  (re-exported for the CLI tests)
+
 FEMESH = None  # the femesh executable
 DATA = None    # ../shared/data
 

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "femesh/core/element_faces.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
@@ -25,6 +26,7 @@
 #include "femesh/surface/read_surface.hpp"
 #include "support/boundary_distance.hpp"
 #include "support/edge_lengths.hpp"
+#include "support/sanitized_run.hpp"
 
 namespace femesh {
 namespace {
@@ -80,12 +82,33 @@ const std::map<std::string, LayerFigures> kLayerFigures = {
     {"iafemesh_surface2", {0.8 * 0.000447, 1.25 * 1049}},
 };
 
+// Under the sanitizers (support/sanitized_run.hpp): one row per distinct code
+// path, the cheapest (the default box, the O-grid, the axis-aligned box and
+// both, an open surface, the fallback of the old defaults), at
+// a quarter of the default hexes but for the fallback's row (at a quarter its
+// first build is valid already, so the fallback would not run), checked for
+// what holds at any size: every hex valid where the row's are, the report's
+// count true, the fallback's rules, conformity, the layer's promise, the
+// nodes on the surface and the volume. The pinned minimum scaled Jacobians
+// and edge figures are the Release build's at the default size, checked there.
+const std::set<std::string> kSanitizedRows = {"lunate",
+                                              "lunate_ogrid",
+                                              "lunate_axis_aligned",
+                                              "lunate_ogrid_axis_aligned",
+                                              "lowres_open",
+                                              "lowres_open_old_defaults"};
+
 TEST_P(DefaultPipeline, MeetsTheTargets) {
   const Case& c = GetParam();
+  const bool sanitized = test::sanitized_run();
+  if (sanitized && !kSanitizedRows.contains(c.name))
+    GTEST_SKIP() << "sanitized run: its code path is another row's (kSanitizedRows)";
   const auto path = kData / "surfaces" / c.file;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
   const LoadedSurface loaded = read_surface(path, {.scale = c.scale});
   MeshSurfaceOptions options;  // the defaults of `femesh mesh`
+  if (sanitized && !c.by_fallback.value_or(false))
+    options.seeds.default_num_hexes = test::kSanitizedDefaultNumHexes;
   if (c.ogrid) options.ogrid = OGrid{};
   if (c.axis_aligned) options.block.alignment = BlockAlignment::axes;
   if (c.old_defaults) {
@@ -124,7 +147,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
               (f.kept ? f.after : f.first).min_scaled_jacobian + 1e-12);
   }
   if (c.max_invalid == 0) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, 0.0);
-  EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
+  if (!sanitized) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
 
   // Conforming, closed, and the layer's promise.
   ASSERT_TRUE(r.layer.inserted);
@@ -147,7 +170,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   // options, the shortest edge against the median and the boundary hexes'
   // largest edge ratio (kLayerFigures).
   const test::EdgeFigures edges = test::edge_figures(r.mesh);
-  if (const auto it = kLayerFigures.find(c.name); it != kLayerFigures.end()) {
+  if (const auto it = kLayerFigures.find(c.name); it != kLayerFigures.end() && !sanitized) {
     EXPECT_GE(edges.shortest / edges.median, it->second.shortest_over_median);
     EXPECT_LE(edges.boundary_max_edge_ratio, it->second.boundary_edge_ratio);
     if (it->second.targets_met) {

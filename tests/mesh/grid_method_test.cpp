@@ -27,6 +27,7 @@
 #include "femesh/surface/read_surface.hpp"
 #include "femesh/surface/sample_shapes.hpp"
 #include "support/boundary_distance.hpp"
+#include "support/sanitized_run.hpp"
 
 namespace femesh {
 namespace {
@@ -65,8 +66,25 @@ void PrintTo(const Shape& s, std::ostream* os) { *os << s.name; }
 
 class GridMethod : public ::testing::TestWithParam<Shape> {};
 
+// Under the sanitizers (support/sanitized_run.hpp): one shape per distinct
+// code path (a closed genus-1 shape, a thin wall sized by its thickness, an
+// open surface capped, one cut open at both ends), at a quarter of the
+// default cells; every assertion below holds at any size.
+const std::set<std::string> kSanitizedShapes = {"torus", "thin_ring", "lowres_open",
+                                                "iafemesh_surface2"};
+
+// The library's defaults, with a quarter of the cells under the sanitizers.
+MeshSurfaceOptions options_for(MeshMethod method) {
+  MeshSurfaceOptions options;
+  options.method = method;
+  if (test::sanitized_run()) options.seeds.default_num_hexes = test::kSanitizedDefaultNumHexes;
+  return options;
+}
+
 TEST_P(GridMethod, ValidFaithfulAndKeepsTheTopology) {
   const Shape& s = GetParam();
+  if (test::sanitized_run() && !kSanitizedShapes.contains(s.name))
+    GTEST_SKIP() << "sanitized run: its code path is another shape's (kSanitizedShapes)";
   TriangleSurface surface;
   if (s.make) {
     surface = s.make();
@@ -75,8 +93,7 @@ TEST_P(GridMethod, ValidFaithfulAndKeepsTheTopology) {
     if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
     surface = read_surface(path, {.scale = s.scale}).surface;
   }
-  MeshSurfaceOptions options;
-  options.method = MeshMethod::grid;
+  const MeshSurfaceOptions options = options_for(MeshMethod::grid);
   PhaseLog log;
   const MeshSurfaceResult r = mesh_surface(surface, options, log);
   ASSERT_EQ(r.method, MeshMethod::grid);
@@ -155,8 +172,7 @@ INSTANTIATE_TEST_SUITE_P(
 // names what the block's mesh lacked otherwise.
 TEST(AutoMethod, ExplainsItsChoice) {
   PhaseLog log;
-  MeshSurfaceOptions options;
-  options.method = MeshMethod::automatic;
+  const MeshSurfaceOptions options = options_for(MeshMethod::automatic);
   const MeshSurfaceResult torus = mesh_surface(make_torus(), options, log);
   EXPECT_EQ(torus.method, MeshMethod::grid);
   EXPECT_NE(torus.method_reason.find("Euler characteristic is 0"), std::string::npos)
@@ -185,8 +201,7 @@ TEST(AutoMethod, ExplainsItsChoice) {
 // The block's topology on a torus is a ball's: forced, it is reported as not kept.
 TEST(BlockMethod, ReportsTheLostHoleOfATorus) {
   PhaseLog log;
-  MeshSurfaceOptions options;
-  options.method = MeshMethod::block;
+  const MeshSurfaceOptions options = options_for(MeshMethod::block);
   const MeshSurfaceResult r = mesh_surface(make_torus(), options, log);
   EXPECT_EQ(r.topology.surface_euler, 0);
   EXPECT_EQ(r.topology.boundary_euler, 2);

@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -158,54 +159,82 @@ bool closed_by_server(int sock) {
   }
 }
 
+// The deadlines are longer than the server's defaults would need: on a loaded
+// machine connecting the 32 clients takes up to a few seconds (cpp-httplib
+// listens with a backlog of 5, so a burst of connections waits for SYN
+// retransmissions, 1 s each), and every check below must fall before the
+// first of them could free a thread.
 TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
   ServerTempDir dir;
   EditorSession session(test::write_block_project(dir.root()));
   HttpServerOptions options{.host = "127.0.0.1", .port = 0};
-  options.connections.request_read_deadline = std::chrono::milliseconds(3000);
-  options.connections.idle_timeout = std::chrono::milliseconds(2000);
+  const auto deadline = std::chrono::milliseconds(6000), idle = std::chrono::milliseconds(5000);
+  options.connections.request_read_deadline = deadline;
+  options.connections.idle_timeout = idle;
   RunningServer running(session, options);
   const int port = running.server().port();
+  auto honest_request_seconds = [&] {
+    const auto start = Clock::now();
+    httplib::Client client("127.0.0.1", port);
+    client.set_read_timeout(5, 0);
+    const auto r = client.Get("/api/project");
+    EXPECT_TRUE(r) << httplib::to_string(r.error());
+    if (r) EXPECT_EQ(r->status, 200);
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  // What an honest request takes here and now with no other client: the
+  // slowest of three (on a loaded machine or a sanitized build it can exceed
+  // the 0.5 s this bound used to be). "At once" is within 0.5 s plus three
+  // times that, and at most 1.2 s.
+  double baseline = 0;
+  for (int i = 0; i < 3; ++i) baseline = std::max(baseline, honest_request_seconds());
+  const double bound = std::min(0.5 + 3 * baseline, 1.2);
 
   // 12 clients that trickle a request one byte at a time (each sends its
   // first byte as soon as it is connected), then 20 that stay idle.
   const std::string request = "GET /api/project HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Pad: ";
-  std::vector<int> slow, idle;
-  const auto first_byte = Clock::now();
+  std::vector<int> slow, idle_socks;
+  const auto first_connect = Clock::now();
   for (int i = 0; i < 12; ++i) {
     slow.push_back(connect_to(port));
     ASSERT_GE(slow.back(), 0) << std::strerror(errno);
     ASSERT_EQ(::send(slow.back(), &request[0], 1, MSG_NOSIGNAL), 1) << std::strerror(errno);
   }
+  const auto last_first_byte = Clock::now();
   for (int i = 0; i < 20; ++i) {
-    idle.push_back(connect_to(port));
-    ASSERT_GE(idle.back(), 0) << std::strerror(errno);
+    idle_socks.push_back(connect_to(port));
+    ASSERT_GE(idle_socks.back(), 0) << std::strerror(errno);
   }
   const auto all_connected = Clock::now();
+  // The earliest a slow or idle client's thread could be freed.
+  const auto first_release = first_connect + idle;
+  int rounds = 0;
   for (int round = 1; round <= 3; ++round) {
-    // Meanwhile an honest client is served at once.
-    const auto start = Clock::now();
-    httplib::Client client("127.0.0.1", port);
-    client.set_read_timeout(5, 0);
-    const auto r = client.Get("/api/project");
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    ASSERT_TRUE(r) << httplib::to_string(r.error());
-    EXPECT_EQ(r->status, 200);
-    EXPECT_LT(seconds, 0.5) << "round " << round;
-    if (Clock::now() - first_byte > std::chrono::milliseconds(2500)) break;  // a loaded machine
+    // Meanwhile an honest client is served at once, and before the server
+    // let any slow or idle client go: not by a thread one of them freed.
+    const double seconds = honest_request_seconds();
+    EXPECT_LT(seconds, bound) << "round " << round << ", unloaded " << baseline << " s";
+    EXPECT_LT(Clock::now(), first_release)
+        << "round " << round << ": connecting took "
+        << std::chrono::duration<double>(all_connected - first_connect).count() << " s";
+    ++rounds;
+    // A later round could start too close to the idle timeout to tell.
+    if (Clock::now() + std::chrono::milliseconds(1500) > first_release) break;
     for (int sock : slow) {
       ASSERT_EQ(::send(sock, &request[round], 1, MSG_NOSIGNAL), 1)
           << "round " << round << ": " << std::strerror(errno);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  // Past the deadlines (3 s for a request, 2 s idle) the server has let them go.
-  std::this_thread::sleep_until(std::max(first_byte + std::chrono::milliseconds(3800),
-                                         all_connected + std::chrono::milliseconds(2800)));
+  EXPECT_GE(rounds, 1);
+  // Past the deadlines (6 s for a request from its first byte, 5 s idle) the
+  // server has let them all go.
+  std::this_thread::sleep_until(std::max(last_first_byte + deadline, all_connected + idle) +
+                                std::chrono::milliseconds(800));
   for (int sock : slow) EXPECT_TRUE(closed_by_server(sock));
-  for (int sock : idle) EXPECT_TRUE(closed_by_server(sock));
+  for (int sock : idle_socks) EXPECT_TRUE(closed_by_server(sock));
   for (int sock : slow) ::close(sock);
-  for (int sock : idle) ::close(sock);
+  for (int sock : idle_socks) ::close(sock);
 }
 
 }  // namespace

@@ -17,3 +17,4 @@ add_test(NAME Solver.CalculixIterativeFemur
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_iterative_test.py
           --femesh $<TARGET_FILE:femesh> --data ${FEMESH_SHARED_DATA} --surface femur_r.vtp)
 set_tests_properties(Solver.CalculixIterativeFemur PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+femesh_scale_test_timeouts()

@@ -5,8 +5,15 @@ Import from a test in another folder with
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "support"))
 """
 import math
+import os
 import subprocess
 import sys
+
+# Whether the tests run under AddressSanitizer + UndefinedBehaviorSanitizer
+# (`make sanitize` sets FEMESH_TEST_SANITIZED=1): the whole-pipeline tests then
+# run smaller but real cases and check what holds at any size, not the
+# figures pinned for the Release build (as support/sanitized_run.hpp).
+SANITIZED = os.environ.get("FEMESH_TEST_SANITIZED", "") not in ("", "0")
 
 
 def run(cmd, cwd=None):
