@@ -21,8 +21,10 @@ import tempfile
 import time
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests",
+                                "support"))
+from fe_testing import lattice_hex_grid, write_vtu_grid  # noqa: E402
 
 PEER = r"""
 import sys, vtk
@@ -36,33 +38,10 @@ print(a.GetNumberOfTuples(), a.GetRange()[0])
 
 def write_grid(path, n):
     rng = np.random.default_rng(1)
-    i, j, k = np.meshgrid(np.arange(n + 1), np.arange(n + 1), np.arange(n + 1), indexing="ij")
-    pts = np.stack([i.T.ravel(), j.T.ravel(), k.T.ravel()], axis=1).astype(float)
+    pts, hexes = lattice_hex_grid(n)
     inner = np.all((pts > 0) & (pts < n), axis=1)
     pts[inner] += rng.uniform(-0.2, 0.2, size=(inner.sum(), 3))
-    pts *= 0.5
-    m = n + 1
-    node = lambda a, b, c: a + m * (b + m * c)
-    a, b, c = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
-    a, b, c = a.T.ravel(), b.T.ravel(), c.T.ravel()
-    hexes = np.stack([node(a, b, c), node(a + 1, b, c), node(a + 1, b + 1, c), node(a, b + 1, c),
-                      node(a, b, c + 1), node(a + 1, b, c + 1), node(a + 1, b + 1, c + 1),
-                      node(a, b + 1, c + 1)], axis=1)
-    cells = np.hstack([np.full((len(hexes), 1), 8), hexes]).astype(np.int64).ravel()
-    g = vtk.vtkUnstructuredGrid()
-    p = vtk.vtkPoints()
-    p.SetData(numpy_to_vtk(pts, deep=True))
-    g.SetPoints(p)
-    ca = vtk.vtkCellArray()
-    ca.SetCells(len(hexes), numpy_to_vtkIdTypeArray(cells, deep=True))
-    g.SetCells(vtk.VTK_HEXAHEDRON, ca)
-    w = vtk.vtkXMLUnstructuredGridWriter()
-    w.SetFileName(path)
-    w.SetInputData(g)
-    w.SetDataModeToAppended()
-    w.EncodeAppendedDataOff()
-    w.SetCompressorTypeToNone()
-    w.Write()
+    write_vtu_grid(path, pts * 0.5, hexes)
 
 
 def timed(cmd):

@@ -1,5 +1,5 @@
 # libFuzzer targets (make fuzz): configured only with FEMESH_FUZZ=ON and clang,
-# in build-sanitize/ (the library there is instrumented with
+# in build-fuzz/ (the library there is instrumented with
 # -fsanitize=fuzzer-no-link,address,undefined; these link -fsanitize=fuzzer).
 # Each links only the layer it reads with. Seeds: scripts/fuzz-seeds.sh; runs:
 # scripts/fuzz-run.sh; docs/security.md.
@@ -27,6 +27,9 @@ add_library(fuzz_mesh_readers STATIC ${io_dir}/read_hex_mesh.cpp ${io_dir}/read_
 target_include_directories(fuzz_mesh_readers PUBLIC ${PROJECT_BINARY_DIR}/layer-include/io)
 target_link_libraries(fuzz_mesh_readers PUBLIC femesh_core PRIVATE ${VTK_LIBRARIES})
 femesh_fuzz(mesh_vtk fuzz_hex_mesh.cpp fuzz_mesh_readers vtk)
+# The raw-appended .vtu reader by itself (read_vtu_appended; VTK's reader
+# takes the other layouts), seeded with femesh's and VTK's layouts.
+femesh_fuzz(vtu fuzz_vtu_appended.cpp fuzz_mesh_readers)
 # The image readers need only core: compiled here on their own, so that the
 # image targets do not wait for the layers between (mesh, blocks, ...).
 set(image_dir ${PROJECT_SOURCE_DIR}/src/femesh/image)

@@ -10,7 +10,7 @@ seconds=${2:-60}
 shift $(($# >= 2 ? 2 : $#))
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(stl obj ply vtk vtp mesh_vtk nii mha nrrd dicom project_json handle_api)
+  targets=(stl obj ply vtk vtp mesh_vtk vtu nii mha nrrd dicom project_json handle_api)
 fi
 findings=$build/fuzz-findings
 mkdir -p "$findings"

@@ -170,6 +170,49 @@ for name, p, f in (("tet", TET_P, TET_F), ("cube", CUBE_P, CUBE_F)):
     put("vtp", name + ".vtp", vtp(p, f))
 put("mesh_vtk", "hex_ascii.vtk", vtk_hex(False))
 put("mesh_vtk", "hex_binary.vtk", vtk_hex(True))
+
+
+def vtu_appended(header64, point_type, id_type, cells):
+    """A raw-appended .vtu as femesh (UInt64 headers, Int32 ids) or VTK
+    (UInt32 headers, Int64 ids) writes it: the cube's 8 points, `cells` (VTK
+    type, point ids), on_surface per point, block_id and block_ijk per cell."""
+    fmt = {"Float32": "f", "Float64": "d", "Int32": "i", "Int64": "q", "UInt8": "B"}
+    pts = [c for p in CUBE_P for c in p]
+    conn = [i for _, ids in cells for i in ids]
+    offs, o = [], 0
+    for _, ids in cells:
+        o += len(ids)
+        offs.append(o)
+    arrays = [  # (parent, name, type, components, values)
+        ("PointData", "on_surface", "UInt8", 1, [1] * 8),
+        ("CellData", "block_id", "Int32", 1, [0] * len(cells)),
+        ("CellData", "block_ijk", "Int32", 3, [0] * (3 * len(cells))),
+        ("Points", "Points", point_type, 3, pts),
+        ("Cells", "connectivity", id_type, 1, conn),
+        ("Cells", "offsets", id_type, 1, offs),
+        ("Cells", "types", "UInt8", 1, [t for t, _ in cells])]
+    data, tags = b"", {}
+    for parent, name, typ, comps, values in arrays:
+        block = struct.pack("<%d%s" % (len(values), fmt[typ]), *values)
+        tags.setdefault(parent, []).append(
+            '<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="appended" '
+            'offset="%d"/>' % (typ, name, comps, len(data)))
+        data += struct.pack("<Q" if header64 else "<I", len(block)) + block
+    xml = ('<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" '
+           'byte_order="LittleEndian" header_type="%s">\n<UnstructuredGrid>\n'
+           '<Piece NumberOfPoints="8" NumberOfCells="%d">\n' % (
+               "UInt64" if header64 else "UInt32", len(cells)))
+    for parent in ("PointData", "CellData", "Points", "Cells"):
+        xml += "<%s>%s</%s>\n" % (parent, "".join(tags[parent]), parent)
+    xml += '</Piece>\n</UnstructuredGrid>\n<AppendedData encoding="raw">\n_'
+    return xml.encode() + data + b"\n</AppendedData>\n</VTKFile>\n"
+
+
+HEX = (12, list(range(8)))
+VOXEL = (11, [0, 1, 2, 3, 4, 5, 6, 7])
+TET = (10, [0, 1, 2, 4])
+put("vtu", "femesh_layout.vtu", vtu_appended(True, "Float64", "Int32", [HEX]))
+put("vtu", "vtk_layout.vtu", vtu_appended(False, "Float32", "Int64", [HEX, VOXEL, TET]))
 put("nii", "tiny.nii", nifti())
 put("mha", "tiny.mha", mha())
 put("nrrd", "tiny_raw.nrrd", nrrd("raw"))
@@ -225,6 +268,18 @@ with tempfile.TemporaryDirectory() as tmp:
             break
         put("project_json", "model_%d.json" % i, (Path(tmp) / model).read_bytes())
 put("project_json", "empty_object.json", "{}")
+
+# vtu: femesh's own .vtu of a meshed cube (hexes, linear and quadratic, with
+# its quality arrays), as `femesh mesh` writes it.
+with tempfile.TemporaryDirectory() as tmp:
+    surface = Path(tmp) / "cube.stl"
+    surface.write_text(stl_ascii(CUBE_P, CUBE_F))
+    for name, extra in (("cube_c3d8.vtu", []), ("cube_c3d20.vtu", ["--element-type", "C3D20"])):
+        out = Path(tmp) / name
+        if os.access(femesh, os.X_OK) and subprocess.run(
+                [femesh, "mesh", str(surface), "--divisions", "2", "--no-boundary-layer",
+                 "-o", str(out)] + extra, cwd=tmp, capture_output=True).returncode == 0:
+            put("vtu", name, out.read_bytes())
 
 # handle_api: one request per endpoint, and one edit of each kind.
 edits = [

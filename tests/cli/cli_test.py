@@ -12,7 +12,7 @@ import tempfile
 import unittest
 
 import cli_support
-from cli_support import femesh
+from cli_support import SANITIZED, femesh
 
 FEMESH = None
 DATA = None
@@ -186,15 +186,17 @@ class GoodInput(unittest.TestCase):
             femesh("demo", "-o", d, "--quiet")
             stl = os.path.join(d, "sample_phalanx.stl")
             out = os.path.join(d, "o.vtu")
-            p = femesh("mesh", stl, "--divisions", "6,6,20", "--ogrid", "--interior", "elliptic",
-                       "--guarded-smooth", "2", "-o", out, "--json")
+            # Under the sanitizers a smaller box (the same stages, a third of the hexes).
+            i, j, k = (4, 4, 14) if SANITIZED else (6, 6, 20)
+            p = femesh("mesh", stl, "--divisions", f"{i},{j},{k}", "--ogrid", "--interior",
+                       "elliptic", "--guarded-smooth", "2", "-o", out, "--json")
             m = json.loads(p.stdout)
             # Never silently invalid: invalid elements exit 4 (the mesh written).
             self.assertEqual(p.returncode, 4 if m["quality"]["num_invalid"] else 0, p.stderr)
             self.assertTrue(os.path.exists(out))
             self.assertEqual(m["method"]["name"], "ogrid")
-            # 6 x 6 x 20 core plus a layer of 6 blocks: more than the box alone.
-            self.assertGreater(m["mesh"]["hexes"], 720)
+            # The i x j x k core plus a layer of 6 blocks: more than the box alone.
+            self.assertGreater(m["mesh"]["hexes"], i * j * k)
             self.assertGreater(m["smoothing"]["elliptic_iterations"], 0)
             self.assertEqual(m["guarded_smoothing"]["sweeps"], 2)
             self.assertGreaterEqual(m["guarded_smoothing"]["min_scaled_jacobian_after"],
@@ -264,6 +266,13 @@ class GoodInput(unittest.TestCase):
             self.assertIn("block along the principal axes", p.stdout)
             self.assertNotIn("elements are invalid", p.stderr)
             self.assertNotIn("meshed again", p.stdout)
+            if SANITIZED:
+                # The fallback's second build: the bones pin test's
+                # lowres_open_old_defaults row runs it under the sanitizers
+                # (its rule, its report); here only that --no-fallback leaves
+                # the first build's invalid hexes and exits 4.
+                self.assert_first_build_left_invalid_exits_4(surface, d)
+                return
             # With the axis-aligned box and the harmonic interior (the
             # defaults until 2026-12-15) its first build leaves hexes invalid
             # at the hole's rim; the fallback's second build leaves none, and
@@ -275,15 +284,19 @@ class GoodInput(unittest.TestCase):
             self.assertRegex(p.stdout, r"\d+ invalid, worst scaled Jacobian -?[\d.]+: meshed again "
                              r".*: 0 invalid, worst [\d.]+ \(kept\)")
             self.assertNotIn("elements are invalid", p.stderr)
-            p = femesh("mesh", surface, "--scale", "1000", *old, "--no-fallback", "--json", "-q",
-                       "-o", os.path.join(d, "o.vtu"))
-            # Left invalid: written for inspection, but never a success (exit status 4).
-            self.assertEqual(p.returncode, 4, p.stderr)
-            self.assertTrue(os.path.exists(os.path.join(d, "o.vtu")))
-            j = json.loads(p.stdout)
-            self.assertFalse(j["fallback"]["ran"])
-            self.assertGreater(j["quality"]["num_invalid"], 0)
-            self.assertIn("elements are invalid", p.stderr)
+            self.assert_first_build_left_invalid_exits_4(surface, d)
+
+    def assert_first_build_left_invalid_exits_4(self, surface, d):
+        old = ("--method", "block", "--axis-aligned", "--interior", "harmonic")
+        p = femesh("mesh", surface, "--scale", "1000", *old, "--no-fallback", "--json", "-q",
+                   "-o", os.path.join(d, "o.vtu"))
+        # Left invalid: written for inspection, but never a success (exit status 4).
+        self.assertEqual(p.returncode, 4, p.stderr)
+        self.assertTrue(os.path.exists(os.path.join(d, "o.vtu")))
+        j = json.loads(p.stdout)
+        self.assertFalse(j["fallback"]["ran"])
+        self.assertGreater(j["quality"]["num_invalid"], 0)
+        self.assertIn("elements are invalid", p.stderr)
 
     def test_iafemesh_meshes_quality(self):
         mesh = os.path.join(DATA, "meshes", "iafemesh_finger_hex.vtk")

@@ -22,7 +22,7 @@ import cli_support
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from fe_testing import write_torus_stl  # noqa: E402
-from cli_support import femesh
+from cli_support import SANITIZED, femesh
 
 FEMESH = None
 DATA = None
@@ -56,14 +56,19 @@ class GridCase(cli_support.TempDirCase):
 
     def test_block_loses_the_hole_writes_warns_and_exits_4(self):
         out = self.path("b.vtu")
-        p = femesh("mesh", self.torus(), "--method", "block", "-o", out, "--json")
+        # The optimizer works long on the block's mesh of a torus, which no
+        # repair makes valid: under the sanitizers a coarser one (the same
+        # topology lost, the same exit statuses).
+        coarse = ["--divisions", "8"] if SANITIZED else []
+        p = femesh("mesh", self.torus(), "--method", "block", *coarse, "-o", out, "--json")
         self.assertEqual(p.returncode, 4, p.stderr)
         self.assertTrue(os.path.exists(out))
         self.assertIn("topology was not kept", p.stderr)
         j = json.loads(p.stdout)
         self.assertFalse(j["topology"]["kept"])
         self.assertEqual(j["topology"]["boundary_euler_characteristic"], 2)
-        p = femesh("mesh", self.torus(), "--method", "block", "-o", out, "--allow-invalid")
+        p = femesh("mesh", self.torus(), "--method", "block", *coarse, "-o", out,
+                   "--allow-invalid")
         self.assertEqual(p.returncode, 0, p.stderr)
 
     def test_bad_method_names(self):

@@ -16,15 +16,19 @@ own XML writer; then
 """
 import json
 import os
+import sys
 import tempfile
 import unittest
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
+from vtk.util.numpy_support import vtk_to_numpy
 
 import cli_support
 from cli_support import femesh
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from fe_testing import lattice_hex_grid, write_vtu_grid  # noqa: E402
 
 FEMESH = None
 DATA = None
@@ -47,39 +51,10 @@ VTK_DEFECTS = {"edge_ratio", "max_aspect_frobenius", "mean_aspect_frobenius", "c
 
 def distorted_grid():
     rng = np.random.default_rng(3)
-    m = N + 1
-    i, j, k = np.meshgrid(np.arange(m), np.arange(m), np.arange(m), indexing="ij")
-    pts = np.stack([i.T.ravel(), j.T.ravel(), k.T.ravel()], axis=1).astype(float)
+    pts, hexes = lattice_hex_grid(N)
     pts += rng.uniform(-0.42, 0.42, size=pts.shape)  # enough to fold some hexes
-    node = lambda a, b, c: a + m * (b + m * c)
-    a, b, c = np.meshgrid(np.arange(N), np.arange(N), np.arange(N), indexing="ij")
-    a, b, c = a.T.ravel(), b.T.ravel(), c.T.ravel()
-    hexes = np.stack([node(a, b, c), node(a + 1, b, c), node(a + 1, b + 1, c), node(a, b + 1, c),
-                      node(a, b, c + 1), node(a + 1, b, c + 1), node(a + 1, b + 1, c + 1),
-                      node(a, b + 1, c + 1)], axis=1)
     hexes = np.vstack([hexes, hexes[N * N * N // 2]])  # a duplicate of an interior hex
     return pts * 1.5, hexes
-
-
-def write(path, pts, hexes, compress):
-    g = vtk.vtkUnstructuredGrid()
-    p = vtk.vtkPoints()
-    p.SetData(numpy_to_vtk(pts, deep=True))
-    g.SetPoints(p)
-    cells = np.hstack([np.full((len(hexes), 1), 8), hexes]).astype(np.int64).ravel()
-    ca = vtk.vtkCellArray()
-    ca.SetCells(len(hexes), numpy_to_vtkIdTypeArray(cells, deep=True))
-    g.SetCells(vtk.VTK_HEXAHEDRON, ca)
-    w = vtk.vtkXMLUnstructuredGridWriter()
-    w.SetFileName(path)
-    w.SetInputData(g)
-    w.SetDataModeToAppended()
-    w.EncodeAppendedDataOff()
-    if compress:
-        w.SetCompressorTypeToZLib()
-    else:
-        w.SetCompressorTypeToNone()
-    assert w.Write() == 1
 
 
 def vtk_metric(path, measure):
@@ -109,8 +84,8 @@ class QualityVsVtk(unittest.TestCase):
         cls.pts, cls.hexes = distorted_grid()
         cls.raw = os.path.join(cls.tmp.name, "raw.vtu")
         cls.zlib = os.path.join(cls.tmp.name, "zlib.vtu")
-        write(cls.raw, cls.pts, cls.hexes, False)
-        write(cls.zlib, cls.pts, cls.hexes, True)
+        write_vtu_grid(cls.raw, cls.pts, cls.hexes, compress=False)
+        write_vtu_grid(cls.zlib, cls.pts, cls.hexes, compress=True)
         cls.report = json.loads(femesh("quality", cls.raw, "--json", check=True).stdout)
 
     @classmethod

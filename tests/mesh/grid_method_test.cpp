@@ -201,7 +201,10 @@ TEST(AutoMethod, ExplainsItsChoice) {
 // The block's topology on a torus is a ball's: forced, it is reported as not kept.
 TEST(BlockMethod, ReportsTheLostHoleOfATorus) {
   PhaseLog log;
-  const MeshSurfaceOptions options = options_for(MeshMethod::block);
+  MeshSurfaceOptions options = options_for(MeshMethod::block);
+  // The optimizer works long on this mesh, which no repair makes valid: under
+  // the sanitizers a coarse one (the hole is lost at any size).
+  if (test::sanitized_run()) options.seeds.default_num_hexes = 512;
   const MeshSurfaceResult r = mesh_surface(make_torus(), options, log);
   EXPECT_EQ(r.topology.surface_euler, 0);
   EXPECT_EQ(r.topology.boundary_euler, 2);

@@ -74,3 +74,47 @@ def read_inp(inp, nset=None):
             elif block == "nset":
                 ids += [int(x) for x in line.split(",") if x.strip()]
     return nodes, ids
+
+
+def lattice_hex_grid(n):
+    """The points (x fastest, unit spacing, as a float (n+1)^3 x 3 array) and
+    the hexes (n^3 x 8, VTK's corner order) of an n x n x n grid of cubes."""
+    import numpy as np
+    m = n + 1
+    i, j, k = np.meshgrid(np.arange(m), np.arange(m), np.arange(m), indexing="ij")
+    pts = np.stack([i.T.ravel(), j.T.ravel(), k.T.ravel()], axis=1).astype(float)
+    node = lambda a, b, c: a + m * (b + m * c)  # noqa: E731
+    a, b, c = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
+    a, b, c = a.T.ravel(), b.T.ravel(), c.T.ravel()
+    hexes = np.stack([node(a, b, c), node(a + 1, b, c), node(a + 1, b + 1, c), node(a, b + 1, c),
+                      node(a, b, c + 1), node(a + 1, b, c + 1), node(a + 1, b + 1, c + 1),
+                      node(a, b + 1, c + 1)], axis=1)
+    return pts, hexes
+
+
+def write_vtu_grid(path, pts, hexes, compress=False):
+    """Writes hexes (an #H x 8 array of point ids) on pts (#N x 3) as a .vtu
+    with VTK's own writer: raw appended data (the layout femesh's fast reader
+    takes), zlib-compressed if `compress` (the layout it leaves to VTK)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    g = vtk.vtkUnstructuredGrid()
+    p = vtk.vtkPoints()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(pts, dtype=float), deep=True))
+    g.SetPoints(p)
+    cells = np.hstack([np.full((len(hexes), 1), 8), hexes]).astype(np.int64).ravel()
+    ca = vtk.vtkCellArray()
+    ca.SetCells(len(hexes), numpy_to_vtkIdTypeArray(cells, deep=True))
+    g.SetCells(vtk.VTK_HEXAHEDRON, ca)
+    w = vtk.vtkXMLUnstructuredGridWriter()
+    w.SetFileName(path)
+    w.SetInputData(g)
+    w.SetDataModeToAppended()
+    w.EncodeAppendedDataOff()
+    if compress:
+        w.SetCompressorTypeToZLib()
+    else:
+        w.SetCompressorTypeToNone()
+    if w.Write() != 1:
+        raise OSError(f"VTK could not write {path}")
