@@ -15,6 +15,7 @@
 #include "femesh/mesh/guarded_smoothing.hpp"
 #include "femesh/mesh/optimize_hexes.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
+#include "support/hex_validity.hpp"
 #include "support/structured_hex_grid.hpp"
 
 namespace femesh {
@@ -47,15 +48,7 @@ double worst_ratio(const HexMesh& mesh, const EdgeLengthBounds& b) {
   return worst;
 }
 
-Index invalid_hexes(const HexMesh& mesh) {
-  Index n = 0;
-  for (const Hex& h : mesh.hexes) {
-    HexCorners x;
-    for (int k = 0; k < 8; ++k) x[k] = mesh.nodes[h[k]];
-    n += min_jacobian_bound(x) <= 0;
-  }
-  return n;
-}
+Index invalid_hexes(const HexMesh& mesh) { return test::num_not_proven_valid(mesh); }
 
 HexMesh jittered() { return test::structured_hex_grid(5, 5, 5, {.jitter = 0.3, .seed = 7}); }
 

@@ -9,20 +9,13 @@
 #include "femesh/mesh/guarded_smoothing.hpp"
 #include "femesh/mesh/insert_boundary_layer.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
+#include "support/hex_validity.hpp"
 #include "support/structured_hex_grid.hpp"
 
 namespace femesh {
 namespace {
 
-Index invalid_hexes(const HexMesh& m) {
-  Index n = 0;
-  for (const Hex& h : m.hexes) {
-    HexCorners x;
-    for (int c = 0; c < 8; ++c) x[c] = m.nodes[h[c]];
-    n += min_jacobian_bound(x) <= 0;
-  }
-  return n;
-}
+Index invalid_hexes(const HexMesh& m) { return test::num_not_proven_valid(m); }
 
 double thickness(const HexMesh& m, const BoundaryLayer& layer, size_t k) {
   return (m.nodes[layer.first_copy + k] - m.nodes[layer.outer_nodes[k]]).norm();

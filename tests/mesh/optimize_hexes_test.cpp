@@ -22,6 +22,8 @@
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/closest_point_on_triangle.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "support/hex_validity.hpp"
+#include "support/structured_hex_grid.hpp"
 #include "support/uv_sphere.hpp"
 
 namespace femesh {
@@ -33,32 +35,12 @@ using test::uv_sphere;
 
 // An n^3 grid of the cube [0, n]^3 (unit cells), boundary nodes marked on the surface.
 HexMesh cube_grid(Index n) {
-  const BlockGrid g{{n, n, n}};
-  HexMesh m;
-  m.nodes.resize(g.num_nodes());
-  m.node_on_surface.assign(g.num_nodes(), 0);
-  for (Index k = 0; k < g.nk(); ++k)
-    for (Index j = 0; j < g.nj(); ++j)
-      for (Index i = 0; i < g.ni(); ++i) {
-        m.nodes[g.node(i, j, k)] = Vec3(i, j, k);
-        m.node_on_surface[g.node(i, j, k)] = g.on_boundary(i, j, k) ? 1 : 0;
-      }
-  for (Index k = 0; k < n; ++k)
-    for (Index j = 0; j < n; ++j)
-      for (Index i = 0; i < n; ++i) m.hexes.push_back(g.hex(i, j, k, false));
-  return m;
+  const int c = static_cast<int>(n);
+  return test::structured_hex_grid(c, c, c);
 }
 
 // Hexes not proven valid: a Bernstein coefficient of det J <= 0.
-Index num_not_proven_valid(const HexMesh& m) {
-  Index count = 0;
-  for (const Hex& h : m.hexes) {
-    HexCorners x;
-    for (int c = 0; c < 8; ++c) x[c] = m.nodes[h[c]];
-    count += min_jacobian_bound(x) > 0 ? 0 : 1;
-  }
-  return count;
-}
+Index num_not_proven_valid(const HexMesh& m) { return test::num_not_proven_valid(m); }
 
 double min_scaled_jacobian(const HexMesh& m) {
   return summarize_quality(compute_hex_quality(m.nodes, m.hexes))[HexMetric::scaled_jacobian].min;

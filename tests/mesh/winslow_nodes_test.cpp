@@ -12,6 +12,7 @@
 #include "femesh/mesh/harmonic_nodes.hpp"
 #include "femesh/mesh/node_adjacency.hpp"
 #include "femesh/quality/jacobian_bernstein.hpp"
+#include "support/structured_hex_grid.hpp"
 
 namespace femesh {
 namespace {
@@ -41,9 +42,7 @@ Grid make_grid(int n, double jitter, Map&& map) {
         }
         G.x[G.g.node(i, j, k)] = map(p, boundary);
       }
-  for (Index k = 0; k < n; ++k)
-    for (Index j = 0; j < n; ++j)
-      for (Index i = 0; i < n; ++i) G.hexes.push_back(G.g.hex(i, j, k, false));
+  G.hexes = test::structured_hex_grid(n, n, n).hexes;  // numbered as G.g numbers the nodes
   return G;
 }
 
