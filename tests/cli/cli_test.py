@@ -267,10 +267,11 @@ class GoodInput(unittest.TestCase):
             self.assertNotIn("elements are invalid", p.stderr)
             self.assertNotIn("meshed again", p.stdout)
             if SANITIZED:
-                # The fallback's second build: the bones pin test's
-                # lowres_open_old_defaults row runs it under the sanitizers
-                # (its rule, its report); here only that --no-fallback leaves
-                # the first build's invalid hexes and exits 4.
+                # The fallback's second build of this surface took too long
+                # under the sanitizers (the fallbacks run there in
+                # test_ogrid_and_elliptic_interior, whose first build is
+                # invalid); here only that --no-fallback leaves the first
+                # build's invalid hexes and exits 4.
                 self.assert_first_build_left_invalid_exits_4(surface, d)
                 return
             # With the axis-aligned box and the harmonic interior (the

@@ -84,19 +84,16 @@ const std::map<std::string, LayerFigures> kLayerFigures = {
 
 // Under the sanitizers (support/sanitized_run.hpp): one row per distinct code
 // path, the cheapest (the default box, the O-grid, the axis-aligned box and
-// both, an open surface, the fallback of the old defaults), at
-// a quarter of the default hexes but for the fallback's row (at a quarter its
-// first build is valid already, so the fallback would not run), checked for
-// what holds at any size: every hex valid where the row's are, the report's
-// count true, the fallback's rules, conformity, the layer's promise, the
-// nodes on the surface and the volume. The pinned minimum scaled Jacobians
-// and edge figures are the Release build's at the default size, checked there.
-const std::set<std::string> kSanitizedRows = {"lunate",
-                                              "lunate_ogrid",
-                                              "lunate_axis_aligned",
-                                              "lunate_ogrid_axis_aligned",
-                                              "lowres_open",
-                                              "lowres_open_old_defaults"};
+// both, an open surface), at a quarter of the default hexes, checked for what
+// holds at any size: every hex valid where the row's are, the report's count
+// true, conformity, the layer's promise, the nodes on the surface and the
+// volume. The pinned minimum scaled Jacobians and edge figures are the
+// Release build's at the default size, checked there. Not the old defaults'
+// row: its fallback needs the default size (at a quarter the first build is
+// valid) and took 830 s there; both fallbacks run under the sanitizers in
+// Cli.CommandLine's O-grid case, whose first build is invalid.
+const std::set<std::string> kSanitizedRows = {"lunate", "lunate_ogrid", "lunate_axis_aligned",
+                                              "lunate_ogrid_axis_aligned", "lowres_open"};
 
 TEST_P(DefaultPipeline, MeetsTheTargets) {
   const Case& c = GetParam();
@@ -107,8 +104,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
   const LoadedSurface loaded = read_surface(path, {.scale = c.scale});
   MeshSurfaceOptions options;  // the defaults of `femesh mesh`
-  if (sanitized && !c.by_fallback.value_or(false))
-    options.seeds.default_num_hexes = test::kSanitizedDefaultNumHexes;
+  if (sanitized) options.seeds.default_num_hexes = test::kSanitizedDefaultNumHexes;
   if (c.ogrid) options.ogrid = OGrid{};
   if (c.axis_aligned) options.block.alignment = BlockAlignment::axes;
   if (c.old_defaults) {

@@ -67,11 +67,11 @@ void PrintTo(const Shape& s, std::ostream* os) { *os << s.name; }
 class GridMethod : public ::testing::TestWithParam<Shape> {};
 
 // Under the sanitizers (support/sanitized_run.hpp): one shape per distinct
-// code path (a closed genus-1 shape, a thin wall sized by its thickness, an
-// open surface capped, one cut open at both ends), at a quarter of the
-// default cells; every assertion below holds at any size.
-const std::set<std::string> kSanitizedShapes = {"torus", "thin_ring", "lowres_open",
-                                                "iafemesh_surface2"};
+// code path (a closed genus-1 shape, an open surface capped), at a quarter of
+// the default cells; every assertion below holds at any size. The thin wall's
+// size is GridElementSize's (below), run there too; the thin ring and the
+// surface cut open at both ends took 195 s and 205 s at a quarter.
+const std::set<std::string> kSanitizedShapes = {"torus", "lowres_open"};
 
 // The library's defaults, with a quarter of the cells under the sanitizers.
 MeshSurfaceOptions options_for(MeshMethod method) {
