@@ -35,8 +35,10 @@ test: deps build
 # the grid method's shapes, the long CLI tests) to run a smaller but real case
 # (a coarser size, one row per distinct code path) and to check validity and
 # topology rather than the Release figures they pin (tests/support/sanitized_run.hpp,
-# tests/support/fe_testing.py). .ci/run runs it after make test; the figures
-# (a fresh clone, idle): docs/security.md, "make sanitize in CI".
+# tests/support/fe_testing.py). .ci/run runs it after make test. -O2 without
+# the libFuzzer instrumentation runs the tests 3.3 times faster than -O1 with
+# it (docs/security.md, "The fifth session"; the whole CI on a fresh clone is
+# not yet measured).
 # The fuzz targets are built in a folder of their own (FUZZ_BUILD): the
 # libFuzzer instrumentation (-fsanitize=fuzzer-no-link: a counter on every
 # edge, a hook on every comparison) costs the tests time and finds nothing
