@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "femesh/core/element_faces.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
@@ -25,6 +26,7 @@
 #include "femesh/surface/read_surface.hpp"
 #include "support/boundary_distance.hpp"
 #include "support/edge_lengths.hpp"
+#include "support/sanitized_run.hpp"
 
 namespace femesh {
 namespace {
@@ -85,12 +87,29 @@ const std::map<std::string, LayerFigures> kLayerFigures = {
     {"lunate_ogrid", {0.8 * 0.245, 1.25 * 5.82, true}},
 };
 
+// Under the sanitizers (support/sanitized_run.hpp): one row per distinct code
+// path, the cheapest (the default box, the O-grid, the axis-aligned box and
+// both, an open surface), at a quarter of the default hexes, checked for what
+// holds at any size: every hex valid where the row's are, the report's count
+// true, conformity, the layer's promise, the nodes on the surface and the
+// volume. The pinned minimum scaled Jacobians and edge figures are the
+// Release build's at the default size, checked there. Not the old defaults'
+// row: its fallback needs the default size (at a quarter the first build is
+// valid) and took 830 s there; both fallbacks run under the sanitizers in
+// Cli.CommandLine's O-grid case, whose first build is invalid.
+const std::set<std::string> kSanitizedRows = {"lunate", "lunate_ogrid", "lunate_axis_aligned",
+                                              "lunate_ogrid_axis_aligned", "lowres_open"};
+
 TEST_P(DefaultPipeline, MeetsTheTargets) {
   const Case& c = GetParam();
+  const bool sanitized = test::sanitized_run();
+  if (sanitized && !kSanitizedRows.contains(c.name))
+    GTEST_SKIP() << "sanitized run: its code path is another row's (kSanitizedRows)";
   const auto path = kData / "surfaces" / c.file;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
   const LoadedSurface loaded = read_surface(path, {.scale = c.scale});
   MeshSurfaceOptions options;  // the defaults of `femesh mesh`
+  if (sanitized) options.seeds.default_num_hexes = test::kSanitizedDefaultNumHexes;
   if (c.ogrid) options.ogrid = OGrid{};
   if (c.axis_aligned) options.block.alignment = BlockAlignment::axes;
   if (c.old_defaults) {
@@ -129,7 +148,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
               (f.kept ? f.after : f.first).min_scaled_jacobian + 1e-12);
   }
   if (c.max_invalid == 0) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, 0.0);
-  EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
+  if (!sanitized) EXPECT_GE(r.summary[HexMetric::scaled_jacobian].min, c.min_scaled_jacobian);
 
   // Conforming, closed, and the layer's promise.
   ASSERT_TRUE(r.layer.inserted);
@@ -152,7 +171,7 @@ TEST_P(DefaultPipeline, MeetsTheTargets) {
   // options, the shortest edge against the median and the boundary hexes'
   // largest edge ratio (kLayerFigures).
   const test::EdgeFigures edges = test::edge_figures(r.mesh);
-  if (const auto it = kLayerFigures.find(c.name); it != kLayerFigures.end()) {
+  if (const auto it = kLayerFigures.find(c.name); it != kLayerFigures.end() && !sanitized) {
     EXPECT_GE(edges.shortest / edges.median, it->second.shortest_over_median);
     EXPECT_LE(edges.boundary_max_edge_ratio, it->second.boundary_edge_ratio);
     if (it->second.targets_met) {
