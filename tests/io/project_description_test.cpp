@@ -25,8 +25,8 @@ TEST(IoProjectDescription, DescribesTwoAdjacentBlocks) {
   int exterior = 0;
   for (const auto& f : j["faces"]) {
     exterior += f["exterior"].get<bool>() ? 1 : 0;
-    if (f["block"] == 0 && f["side"] == 1) EXPECT_EQ(f["neighbours"], nlohmann::json({1}));
-    if (f["block"] == 1 && f["side"] == 0) EXPECT_EQ(f["neighbours"], nlohmann::json({0}));
+    if (f["block"] == 0 && f["side"] == 1) EXPECT_EQ(f["neighbours"], nlohmann::json::array({1}));
+    if (f["block"] == 1 && f["side"] == 0) EXPECT_EQ(f["neighbours"], nlohmann::json::array({0}));
   }
   EXPECT_EQ(exterior, 10);
   // Chains: each block's own u chain (4 edges), and the v and w chains that
