@@ -160,15 +160,16 @@ bool closed_by_server(int sock) {
 }
 
 // The deadlines are longer than the server's defaults would need: on a loaded
-// machine connecting the 32 clients takes up to a few seconds (cpp-httplib
-// listens with a backlog of 5, so a burst of connections waits for SYN
-// retransmissions, 1 s each), and every check below must fall before the
-// first of them could free a thread.
+// machine connecting the 32 clients takes up to a few seconds (Debian's
+// compiled libcpp-httplib listens with a fixed backlog of 5, so a burst of
+// connections waits for SYN retransmissions, 1 s each; a fresh-clone CI run
+// saw 4.1 s), and every check below must fall before the first of them could
+// free a thread.
 TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
   ServerTempDir dir;
   EditorSession session(test::write_block_project(dir.root()));
   HttpServerOptions options{.host = "127.0.0.1", .port = 0};
-  const auto deadline = std::chrono::milliseconds(6000), idle = std::chrono::milliseconds(5000);
+  const auto deadline = std::chrono::milliseconds(10000), idle = std::chrono::milliseconds(9000);
   options.connections.request_read_deadline = deadline;
   options.connections.idle_timeout = idle;
   RunningServer running(session, options);
@@ -185,10 +186,12 @@ TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
   // What an honest request takes here and now with no other client: the
   // slowest of three (on a loaded machine or a sanitized build it can exceed
   // the 0.5 s this bound used to be). "At once" is within 0.5 s plus three
-  // times that, and at most 1.2 s.
+  // times that, and at most 1.2 s; plus one SYN retransmission (1 s), which
+  // the honest client's connect can meet while the backlog of 5 is full. A
+  // starved request would wait for the idle timeout (9 s).
   double baseline = 0;
   for (int i = 0; i < 3; ++i) baseline = std::max(baseline, honest_request_seconds());
-  const double bound = std::min(0.5 + 3 * baseline, 1.2);
+  const double bound = std::min(0.5 + 3 * baseline, 1.2) + 1.05;
 
   // 12 clients that trickle a request one byte at a time (each sends its
   // first byte as soon as it is connected), then 20 that stay idle.
@@ -227,7 +230,7 @@ TEST(ServerHardening, SlowAndIdleClientsDoNotStarveIt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   EXPECT_GE(rounds, 1);
-  // Past the deadlines (6 s for a request from its first byte, 5 s idle) the
+  // Past the deadlines (10 s for a request from its first byte, 9 s idle) the
   // server has let them all go.
   std::this_thread::sleep_until(std::max(last_first_byte + deadline, all_connected + idle) +
                                 std::chrono::milliseconds(800));
