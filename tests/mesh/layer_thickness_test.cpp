@@ -29,6 +29,16 @@ size_t bottom_centre(const HexMesh& m, const BoundaryLayer& layer) {
   return 0;
 }
 
+// A 4^3 grid of unit cubes with its boundary layer, and the copy of the node
+// at the centre of its face z = 0: the case every test below bends.
+struct BottomCopy {
+  HexMesh m = test::structured_hex_grid(4, 4, 4);
+  BoundaryLayer layer = insert_boundary_layer(m);
+  size_t k = bottom_centre(m, layer);
+  Index copy = layer.first_copy + static_cast<Index>(k);
+  Vec3 outer = m.nodes[layer.outer_nodes[k]];
+};
+
 TEST(LayerThickness, TargetIsAFractionOfTheBoundaryEdges) {
   HexMesh m = test::structured_hex_grid(4, 4, 4);
   const BoundaryLayer layer = insert_boundary_layer(m, {.thickness = 0.35});
@@ -62,11 +72,7 @@ TEST(LayerThickness, ThinCopiesGoBackKeepingValidityAndQuality) {
 }
 
 TEST(LayerThickness, AMoveThatWouldSpoilTheMeshIsNotMade) {
-  HexMesh m = test::structured_hex_grid(4, 4, 4);
-  const BoundaryLayer layer = insert_boundary_layer(m);
-  const size_t k = bottom_centre(m, layer);
-  const Index copy = layer.first_copy + static_cast<Index>(k);
-  const Vec3 outer = m.nodes[layer.outer_nodes[k]];
+  auto [m, layer, k, copy, outer] = BottomCopy();
   m.nodes[copy] = outer + Vec3(0, 0, 0.02);
   // The interior node above the copy comes down to just above the target:
   // the copy's way back would make its hexes' edges to it a sliver, and the
@@ -89,11 +95,7 @@ TEST(LayerThickness, AMoveThatWouldSpoilTheMeshIsNotMade) {
 // it and fold the hexes between): the node behind follows.
 TEST(LayerThickness, TheNodeBehindFollowsWhereTheCopyAloneWouldFold) {
   for (const double follows : {1.0, 0.0}) {
-    HexMesh m = test::structured_hex_grid(4, 4, 4);
-    const BoundaryLayer layer = insert_boundary_layer(m);
-    const size_t k = bottom_centre(m, layer);
-    const Index copy = layer.first_copy + static_cast<Index>(k);
-    const Vec3 outer = m.nodes[layer.outer_nodes[k]];
+    auto [m, layer, k, copy, outer] = BottomCopy();
     const Index above = 2 + 5 * (2 + 5 * 1);  // grid node (2, 2, 1), behind the copy
     m.nodes[copy] = outer + Vec3(0, 0, 0.1 * layer.thickness[k]);
     m.nodes[above] = outer + Vec3(0, 0, 0.5 * layer.thickness[k]);
@@ -123,11 +125,7 @@ TEST(LayerThickness, TheNodeBehindFollowsWhereTheCopyAloneWouldFold) {
 // A copy that slid sideways, its own edge nearly along the surface, goes
 // back along the surface's inward normal.
 TEST(LayerThickness, ASlidCopyGoesBackAlongTheInwardNormal) {
-  HexMesh m = test::structured_hex_grid(4, 4, 4);
-  const BoundaryLayer layer = insert_boundary_layer(m);
-  const size_t k = bottom_centre(m, layer);
-  const Index copy = layer.first_copy + static_cast<Index>(k);
-  const Vec3 outer = m.nodes[layer.outer_nodes[k]];
+  auto [m, layer, k, copy, outer] = BottomCopy();
   m.nodes[copy] = outer + Vec3(0.1, 0, 0.05);
   ASSERT_EQ(invalid_hexes(m), 0);
   const double min_before = mesh_min_scaled_jacobian(m);

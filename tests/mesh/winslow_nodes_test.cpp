@@ -27,6 +27,13 @@ struct Grid {
   std::vector<Index> inner;
 };
 
+// The unit cube bent into a quarter of a thick ring (inner radius 1, outer 2):
+// strongly curved, concave on the inside.
+Vec3 bent_ring(const Vec3& p, bool) {
+  const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
+  return Vec3(r * std::cos(a), r * std::sin(a), p.z());
+}
+
 // An n x n x n grid on the unit cube, interior nodes jittered; `map` bends it.
 template <class Map>
 Grid make_grid(int n, double jitter, Map&& map) {
@@ -106,11 +113,7 @@ TEST(MeshWinslow, StencilsRunAcrossASharedBlockFace) {
 TEST(MeshWinslow, KeepsAGridInABentDomainValid) {
   // The cube bent into a quarter of a thick ring (inner radius 1, outer 2):
   // strongly curved, concave on the inside.
-  auto ring = [](const Vec3& p, bool) {
-    const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
-    return Vec3(r * std::cos(a), r * std::sin(a), p.z());
-  };
-  Grid G = make_grid(10, 0.0, ring);
+  Grid G = make_grid(10, 0.0, bent_ring);
   // Start from a poor interior: the straight (transfinite-like) blend of
   // the boundary is replaced by the harmonic one, then Winslow.
   harmonic_nodes(hex_edge_adjacency(static_cast<Index>(G.x.size()), G.hexes), G.inner,
@@ -128,7 +131,7 @@ TEST(MeshWinslow, KeepsAGridInABentDomainValid) {
   for (Index k = 1; k < 10; ++k)
     for (Index j = 1; j < 10; ++j)
       for (Index i = 1; i < 10; ++i) {
-        const Vec3 exact = ring(Vec3(i / 10.0, j / 10.0, k / 10.0), false);
+        const Vec3 exact = bent_ring(Vec3(i / 10.0, j / 10.0, k / 10.0), false);
         worst = std::max(worst, (G.x[G.g.node(i, j, k)] - exact).norm());
       }
   std::cout << "ring: min Jacobian bound harmonic " << harmonic << ", Winslow " << min_bound(G)
@@ -141,11 +144,7 @@ TEST(MeshWinslow, OverRelaxationReachesTheSameGridInFewerSweeps) {
   // The bent ring of the test above at 16^3, from the harmonic interior:
   // plain Gauss-Seidel (relax 1) and over-relaxation (1.8) converge to the
   // same grid, the latter in a fraction of the sweeps.
-  auto ring = [](const Vec3& p, bool) {
-    const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
-    return Vec3(r * std::cos(a), r * std::sin(a), p.z());
-  };
-  Grid plain = make_grid(16, 0.0, ring);
+  Grid plain = make_grid(16, 0.0, bent_ring);
   harmonic_nodes(hex_edge_adjacency(static_cast<Index>(plain.x.size()), plain.hexes), plain.inner,
                  {.max_iterations = 1000, .tolerance = 1e-10}, plain.x);
   Grid relaxed = plain;
@@ -213,11 +212,7 @@ TEST(MeshWinslow, NestedStartMeetsTheToleranceInFewerSweepsAndCloserToTheSolutio
   // (16^3, 8^3, 4^3). The nested start meets the tolerance in far fewer
   // sweeps on the fine grid, in less work in all (a coarse sweep costs about
   // 1/8 of the level below's), and ends closer to the converged grid.
-  auto ring = [](const Vec3& p, bool) {
-    const double r = 1 + p.x(), a = 0.5 * 3.14159265358979 * p.y();
-    return Vec3(r * std::cos(a), r * std::sin(a), p.z());
-  };
-  Grid plain = make_grid(32, 0.0, ring);
+  Grid plain = make_grid(32, 0.0, bent_ring);
   harmonic_nodes(hex_edge_adjacency(static_cast<Index>(plain.x.size()), plain.hexes), plain.inner,
                  {.max_iterations = 1000, .tolerance = 1e-10}, plain.x);
   Grid nested = plain, exact = plain;
