@@ -13,12 +13,14 @@
 #include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <set>
 
 #include "femesh/core/element_faces.hpp"
 #include "femesh/mesh/manifold_voxels.hpp"
+#include "femesh/mesh/mesh_block_structure.hpp"
 #include "femesh/mesh/mesh_surface.hpp"
 #include "femesh/mesh/mesh_surface_grid.hpp"
 #include "femesh/quality/check_hex_topology.hpp"
@@ -196,6 +198,71 @@ TEST(AutoMethod, ExplainsItsChoice) {
     EXPECT_EQ(r.method, MeshMethod::grid);
     EXPECT_NE(r.method_reason.find("the block mesh had"), std::string::npos) << r.method_reason;
   }
+}
+
+// auto on a ball whose projected block already lies off the surface beyond
+// auto's tolerance (the lunate: 1.64 % of the diagonal) goes to the grid
+// before any repair of the block: no block stage after the check runs.
+TEST(AutoMethod, AbandonsABlockThatLiesOffTheSurfaceBeforeRepair) {
+  if (test::sanitized_run())
+    GTEST_SKIP() << "sanitized run: MeshBlockStructure.AbandonsBeyondItsDistance covers the path";
+  const auto path = kData / "surfaces" / "lunate.vtp";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const TriangleSurface lunate = read_surface(path, {.scale = 1000}).surface;
+  PhaseLog log;
+  const MeshSurfaceResult r = mesh_surface(lunate, options_for(MeshMethod::automatic), log);
+  EXPECT_EQ(r.method, MeshMethod::grid);
+  EXPECT_NE(r.method_reason.find("before repair"), std::string::npos) << r.method_reason;
+  EXPECT_TRUE(r.acceptable());
+  EXPECT_LE(r.fidelity.worst_relative(), 0.01);
+  const auto& phases = log.phases();
+  const auto check = std::find_if(phases.begin(), phases.end(), [](const PhaseTime& p) {
+    return p.name == "fidelity, projected";
+  });
+  ASSERT_NE(check, phases.end());
+  // Between it and the grid's hexes: the abandoned mesh's quality (its
+  // report) and the grid's sizing, no repair of the block.
+  const auto grid_hexes =
+      std::find_if(check, phases.end(), [](const PhaseTime& p) { return p.name == "grid hexes"; });
+  ASSERT_NE(grid_hexes, phases.end());
+  for (auto p = check + 1; p != grid_hexes; ++p) {
+    EXPECT_TRUE(p->name == "quality" || p->name == "thinnest part" || p->name == "element size" ||
+                p->name == "cells inside" || p->name == "manifold cells")
+        << "a block stage ran after the block was abandoned: " << p->name;
+  }
+  EXPECT_EQ(std::count_if(phases.begin(), phases.end(),
+                          [](const PhaseTime& p) { return p.name == "trilinear nodes"; }),
+            1);
+}
+
+// MeshingOptions::abandon_beyond on one block of the phalanx (projected: about
+// 0.45 % of the diagonal from the surface): below that distance the mesh is
+// returned as projected, with no layer and no repair; above it the pipeline
+// runs whole.
+TEST(MeshBlockStructure, AbandonsBeyondItsDistance) {
+  const auto path = kData / "surfaces" / "phalanx_index_proximal.vtp";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const TriangleSurface phalanx = read_surface(path, {.scale = 1000}).surface;
+  const ClosestPointIndex index(phalanx);
+  const SurfaceConstraint constraint{phalanx, index};
+  const BlockStructure structure = one_block_structure(fit_block(phalanx, {}), {6, 20, 8});
+  MeshingOptions options;
+  options.abandon_beyond = 1e-4;
+  PhaseLog log;
+  const MeshingResult abandoned = mesh_block_structure(structure, &constraint, options, log);
+  ASSERT_TRUE(abandoned.abandoned_at.has_value());
+  EXPECT_GT(*abandoned.abandoned_at, 1e-4);
+  EXPECT_LT(*abandoned.abandoned_at, 0.05);
+  EXPECT_EQ(abandoned.mesh.num_hexes(), 6 * 20 * 8) << "no boundary layer";
+  for (const PhaseTime& p : log.phases()) {
+    EXPECT_NE(p.name, "untangle");
+    EXPECT_NE(p.name, "optimize");
+  }
+  options.abandon_beyond = 0.5;
+  const MeshingResult whole = mesh_block_structure(structure, &constraint, options, log);
+  EXPECT_FALSE(whole.abandoned_at.has_value());
+  EXPECT_GT(whole.mesh.num_hexes(), 6 * 20 * 8) << "the boundary layer";
+  EXPECT_EQ(whole.summary.num_invalid, 0);
 }
 
 // The block's topology on a torus is a ball's: forced, it is reported as not kept.

@@ -7,6 +7,7 @@
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/mesh/mesh_fidelity.hpp"
 #include "femesh/quality/variant_score.hpp"
 #include "femesh/surface/signed_volume.hpp"
 
@@ -62,6 +63,15 @@ MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstra
   MeshingResult r;
   static_cast<MultiblockMesh&>(r) = generate_multiblock_mesh(structure, surface, options.mesh, log);
   if (surface == nullptr) return r;
+  if (options.abandon_beyond > 0) {
+    const double apart = log.run("fidelity, projected", [&] {
+      return mesh_fidelity(surface->surface, surface->index, r.mesh).worst_relative();
+    });
+    if (apart > options.abandon_beyond) {
+      r.abandoned_at = apart;
+      return r;
+    }
+  }
   // Surface smoothing ran on the block faces, before the interior was
   // interpolated from them.
   PostMeshReport post = run_post_mesh_stages(r.mesh, *surface, block_node_roles(r), {},
@@ -120,6 +130,10 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
                                  static_cast<double>(blocks + layer) * 250e-9));
   }
   MeshingResult r = mesh_attempt(structure, surface, options, log);
+  if (r.abandoned_at) {
+    measure(r, 0, log);
+    return r;
+  }
   // Hexes left invalid stand, as a rule, on surface quads that projection
   // and smoothing left almost flat-angled (where three blocks' faces meet, or
   // over a hole's rim); the whole pipeline again from a surface whose quads'

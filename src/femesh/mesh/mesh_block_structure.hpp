@@ -129,6 +129,15 @@ struct MeshingOptions {
   // boundary layer's included (SeedOptions::max_hexes: about 250 bytes per
   // hex through the pipeline, 2e7 hexes about 5 GB).
   std::int64_t max_hexes = 20'000'000;
+  // If > 0 (femesh mesh's --method auto sets its tolerance times
+  // kAbandonMargin): right after projection and smoothing, before any repair,
+  // the mesh is abandoned if its boundary and the surface lie further apart
+  // than this fraction of the surface's diagonal. Repair slides boundary
+  // nodes along the surface and the layer keeps the boundary, so such a mesh
+  // cannot end within auto's tolerance; its untangling, optimization and
+  // fallbacks would be spent on a result auto would not take (the default
+  // femur: 3 builds, 2/3 of the run). 0: never.
+  double abandon_beyond = 0;
 };
 
 // The second pass of MeshingOptions::fallback_surface_quads, if it ran.
@@ -142,6 +151,10 @@ struct InteriorFallbackReport : VariantTrial {
 };
 
 struct MeshingResult : MultiblockMesh {
+  // Set if MeshingOptions::abandon_beyond abandoned the mesh: its boundary's
+  // distance from the surface then (the worst of both ways, over the
+  // diagonal). The mesh is the projected one, unrepaired.
+  std::optional<double> abandoned_at;
   BoundaryLayerReport layer;
   UntangleReport untangle;
   GuardedSmoothReport guarded;

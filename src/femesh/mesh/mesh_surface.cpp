@@ -15,6 +15,15 @@
 namespace femesh {
 namespace {
 
+// --method auto abandons a block whose projected boundary lies more than this
+// times its tolerance from the surface (MeshingOptions::abandon_beyond). On
+// the six shared surfaces the finished block lay never nearer than the
+// projected one (2026-12-22, % of the diagonal, projected -> finished: femur
+// 1.23 -> 1.50, CT femur 0.88 -> 2.08, IA-FEMesh bone 5.70 -> 5.81, lunate
+// 1.64 -> 1.72, open phalanx 1.21 -> 1.41, phalanx 0.45 -> 0.54): repair
+// slides the boundary nodes along the surface, the layer keeps them.
+constexpr double kAbandonMargin = 1.0;
+
 // The block family: one block, or its O-grid.
 void mesh_by_blocks(const TriangleSurface& surface, const SurfaceConstraint& constraint,
                     const MeshSurfaceOptions& options, bool ogrid, MeshSurfaceResult& r,
@@ -209,7 +218,34 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
             chi, chi < 2 ? "a hole through it or several pieces" : "several pieces", block_name);
         break;
       }
-      mesh_by_blocks(surface, constraint, options, ogrid, r, log);
+      // A block whose projected boundary already lies well off the surface
+      // is abandoned before repair (MeshingOptions::abandon_beyond) for the
+      // grid; only if the grid misses a requirement is the block built whole.
+      std::optional<MeshSurfaceResult> grid_first;
+      MeshSurfaceOptions probed = options;
+      probed.meshing.abandon_beyond = kAbandonMargin * options.auto_tolerance;
+      mesh_by_blocks(surface, constraint, probed, ogrid, r, log);
+      if (r.abandoned_at) {
+        const double apart = *r.abandoned_at;
+        MeshSurfaceResult grid;
+        grid.diagnosis = diagnosis;
+        mesh_by_grid(surface, constraint, options, grid, log);
+        const std::string grid_missing = shortfall(grid, options.auto_tolerance);
+        if (grid_missing.empty()) {
+          grid.method_reason = fmt::format(
+              "the projected {} lay {:.2f} % of the diagonal from the surface before repair (over "
+              "{:.3g} %), which repair cannot mend; the grid is valid, keeps the topology and "
+              "lies within {:.3g} %",
+              block_name, 100 * apart, 100 * probed.meshing.abandon_beyond,
+              100 * options.auto_tolerance);
+          r = std::move(grid);
+          break;
+        }
+        grid_first = std::move(grid);
+        r = MeshSurfaceResult{};
+        r.diagnosis = diagnosis;
+        mesh_by_blocks(surface, constraint, options, ogrid, r, log);
+      }
       measure(surface, index, r, log);
       const std::string missing = shortfall(r, options.auto_tolerance);
       if (missing.empty()) {
@@ -219,8 +255,12 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         break;
       }
       MeshSurfaceResult grid;
-      grid.diagnosis = diagnosis;
-      mesh_by_grid(surface, constraint, options, grid, log);
+      if (grid_first) {
+        grid = std::move(*grid_first);
+      } else {
+        grid.diagnosis = diagnosis;
+        mesh_by_grid(surface, constraint, options, grid, log);
+      }
       if (better(grid, r, surface, options.auto_tolerance)) {
         grid.method_reason =
             fmt::format("the {} mesh had {}; the grid did better", block_name, missing);

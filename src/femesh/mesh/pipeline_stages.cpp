@@ -128,6 +128,19 @@ const std::vector<PipelineStage>& table() {
        {"method", "grid_element_size"},
        {"grid"},
        "O(cells)"},
+      {"projected block's fidelity",
+       M::block,
+       {"fidelity, projected"},
+       "mesh/mesh_block_structure, mesh/mesh_surface",
+       "--method auto only: the projected, smoothed block's boundary against the surface, both "
+       "ways, before any repair; beyond auto's tolerance the block is abandoned and "
+       "the grid meshed (the whole block pipeline runs after all if the grid misses one of "
+       "auto's requirements)",
+       "repair slides boundary nodes along the surface and cannot bring the boundary back to "
+       "it: its time would go to a mesh auto would not take",
+       {"method"},
+       {"method"},
+       "O(n log T)"},
       {"untangle",
        M::all,
        {"untangle"},
