@@ -235,6 +235,53 @@ TEST(AutoMethod, AbandonsABlockThatLiesOffTheSurfaceBeforeRepair) {
             1);
 }
 
+// Divisions given to auto are a resolution: the block keeps them where its
+// projection lies on the surface (the phalanx); where the block is abandoned
+// (the lunate) or cannot keep the genus (the torus), the grid gets as many
+// cells in the surface's volume as the divisions give the block.
+TEST(AutoMethod, DivisionsAreTheBlocksOrTheGridsResolution) {
+  if (test::sanitized_run())
+    GTEST_SKIP() << "sanitized run: MeshBlockStructure.AbandonsBeyondItsDistance covers the path";
+  MeshSurfaceOptions options = options_for(MeshMethod::automatic);
+  options.seeds.divisions = Divisions{12, 12, 12};
+  PhaseLog log;
+  const TriangleSurface torus = make_torus();
+  const MeshSurfaceResult ring = mesh_surface(torus, options, log);
+  EXPECT_EQ(ring.method, MeshMethod::grid);
+  EXPECT_TRUE(ring.acceptable());
+  ASSERT_TRUE(ring.grid.has_value());
+  EXPECT_NE(ring.grid->size_reason.find("divisions 12x12x12"), std::string::npos)
+      << ring.grid->size_reason;
+  // The grid's cells inside: 12^3 in the torus's volume, within what the
+  // cells along its surface add or leave out.
+  EXPECT_GT(ring.grid->cells_inside, 0.7 * 1728);
+  EXPECT_LT(ring.grid->cells_inside, 1.4 * 1728);
+
+  const auto lunate_path = kData / "surfaces" / "lunate.vtp";
+  const auto phalanx_path = kData / "surfaces" / "phalanx_index_proximal.vtp";
+  if (!std::filesystem::exists(lunate_path) || !std::filesystem::exists(phalanx_path))
+    GTEST_SKIP() << "shared data absent: " << lunate_path;
+  options.seeds.divisions = Divisions{26, 26, 26};
+  const MeshSurfaceResult lunate =
+      mesh_surface(read_surface(lunate_path, {.scale = 1000}).surface, options, log);
+  EXPECT_EQ(lunate.method, MeshMethod::grid);
+  EXPECT_NE(lunate.method_reason.find("as many cells as the divisions give the block"),
+            std::string::npos)
+      << lunate.method_reason;
+  EXPECT_TRUE(lunate.acceptable());
+  EXPECT_LE(lunate.fidelity.worst_relative(), 0.01);
+  ASSERT_TRUE(lunate.grid.has_value());
+  EXPECT_GT(lunate.grid->cells_inside, 0.7 * 26 * 26 * 26);
+  EXPECT_LT(lunate.grid->cells_inside, 1.4 * 26 * 26 * 26);
+
+  options.seeds.divisions = Divisions{8, 30, 11};
+  const MeshSurfaceResult phalanx =
+      mesh_surface(read_surface(phalanx_path, {.scale = 1000}).surface, options, log);
+  EXPECT_EQ(phalanx.method, MeshMethod::block);
+  EXPECT_EQ(phalanx.method_reason, "divisions of the block were given");
+  EXPECT_EQ(phalanx.divisions, (Divisions{8, 30, 11}));
+}
+
 // MeshingOptions::abandon_beyond on one block of the phalanx (projected: about
 // 0.45 % of the diagonal from the surface): below that distance the mesh is
 // returned as projected, with no layer and no repair; above it the pipeline

@@ -7,6 +7,7 @@
 
 #include "femesh/blocks/edge_chains.hpp"
 #include "femesh/core/error.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/mesh/mesh_fidelity.hpp"
 #include "femesh/quality/variant_score.hpp"
 #include "femesh/surface/signed_volume.hpp"
@@ -64,8 +65,18 @@ MeshingResult mesh_attempt(const BlockStructure& structure, const SurfaceConstra
   static_cast<MultiblockMesh&>(r) = generate_multiblock_mesh(structure, surface, options.mesh, log);
   if (surface == nullptr) return r;
   if (options.abandon_beyond > 0) {
+    // The exterior block faces' quads, as the hexes on them have them
+    // (hex_convention's face index is the block side's).
     const double apart = log.run("fidelity, projected", [&] {
-      return mesh_fidelity(surface->surface, surface->index, r.mesh).worst_relative();
+      std::vector<std::array<Index, 4>> quads;
+      for (const ExteriorBlockFace& face : r.exterior_faces)
+        for (Index h : face.hexes) {
+          const Hex& hex = r.mesh.hexes[h];
+          const auto& corners = hex::kFaces[face.side];
+          quads.push_back({hex[corners[0]], hex[corners[1]], hex[corners[2]], hex[corners[3]]});
+        }
+      return boundary_fidelity(surface->surface, surface->index, r.mesh.nodes, quads)
+          .worst_relative();
     });
     if (apart > options.abandon_beyond) {
       r.abandoned_at = apart;

@@ -101,21 +101,27 @@ MeshTopology mesh_topology(const TriangleSurface& surface, const HexMesh& mesh) 
 
 MeshFidelity mesh_fidelity(const TriangleSurface& surface, const ClosestPointIndex& surface_index,
                            const HexMesh& mesh) {
+  return boundary_fidelity(surface, surface_index, mesh.nodes, boundary_quads(mesh.hexes));
+}
+
+MeshFidelity boundary_fidelity(const TriangleSurface& surface,
+                               const ClosestPointIndex& surface_index,
+                               const std::vector<Vec3>& nodes,
+                               const std::vector<std::array<Index, 4>>& quads) {
   MeshFidelity f;
   f.diagonal = surface.bounds().diagonal();
-  const auto quads = boundary_quads(mesh.hexes);
   if (quads.empty()) return f;
   TriangleSurface boundary;
-  boundary.points = mesh.nodes;
+  boundary.points = nodes;
   std::vector<Vec3> from_mesh;
-  std::vector<std::uint8_t> used(mesh.nodes.size(), 0);
+  std::vector<std::uint8_t> used(nodes.size(), 0);
   for (const auto& q : quads) {
     boundary.triangles.push_back({q[0], q[1], q[2]});
     boundary.triangles.push_back({q[0], q[2], q[3]});
     Vec3 centre = Vec3::Zero();
     for (Index n : q) {
-      centre += mesh.nodes[n] / 4.0;
-      if (!used[n]) from_mesh.push_back(mesh.nodes[n]);
+      centre += nodes[n] / 4.0;
+      if (!used[n]) from_mesh.push_back(nodes[n]);
       used[n] = 1;
     }
     from_mesh.push_back(centre);

@@ -9,7 +9,9 @@
 // surface's bounding-box diagonal. Cost: O((#P + #T) log #Q + (#N + #Q) log #T).
 #pragma once
 
+#include <array>
 #include <nlohmann/json_fwd.hpp>
+#include <vector>
 
 #include "femesh/core/hex_mesh.hpp"
 #include "femesh/surface/closest_point_index.hpp"
@@ -43,6 +45,13 @@ Index boundary_euler_characteristic(const HexMesh& mesh);
 MeshTopology mesh_topology(const TriangleSurface& surface, const HexMesh& mesh);
 MeshFidelity mesh_fidelity(const TriangleSurface& surface, const ClosestPointIndex& surface_index,
                            const HexMesh& mesh);
+
+// The same distances for a boundary given as quads of `nodes` (a block mesh's
+// exterior faces, without finding them among every hex's faces).
+MeshFidelity boundary_fidelity(const TriangleSurface& surface,
+                               const ClosestPointIndex& surface_index,
+                               const std::vector<Vec3>& nodes,
+                               const std::vector<std::array<Index, 4>>& quads);
 
 nlohmann::json to_json(const MeshTopology& t);
 nlohmann::json to_json(const MeshFidelity& f);

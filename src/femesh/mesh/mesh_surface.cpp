@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "femesh/blocks/apply_edit.hpp"
@@ -86,6 +87,13 @@ bool better(const MeshSurfaceResult& a, const MeshSurfaceResult& b, const Triang
   const double target = std::abs(signed_volume(surface));
   return better_variant(score_quality(a.quality, a.summary, target),
                         score_quality(b.quality, b.summary, target));
+}
+
+// The grid's cube size for as many cells in the surface's volume as the
+// divisions give the block (all of whose hexes lie inside once projected).
+double grid_size_for(const TriangleSurface& surface, const Divisions& d) {
+  const double cells = double(d[0]) * double(d[1]) * double(d[2]);
+  return std::cbrt(std::abs(signed_volume(surface)) / std::max(cells, 1.0));
 }
 
 // The grid method, with the meshing options' stages, measured. At the
@@ -201,25 +209,33 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
       r.method_reason = "asked for";
       break;
     case MeshMethod::automatic: {
+      // Divisions given are the resolution asked for: where the grid runs,
+      // it gets as many cubes in the surface's volume as the block's hexes.
+      auto grid_at = [&](const Divisions& d, MeshSurfaceResult& out) {
+        MeshSurfaceOptions g = options;
+        const bool from_divisions = options.seeds.divisions && options.grid_element_size <= 0;
+        if (from_divisions) g.grid_element_size = grid_size_for(surface, d);
+        mesh_by_grid(surface, constraint, g, out, log);
+        if (from_divisions && out.grid) {
+          out.grid->size_reason = fmt::format(
+              "as many cubes in the surface's volume as the divisions {}x{}x{} give the block",
+              d[0], d[1], d[2]);
+        }
+      };
       // The genus first: a box cannot keep a hole.
       const Index chi = surface_euler_characteristic(surface);
-      if (options.seeds.divisions) {
-        // Divisions are the block's: asked for, the block it is.
-        mesh_by_blocks(surface, constraint, options, ogrid, r, log);
-        r.method_reason = "divisions of the block were given";
-        measure(surface, index, r, log);
-        break;
-      }
       if (chi != 2) {
-        mesh_by_grid(surface, constraint, options, r, log);
+        const Divisions d =
+            block_divisions(fit_block(surface, options.block).corners, options.seeds);
+        grid_at(d, r);
         r.method_reason = fmt::format(
             "the surface's Euler characteristic is {} (a ball's is 2: it has {}), which a {} "
             "cannot keep",
             chi, chi < 2 ? "a hole through it or several pieces" : "several pieces", block_name);
         break;
       }
-      // A block whose projected boundary already lies well off the surface
-      // is abandoned before repair (MeshingOptions::abandon_beyond) for the
+      // A block whose projected boundary already lies off the surface beyond
+      // auto's tolerance is abandoned before repair (abandon_beyond) for the
       // grid; only if the grid misses a requirement is the block built whole.
       std::optional<MeshSurfaceResult> grid_first;
       MeshSurfaceOptions probed = options;
@@ -229,14 +245,16 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         const double apart = *r.abandoned_at;
         MeshSurfaceResult grid;
         grid.diagnosis = diagnosis;
-        mesh_by_grid(surface, constraint, options, grid, log);
+        grid_at(r.divisions, grid);
         const std::string grid_missing = shortfall(grid, options.auto_tolerance);
         if (grid_missing.empty()) {
           grid.method_reason = fmt::format(
               "the projected {} lay {:.2f} % of the diagonal from the surface before repair (over "
-              "{:.3g} %), which repair cannot mend; the grid is valid, keeps the topology and "
+              "{:.3g} %), which repair cannot mend; the grid{} is valid, keeps the topology and "
               "lies within {:.3g} %",
               block_name, 100 * apart, 100 * probed.meshing.abandon_beyond,
+              options.seeds.divisions ? ", with as many cells as the divisions give the block,"
+                                      : "",
               100 * options.auto_tolerance);
           r = std::move(grid);
           break;
@@ -245,6 +263,12 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         r = MeshSurfaceResult{};
         r.diagnosis = diagnosis;
         mesh_by_blocks(surface, constraint, options, ogrid, r, log);
+      } else if (options.seeds.divisions) {
+        // Divisions are the block's: asked for, and its projection lies on
+        // the surface, the block it is.
+        measure(surface, index, r, log);
+        r.method_reason = "divisions of the block were given";
+        break;
       }
       measure(surface, index, r, log);
       const std::string missing = shortfall(r, options.auto_tolerance);
@@ -259,7 +283,7 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         grid = std::move(*grid_first);
       } else {
         grid.diagnosis = diagnosis;
-        mesh_by_grid(surface, constraint, options, grid, log);
+        grid_at(r.divisions, grid);
       }
       if (better(grid, r, surface, options.auto_tolerance)) {
         grid.method_reason =

@@ -31,7 +31,8 @@ const std::vector<MeshingOption>& rows() {
       {.key = "divisions",
        .type = OptionType::text,
        .scope = OptionScope::block,
-       .help = "Elements per block axis: N or I,J,K (exclusive of element_size)",
+       .help = "Elements per block axis: N or I,J,K (exclusive of element_size); where "
+               "--method auto takes the grid, as many cubes in the surface's volume",
        .value_name = "N|I,J,K",
        .set = [](MeshSurfaceOptions& o,
                  const json& v) { o.seeds.divisions = parse_divisions(v.get<std::string>()); },
@@ -136,7 +137,8 @@ const std::vector<MeshingOption>& rows() {
        .type = OptionType::choice,
        .scope = OptionScope::meshing,
        .help = "Mesher: auto (femesh mesh's default: the block where its mesh is valid, keeps "
-               "the topology and lies within 1 % of the diagonal, else the grid), block, ogrid, "
+               "the topology and lies within 1 % of the diagonal, else the grid; a block whose "
+               "projection already lies further off is left before any repair), block, ogrid, "
                "or grid (an overlay grid of cubes, projected and pillowed: any genus, no blocks; "
                "docs/grid_method.md). A project's part takes block or grid",
        .choices = {"auto", "block", "ogrid", "grid"},
@@ -147,7 +149,8 @@ const std::vector<MeshingOption>& rows() {
        .type = OptionType::number,
        .scope = OptionScope::meshing,
        .help = "The grid method's cell size H (surface units; default: element_size if given, "
-               "else about 8000 cells inside the surface, the thinnest part 2 across)",
+               "else (auto) as many cells as the divisions if given, else about 8000 cells "
+               "inside the surface, the thinnest part 2 across)",
        .value_name = "H",
        .min = 0,
        .max = kInf,
