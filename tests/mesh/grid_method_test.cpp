@@ -27,6 +27,7 @@
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/cap_holes.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "femesh/surface/sample_phalanx.hpp"
 #include "femesh/surface/sample_shapes.hpp"
 #include "support/boundary_distance.hpp"
 #include "support/sanitized_run.hpp"
@@ -256,6 +257,15 @@ TEST(AutoMethod, DivisionsAreTheBlocksOrTheGridsResolution) {
   // cells along its surface add or leave out.
   EXPECT_GT(ring.grid->cells_inside, 0.7 * 1728);
   EXPECT_LT(ring.grid->cells_inside, 1.4 * 1728);
+
+  // The sample phalanx at 6 x 6 x 20: the block lies 4.6 % off, the grid at
+  // 720 cells further still: the block the divisions were given for stands.
+  options.seeds.divisions = Divisions{6, 6, 20};
+  const MeshSurfaceResult coarse = mesh_surface(make_sample_phalanx(), options, log);
+  EXPECT_EQ(coarse.method, MeshMethod::block);
+  EXPECT_NE(coarse.method_reason.find("the grid at their resolution had"), std::string::npos)
+      << coarse.method_reason;
+  EXPECT_EQ(coarse.summary.num_invalid, 0);
 
   const auto lunate_path = kData / "surfaces" / "lunate.vtp";
   const auto phalanx_path = kData / "surfaces" / "phalanx_index_proximal.vtp";

@@ -271,6 +271,14 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         break;
       }
       measure(surface, index, r, log);
+      if (options.seeds.divisions) {
+        // The grid at the divisions' resolution missed a requirement: the
+        // block they were given for stands, whatever it misses.
+        r.method_reason =
+            fmt::format("divisions of the block were given (the grid at their resolution had {})",
+                        shortfall(*grid_first, options.auto_tolerance));
+        break;
+      }
       const std::string missing = shortfall(r, options.auto_tolerance);
       if (missing.empty()) {
         r.method_reason = fmt::format(
