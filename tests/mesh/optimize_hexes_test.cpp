@@ -129,6 +129,106 @@ TEST(HexBarrierEnergy, IsInfiniteForAnInvalidHexWithoutRegularisation) {
   EXPECT_TRUE(std::isfinite(hex_barrier_energy(x, 1.0, {.eps = 0.1}, nullptr).energy));
 }
 
+// A box of edges (a, b, c) along u, v, w, turned by a rotation that mixes all axes.
+HexCorners rotated_box(double a, double b, double c) {
+  const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(-1.1, Vec3::UnitX()))
+          .toRotationMatrix();
+  HexCorners x;
+  for (int k = 0; k < 8; ++k) {
+    const auto& uvw = hex::kCornerUvw[k];
+    x[k] = turn * Vec3(a * uvw[0], b * uvw[1], c * uvw[2]) + Vec3(0.3, -2.0, 5.0);
+  }
+  return x;
+}
+
+TEST(HexBarrierEnergy, AnElongatedBoxIsIdealAgainstItsOwnSizesAndNotAgainstACube) {
+  const HexCorners x = rotated_box(7.0, 1.0, 1.0);
+  const HexBarrierParams p{.volume_weight = 0.5};
+  HexGradient g;
+  const HexBarrierValue v = hex_barrier_energy(x, HexInverseSizes{1.0 / 7.0, 1.0, 1.0}, p, &g);
+  EXPECT_NEAR(v.energy, 1.5, 1e-12);
+  EXPECT_NEAR(v.min_coefficient, 1.0, 1e-12);
+  for (const Vec3& gc : g) EXPECT_LT(gc.norm(), 1e-12);  // a minimum
+  // Against the cube of its mean edge (3), what one size per hex measured:
+  // shape |diag(7, 1, 1) / 3|_F^2 / (3 (7 / 27)^(2/3)) = 51 / (27 (7/27)^(2/3)).
+  const HexBarrierValue cube = hex_barrier_energy(x, 1.0 / hex_mean_edge(x), p, nullptr);
+  const double shape = 51.0 / 27.0 / std::pow(7.0 / 27.0, 2.0 / 3.0);
+  const double volume = (std::pow(7.0 / 27.0, 2) + 1) / (2 * 7.0 / 27.0);
+  EXPECT_NEAR(cube.energy, shape + 0.5 * volume, 1e-12);
+  EXPECT_GT(cube.energy, 5.0);
+}
+
+TEST(HexBarrierEnergy, TargetSizesAreBoxesOnlyWhereAnAxisIsElongated) {
+  const HexCorners x = rotated_box(7.0, 1.0, 1.0);
+  const std::array<double, 3> h = hex_axis_mean_edges(x);
+  EXPECT_NEAR(h[0], 7.0, 1e-13);
+  EXPECT_NEAR(h[1], 1.0, 1e-13);
+  EXPECT_NEAR(h[2], 1.0, 1e-13);
+  const HexInverseSizes free = hex_target_inverse_sizes(x, 8.0);
+  EXPECT_NEAR(free[0], 1.0 / 7.0, 1e-13);
+  EXPECT_NEAR(free[1], 1.0, 1e-13);
+  EXPECT_NEAR(free[2], 1.0, 1e-13);
+  const HexInverseSizes limited = hex_target_inverse_sizes(x, 4.0);  // at most 4 x the middle
+  EXPECT_NEAR(limited[0], 1.0 / 4.0, 1e-13);
+  EXPECT_NEAR(limited[1], 1.0, 1e-13);
+  // A limit of 1: the cube of the mean edge, bit for bit the one size of before.
+  const double cube = 1.0 / hex_mean_edge(x);
+  for (double s : hex_target_inverse_sizes(x, 1.0)) EXPECT_EQ(s, cube);
+  // Never thinner than wide: an elongated layer hex 7 x 1 x 0.2 aims at 7 x 1 x 1.
+  const HexInverseSizes layer = hex_target_inverse_sizes(rotated_box(1.0, 0.2, 7.0), 8.0);
+  EXPECT_NEAR(layer[0], 1.0, 1e-13);
+  EXPECT_NEAR(layer[1], 1.0, 1e-13);
+  EXPECT_NEAR(layer[2], 1.0 / 7.0, 1e-13);
+  // Not elongated (crushed, thin, or near a cube): the cube of the mean edge.
+  for (const HexCorners& y : {rotated_box(1.0, 1.0, 1e-3), rotated_box(1.0, 0.2, 1.0),
+                              rotated_box(1.0, 1.9, 1.0), rotated_box(5.0, 5.0, 1.0)}) {
+    const double m = 1.0 / hex_mean_edge(y);
+    for (double s : hex_target_inverse_sizes(y, 8.0)) EXPECT_EQ(s, m);
+  }
+  EXPECT_EQ(hex_target_inverse_sizes(rotated_box(0.0, 0.0, 0.0), 8.0)[0], 0.0);
+}
+
+TEST(HexBarrierEnergy, SizesScaleTheCoefficientsButNotValidityOrTheScaledJacobian) {
+  const HexInverseSizes sizes{1.0 / 7.0, 2.0, 0.5};
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const HexCorners x = distorted_cube(seed, 1.2);
+    const HexBarrierValue one = hex_validity(x, 1.0), three = hex_validity(x, sizes);
+    EXPECT_NEAR(three.min_coefficient, one.min_coefficient / 7.0, 1e-12);
+    EXPECT_EQ(three.min_coefficient > 0, one.min_coefficient > 0);
+    EXPECT_NEAR(three.min_scaled_jacobian, one.min_scaled_jacobian, 1e-12);
+  }
+}
+
+TEST(HexBarrierEnergy, GradientMatchesFiniteDifferencesWithAnisotropicSizes) {
+  // Boxes 7:1:1 distorted (valid, pure barrier) and folded (eps > 0).
+  const HexInverseSizes sizes{1.0 / 14.0, 0.5, 0.45};
+  int checked = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const bool folded = seed > 6;
+    HexCorners x = distorted_cube(seed, folded ? 1.6 : 0.5);
+    for (Vec3& c : x) c.x() *= 7.0;
+    const HexBarrierParams p{.eps = folded ? 0.3 : 0.0, .volume_weight = 0.7};
+    HexGradient g;
+    const HexBarrierValue v = hex_barrier_energy(x, sizes, p, &g);
+    if (!std::isfinite(v.energy)) continue;
+    ++checked;
+    const double h = 1e-6;
+    for (int c = 0; c < 8; ++c)
+      for (int d = 0; d < 3; ++d) {
+        HexCorners plus = x, minus = x;
+        plus[c][d] += h;
+        minus[c][d] -= h;
+        const double fd = (hex_barrier_energy(plus, sizes, p, nullptr).energy -
+                           hex_barrier_energy(minus, sizes, p, nullptr).energy) /
+                          (2 * h);
+        EXPECT_NEAR(g[c][d], fd, 1e-6 * std::max(1.0, std::abs(fd)))
+            << "seed " << seed << " corner " << c << " axis " << d;
+      }
+  }
+  EXPECT_GE(checked, 8);
+}
+
 // Rosenbrock's function in n dimensions, unconstrained.
 class Rosenbrock final : public LbfgsProblem {
  public:
@@ -202,6 +302,78 @@ TEST(OptimizeHexes, UntanglesWhatTheNodeWiseUntanglerCannotReach) {
   const OptimizeReport r = optimize_hexes(m, nullptr, fixed);
   EXPECT_EQ(r.invalid_after, 0);
   EXPECT_EQ(num_not_proven_valid(m), 0);
+}
+
+// The cube grid stretched 7 times along x: cells 7:1:1, as --divisions makes
+// them along a long bone.
+HexMesh elongated_grid(Index n) {
+  HexMesh m = cube_grid(n);
+  for (Vec3& p : m.nodes) p.x() *= 7.0;
+  return m;
+}
+
+TEST(OptimizeHexes, UntanglesFoldedElongatedCellsAndKeepsTheirShape) {
+  // Folds along the long axis and across it; boundary fixed.
+  HexMesh m = elongated_grid(8);
+  const BlockGrid g{{8, 8, 8}};
+  m.nodes[g.node(2, 2, 2)] += Vec3(9.0, 1.2, 0.9);
+  m.nodes[g.node(4, 4, 4)] -= Vec3(1.0, 1.3, 1.3);
+  m.nodes[g.node(6, 2, 5)] += Vec3(-8.0, 1.5, 0.0);
+  m.nodes[g.node(5, 6, 3)] += Vec3(0.0, -1.6, 1.2);
+  const Index folded = num_not_proven_valid(m);
+  ASSERT_GT(folded, 8);
+  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
+  m.node_on_surface.clear();
+  double worst[2] = {0, 0};  // min SJ: [0] against boxes, [1] against cubes
+  for (int cubes = 0; cubes < 2; ++cubes) {
+    HexMesh run = m;
+    OptimizeOptions options;
+    options.target_anisotropy = cubes ? 1.0 : 8.0;
+    const OptimizeReport r = optimize_hexes(run, nullptr, fixed, options);
+    EXPECT_EQ(r.invalid_before, folded);
+    EXPECT_EQ(r.invalid_after, 0) << "cubes " << cubes;
+    EXPECT_EQ(num_not_proven_valid(run), 0) << "cubes " << cubes;
+    worst[cubes] = min_scaled_jacobian(run);
+    EXPECT_NEAR(r.min_scaled_jacobian_after, worst[cubes], 1e-12);
+  }
+  // Against their own boxes (the folded ones against cubes: their shape is
+  // the fold's) the cells relax back towards 7:1:1, and the worst is better
+  // than the compromise with cubes (0.68 against 0.53 on 2026-12-22).
+  EXPECT_GT(worst[0], 0.6);
+  EXPECT_GT(worst[0], worst[1] + 0.05);
+}
+
+TEST(OptimizeHexes, MeasuresAMeshOfNearCubesAgainstCubesBitForBit) {
+  // Near-cubes with a few hexes stretched (a defect, not the grid's intent):
+  // the default targets are the cubes of before, so the result is the same
+  // bit for bit as with target_anisotropy 1.
+  HexMesh m = cube_grid(6);
+  const BlockGrid g{{6, 6, 6}};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (Index n = 0; n < m.num_nodes(); ++n)
+    if (!m.node_on_surface[n]) m.nodes[n] += Vec3(u(rng), u(rng), u(rng));
+  m.nodes[g.node(3, 3, 3)] += Vec3(0.0, 0.0, 0.8);  // 2.3 : 1 : 1 and a crushed neighbour
+  m.nodes[g.node(3, 3, 4)] += Vec3(0.0, 0.0, 1.6);
+  const HexMesh original = m;
+  HexMesh cubes = m;
+  OptimizeOptions cube_options;
+  cube_options.target_anisotropy = 1.0;
+  const OptimizeReport r = optimize_hexes(m, nullptr, {});
+  const OptimizeReport c = optimize_hexes(cubes, nullptr, {}, cube_options);
+  EXPECT_GT(r.iterations, 0);
+  EXPECT_EQ(r.hex_evaluations, c.hex_evaluations);
+  for (Index n = 0; n < m.num_nodes(); ++n) ASSERT_EQ(m.nodes[n], cubes.nodes[n]) << "node " << n;
+  // Stretched along z as a whole, the same mesh is a grid of elongated cells:
+  // then the targets are boxes, and the result differs.
+  HexMesh boxes = original;
+  for (Vec3& p : boxes.nodes) p.z() *= 5.0;
+  cubes = boxes;
+  const OptimizeReport b = optimize_hexes(boxes, nullptr, {});
+  optimize_hexes(cubes, nullptr, {}, cube_options);
+  EXPECT_GT(b.iterations, 0);
+  EXPECT_EQ(b.invalid_after, 0);
+  EXPECT_NE(boxes.nodes, cubes.nodes);
 }
 
 TEST(OptimizeHexes, KeepsAValidMeshValidAndDoesNotLowerItsWorstScaledJacobian) {

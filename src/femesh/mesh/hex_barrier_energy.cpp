@@ -1,5 +1,6 @@
 #include "femesh/mesh/hex_barrier_energy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -100,8 +101,9 @@ struct Jacobians {
 
   // x(c): corner c's position (read straight from the mesh's nodes, no copy).
   template <class Corner>
-  Jacobians(const Corner& x, double inverse_size) {
+  Jacobians(const Corner& x, const HexInverseSizes& inverse_sizes) {
     for (int a = 0; a < 3; ++a) {
+      const double inverse_size = inverse_sizes[a];
       // Bilinear in (t1, t2) / 2 between the 4 edges along axis a: the
       // midpoints are means, exact halvings of sums.
       Vec3* c = col[a];
@@ -205,11 +207,37 @@ double hex_mean_edge(const HexCorners& x) {
   return sum / 12.0;
 }
 
+std::array<double, 3> hex_axis_mean_edges(const HexCorners& x) {
+  std::array<double, 3> mean{};
+  for (int a = 0; a < 3; ++a) {
+    double sum = 0;
+    for (int p = 0; p < 2; ++p)
+      for (int q = 0; q < 2; ++q) sum += (x[kEdge.hi[a][p][q]] - x[kEdge.lo[a][p][q]]).norm();
+    mean[a] = sum / 4.0;
+  }
+  return mean;
+}
+
+HexInverseSizes hex_target_inverse_sizes(const HexCorners& x, double max_anisotropy) {
+  const double m = hex_mean_edge(x);
+  if (!(m > 0)) return {0.0, 0.0, 0.0};
+  const HexInverseSizes cube{1.0 / m, 1.0 / m, 1.0 / m};
+  if (!(max_anisotropy >= kElongatedFrom)) return cube;
+  const std::array<double, 3> h = hex_axis_mean_edges(x);
+  const double middle = std::max(std::min(h[0], h[1]), std::min(std::max(h[0], h[1]), h[2]));
+  const double longest = std::max({h[0], h[1], h[2]});
+  if (!(longest >= kElongatedFrom * middle)) return cube;
+  HexInverseSizes inverse;
+  for (int a = 0; a < 3; ++a) inverse[a] = 1.0 / std::clamp(h[a], middle, max_anisotropy * middle);
+  return inverse;
+}
+
 namespace {
 
 template <class Corner>
-FEMESH_INLINE_IN_CLONES HexBarrierValue validity_impl(const Corner& x, double inverse_size) {
-  const Jacobians J(x, inverse_size);
+FEMESH_INLINE_IN_CLONES HexBarrierValue validity_impl(const Corner& x,
+                                                      const HexInverseSizes& inverse_sizes) {
+  const Jacobians J(x, inverse_sizes);
   std::array<double, 27> b;
   HexBarrierValue r;
   r.min_coefficient = min_coefficient_of(J, b);
@@ -218,10 +246,11 @@ FEMESH_INLINE_IN_CLONES HexBarrierValue validity_impl(const Corner& x, double in
 }
 
 template <class Corner>
-FEMESH_INLINE_IN_CLONES HexBarrierValue energy_impl(const Corner& x, double inverse_size,
+FEMESH_INLINE_IN_CLONES HexBarrierValue energy_impl(const Corner& x,
+                                                    const HexInverseSizes& inverse_sizes,
                                                     const HexBarrierParams& params,
                                                     HexGradient* gradient) {
-  const Jacobians J(x, inverse_size);
+  const Jacobians J(x, inverse_sizes);
   std::array<double, 27> b;
   HexBarrierValue r;
   r.min_coefficient = min_coefficient_of(J, b);
@@ -326,7 +355,7 @@ FEMESH_INLINE_IN_CLONES HexBarrierValue energy_impl(const Corner& x, double inve
     const Vec3* edge[2][2] = {{&G[0], &G[6]}, {&G[2], &G[8]}};  // [p][q]
     for (int p = 0; p < 2; ++p)
       for (int q = 0; q < 2; ++q) {
-        const Vec3 ge = *edge[p][q] * inverse_size;
+        const Vec3 ge = *edge[p][q] * inverse_sizes[a];
         g[kEdge.hi[a][p][q]] += ge;
         g[kEdge.lo[a][p][q]] -= ge;
       }
@@ -336,25 +365,26 @@ FEMESH_INLINE_IN_CLONES HexBarrierValue energy_impl(const Corner& x, double inve
 
 }  // namespace
 
-HexBarrierValue hex_validity(const HexCorners& x, double inverse_size) {
-  return validity_impl([&](int c) -> const Vec3& { return x[c]; }, inverse_size);
+HexBarrierValue hex_validity(const HexCorners& x, const HexInverseSizes& inverse_sizes) {
+  return validity_impl([&](int c) -> const Vec3& { return x[c]; }, inverse_sizes);
 }
 
 FEMESH_AVX2_CLONES HexBarrierValue hex_validity(const std::vector<Vec3>& nodes, const Hex& hex,
-                                                double inverse_size) {
-  return validity_impl([&](int c) -> const Vec3& { return nodes[hex[c]]; }, inverse_size);
+                                                const HexInverseSizes& inverse_sizes) {
+  return validity_impl([&](int c) -> const Vec3& { return nodes[hex[c]]; }, inverse_sizes);
 }
 
-HexBarrierValue hex_barrier_energy(const HexCorners& x, double inverse_size,
+HexBarrierValue hex_barrier_energy(const HexCorners& x, const HexInverseSizes& inverse_sizes,
                                    const HexBarrierParams& params, HexGradient* gradient) {
-  return energy_impl([&](int c) -> const Vec3& { return x[c]; }, inverse_size, params, gradient);
+  return energy_impl([&](int c) -> const Vec3& { return x[c]; }, inverse_sizes, params, gradient);
 }
 
 FEMESH_AVX2_CLONES HexBarrierValue hex_barrier_energy(const std::vector<Vec3>& nodes,
-                                                      const Hex& hex, double inverse_size,
+                                                      const Hex& hex,
+                                                      const HexInverseSizes& inverse_sizes,
                                                       const HexBarrierParams& params,
                                                       HexGradient* gradient) {
-  return energy_impl([&](int c) -> const Vec3& { return nodes[hex[c]]; }, inverse_size, params,
+  return energy_impl([&](int c) -> const Vec3& { return nodes[hex[c]]; }, inverse_sizes, params,
                      gradient);
 }
 

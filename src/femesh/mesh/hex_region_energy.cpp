@@ -38,13 +38,13 @@ void save(std::span<double> x, size_t v, const Vec3& p) {
 
 HexRegionEnergy::HexRegionEnergy(std::vector<Vec3>& nodes, const std::vector<Hex>& hexes,
                                  const NodeHexIncidence& incidence,
-                                 const std::vector<double>& inverse_size,
+                                 const std::vector<HexInverseSizes>& inverse_sizes,
                                  std::vector<Index> variables, std::vector<std::uint8_t> sliding,
                                  const SurfaceConstraint* surface, double max_move,
                                  double wall_margin)
     : nodes_(nodes),
       mesh_hexes_(hexes),
-      inverse_size_(inverse_size),
+      inverse_sizes_(inverse_sizes),
       surface_(surface),
       vars_(std::move(variables)),
       sliding_(std::move(sliding)),
@@ -158,7 +158,7 @@ double HexRegionEnergy::evaluate(std::span<const double> x, std::span<double> gr
       ++count;
       const Index h = hexes_[l];
       const HexBarrierValue r =
-          hex_barrier_energy(nodes_, mesh_hexes_[h], inverse_size_[h],
+          hex_barrier_energy(nodes_, mesh_hexes_[h], inverse_sizes_[h],
                              soft_[l] ? soft_params_ : hard_params_, &hex_gradient_[l]);
       hex_energy_[l] = r.energy;
       trial_min_b_[l] = r.min_coefficient;

@@ -10,7 +10,7 @@
 // triangle, so the quasi-Newton directions are tangential. Each node's step
 // is limited to its trust radius: max_move times its mean incident edge
 // (fixed at construction), and less near the wall: wall_margin times its
-// worst incident hard hex's smallest coefficient (relative to size^3) times
+// worst incident hard hex's smallest coefficient (relative to its h_u h_v h_w) times
 // that edge, so that a node of a nearly flat hex takes small steps without
 // holding back all the others (a line search has one step length for all).
 // Hexes are hard (by default) or soft: each kind has its energy parameters,
@@ -39,12 +39,13 @@ class HexRegionEnergy final : public LbfgsProblem {
  public:
   // nodes: the mesh's positions, read for fixed corners and overwritten with
   // trial positions of the variables (store() the result at the end).
-  // inverse_size: 1 / reference size per hex of the mesh (#H).
+  // inverse_sizes: 1 / the reference sizes (per local axis) of each hex of the mesh (#H).
   // surface may be null if no variable slides.
   HexRegionEnergy(std::vector<Vec3>& nodes, const std::vector<Hex>& hexes,
-                  const NodeHexIncidence& incidence, const std::vector<double>& inverse_size,
-                  std::vector<Index> variables, std::vector<std::uint8_t> sliding,
-                  const SurfaceConstraint* surface, double max_move, double wall_margin);
+                  const NodeHexIncidence& incidence,
+                  const std::vector<HexInverseSizes>& inverse_sizes, std::vector<Index> variables,
+                  std::vector<std::uint8_t> sliding, const SurfaceConstraint* surface,
+                  double max_move, double wall_margin);
 
   // The energy's parameters for the soft hexes and for the others (which
   // should have a wall, so that a hex valid at the start stays valid).
@@ -90,7 +91,7 @@ class HexRegionEnergy final : public LbfgsProblem {
  private:
   std::vector<Vec3>& nodes_;
   const std::vector<Hex>& mesh_hexes_;
-  const std::vector<double>& inverse_size_;
+  const std::vector<HexInverseSizes>& inverse_sizes_;
   const SurfaceConstraint* surface_;
   std::vector<Index> vars_;
   std::vector<std::uint8_t> sliding_;

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -25,10 +26,10 @@ HexCorners corners_of(const std::vector<Vec3>& x, const Hex& h) {
 
 // Validity and scaled Jacobian of every hex, kept up to date pass by pass.
 struct HexStates {
-  std::vector<double> min_coefficient;  // smallest Bernstein coefficient / h^3
+  std::vector<double> min_coefficient;  // smallest Bernstein coefficient / (h_u h_v h_w)
   std::vector<double> scaled_jacobian;  // Verdict's, -1 when degenerate
 
-  void update(const HexMesh& mesh, const std::vector<double>& inverse_size,
+  void update(const HexMesh& mesh, const std::vector<HexInverseSizes>& inverse_size,
               const std::vector<Index>& which) {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, which.size(), 1024),
                       [&](const tbb::blocked_range<size_t>& r) {
@@ -64,6 +65,29 @@ Summary summarize(const HexStates& s) {
   return r;
 }
 
+// Whether at least 9 in 10 hexes have an axis at least kElongatedFrom times
+// as long as their middle one: a grid meant to be anisotropic (the femur at
+// --divisions 20: 93 to 100 % in every run of the pipeline), where box
+// targets keep the cells' shape. Elsewhere an elongated hex is a defect (a
+// stretched corner or layer hex) or one of many but not all (the default
+// femur: 67 to 74 %; the phalanx's O-grid shell: 56 %) that a box target would
+// keep or stretch further, at the cost of the worst hex and the shortest edge
+// (both bones' pinned rows fail with boxes), so there every target is a cube.
+bool is_elongated_grid(const HexMesh& mesh) {
+  const Index n = mesh.num_hexes();
+  std::atomic<Index> elongated{0};
+  tbb::parallel_for(tbb::blocked_range<Index>(0, n, 4096), [&](const tbb::blocked_range<Index>& r) {
+    Index count = 0;
+    for (Index h = r.begin(); h != r.end(); ++h) {
+      const auto e = hex_axis_mean_edges(corners_of(mesh.nodes, mesh.hexes[h]));
+      const double middle = std::max(std::min(e[0], e[1]), std::min(std::max(e[0], e[1]), e[2]));
+      count += std::max({e[0], e[1], e[2]}) >= kElongatedFrom * middle ? 1 : 0;
+    }
+    elongated += count;
+  });
+  return 10 * elongated.load() >= 9 * n;
+}
+
 double chi(double d, double eps) { return 0.5 * (d + std::sqrt(eps * eps + d * d)); }
 
 // Garanzha et al.'s update: the next eps makes chi(worst, eps) a fraction
@@ -97,28 +121,42 @@ class Optimizer {
       }
     }
     // Reference sizes from the start, fixed for the whole run, so energies of
-    // successive passes measure the same thing.
+    // successive passes measure the same thing: per local axis, so that a
+    // box elongated on purpose (a grid's cells along a long bone) is the
+    // target, not a cube it would be pushed towards (the anisotropy limited
+    // by target_anisotropy, so that a crushed hex is still pushed to open).
     const Index num_hexes = mesh.num_hexes();
     inverse_size_.resize(static_cast<size_t>(num_hexes));
-    tbb::parallel_for(tbb::blocked_range<Index>(0, num_hexes, 1024),
-                      [&](const tbb::blocked_range<Index>& r) {
-                        for (Index h = r.begin(); h != r.end(); ++h) {
-                          const double size = hex_mean_edge(corners_of(mesh.nodes, mesh.hexes[h]));
-                          inverse_size_[h] = size > 0 ? 1.0 / size : 0.0;
-                        }
-                      });
+    const double anisotropy = is_elongated_grid(mesh) ? options.target_anisotropy : 1.0;
+    tbb::parallel_for(
+        tbb::blocked_range<Index>(0, num_hexes, 1024), [&](const tbb::blocked_range<Index>& r) {
+          for (Index h = r.begin(); h != r.end(); ++h)
+            inverse_size_[h] =
+                hex_target_inverse_sizes(corners_of(mesh.nodes, mesh.hexes[h]), anisotropy);
+        });
+    // A hex without length: a cube of the mean size of the others.
     double sum = 0;
     Index count = 0;
-    for (double s : inverse_size_)
-      if (s > 0) sum += 1.0 / s, ++count;
+    for (const HexInverseSizes& s : inverse_size_)
+      if (s[0] > 0) sum += 3.0 / (s[0] + s[1] + s[2]), ++count;
     const double fallback = count > 0 ? count / sum : 1.0;
-    for (double& s : inverse_size_)
-      if (!(s > 0)) s = fallback;
+    for (HexInverseSizes& s : inverse_size_)
+      if (!(s[0] > 0)) s = {fallback, fallback, fallback};
     states_.min_coefficient.resize(static_cast<size_t>(num_hexes));
     states_.scaled_jacobian.resize(static_cast<size_t>(num_hexes));
     std::vector<Index> all(static_cast<size_t>(num_hexes));
     for (Index h = 0; h < num_hexes; ++h) all[h] = h;
     states_.update(mesh, inverse_size_, all);
+    // A hex invalid at the start has no shape to keep (its edges say where
+    // the fold put its corners, e.g. one stretched, its neighbour crushed):
+    // its target is the cube of its mean edge, as with one size per hex.
+    std::vector<Index> cubes;
+    for (Index h = 0; h < num_hexes; ++h) {
+      if (states_.min_coefficient[h] > 0) continue;
+      const double m = hex_mean_edge(corners_of(mesh.nodes, mesh.hexes[h]));
+      if (m > 0) inverse_size_[h] = {1.0 / m, 1.0 / m, 1.0 / m}, cubes.push_back(h);
+    }
+    states_.update(mesh, inverse_size_, cubes);
   }
 
   const HexStates& states() const { return states_; }
@@ -320,7 +358,7 @@ class Optimizer {
   const OptimizeOptions& options_;
   NodeHexIncidence inc_;
   std::vector<std::uint8_t> movable_, sliding_;
-  std::vector<double> inverse_size_;
+  std::vector<HexInverseSizes> inverse_size_;  // per hex, from the start
   HexStates states_;
 };
 

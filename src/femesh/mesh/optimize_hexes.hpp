@@ -76,15 +76,24 @@ struct OptimizeOptions {
   int improve_rings = 2;
   // Energy: weight of the volume terms against the shape terms.
   double volume_weight = 0.5;
-  // Regularisation (relative to size^3) of the valid hexes' barrier: keeps
+  // Each hex's target (hex_target_inverse_sizes), in a mesh where 9 in 10 hexes are
+  // elongated (an axis at least twice the middle one at the start):
+  // for an elongated hex, a box of its axis means (none shorter than the
+  // middle, none longer than target_anisotropy times it); for the others,
+  // hexes invalid at the start, and in every other mesh, the cube of the
+  // mean edge (< 2: always). Against a cube, a perfect 7:1:1 box (--divisions
+  // along a long bone) has energy 5.7 against an ideal 1.5, so the optimizer
+  // would fight a grid's intended anisotropy everywhere.
+  double target_anisotropy = 8.0;
+  // Regularisation (relative to h_u h_v h_w) of the valid hexes' barrier: keeps
   // their energy bounded near the wall, which alone keeps them valid.
   double barrier_eps = 1e-3;
-  // Nodes of a valid hex with a coefficient below this (size^3) are held:
+  // Nodes of a valid hex with a coefficient below this (h_u h_v h_w) are held:
   // the hex is flat to rounding and any move may flip it at random.
   double flat_below = 1e-8;
   // No line-search step moves a node by more than this times its mean edge,
   // nor by more than wall_margin times its worst valid hex's smallest
-  // coefficient (relative to size^3) times its mean edge.
+  // coefficient (relative to h_u h_v h_w) times its mean edge.
   double max_move = 0.3;
   double wall_margin = 4.0;
   int lbfgs_memory = 8;
