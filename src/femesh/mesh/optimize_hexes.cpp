@@ -121,10 +121,11 @@ class Optimizer {
       }
     }
     // Reference sizes from the start, fixed for the whole run, so energies of
-    // successive passes measure the same thing: per local axis, so that a
-    // box elongated on purpose (a grid's cells along a long bone) is the
-    // target, not a cube it would be pushed towards (the anisotropy limited
-    // by target_anisotropy, so that a crushed hex is still pushed to open).
+    // successive passes measure the same thing: per local axis in a grid of
+    // cells elongated on purpose (along a long bone), so that such a cell's
+    // own box is its target, not a cube it would be pushed towards
+    // (hex_target_inverse_sizes: never thinner than wide, so a crushed hex
+    // is still pushed to open); cubes in every other mesh.
     const Index num_hexes = mesh.num_hexes();
     inverse_size_.resize(static_cast<size_t>(num_hexes));
     const double anisotropy = is_elongated_grid(mesh) ? options.target_anisotropy : 1.0;
