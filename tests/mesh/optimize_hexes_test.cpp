@@ -292,6 +292,103 @@ TEST(OptimizeHexes, IsBitForBitTheSameAtAnyThreadCount) {
   }
 }
 
+// Per hex: its faces whose four corners are all marked on the surface.
+std::vector<int> faces_on_surface(const HexMesh& m) {
+  std::vector<int> count(m.hexes.size(), 0);
+  for (size_t h = 0; h < m.hexes.size(); ++h)
+    for (const auto& face : hex::kFaces) {
+      bool on = true;
+      for (int c : face) on = on && m.node_on_surface[m.hexes[h][c]] != 0;
+      count[h] += on ? 1 : 0;
+    }
+  return count;
+}
+
+// Before a boundary layer (post_mesh_stages), hexes with two faces on the
+// surface are left to the layer: on a valid mesh they do not seed the
+// improvement, the others still do, and the promises hold.
+TEST(OptimizeHexes, LeavesHexesWithSeveralSurfaceFacesOutOfTheSeedsOfAValidMesh) {
+  HexMesh m = cube_grid(8);
+  const BlockGrid g{{8, 8, 8}};
+  // An interior node next to a grid edge pulled toward it (the hexes on the
+  // edge, with two faces on the boundary, flatten) and one in the middle
+  // pushed (hexes with no face there).
+  m.nodes[g.node(4, 1, 1)] += Vec3(0, -0.45, -0.45);
+  m.nodes[g.node(4, 4, 4)] += Vec3(0.35, 0.3, 0.32);
+  ASSERT_EQ(num_not_proven_valid(m), 0);
+  const std::vector<int> faces = faces_on_surface(m);
+  const std::vector<double> sj = compute_hex_quality(m.nodes, m.hexes)[HexMetric::scaled_jacobian];
+  const double below = 0.3;
+  Index flat_seeds = 0, other_seeds = 0;
+  for (size_t h = 0; h < sj.size(); ++h)
+    if (sj[h] < below) (faces[h] >= 2 ? flat_seeds : other_seeds) += 1;
+  ASSERT_GT(flat_seeds, 0);
+  ASSERT_GT(other_seeds, 0);
+  // The hexes a pass evaluates: those with a movable (here: interior) corner
+  // of a seed, with or without the flat seeds.
+  auto energy_hexes = [&](bool with_flat) {
+    std::vector<std::uint8_t> var(m.nodes.size(), 0);
+    for (size_t h = 0; h < sj.size(); ++h)
+      if (sj[h] < below && (with_flat || faces[h] < 2))
+        for (Index n : m.hexes[h]) var[n] = m.node_on_surface[n] ? 0 : 1;
+    Index count = 0;
+    for (const Hex& hex : m.hexes)
+      count += std::any_of(hex.begin(), hex.end(), [&](Index n) { return var[n] != 0; });
+    return count;
+  };
+  ASSERT_LT(energy_hexes(false), energy_hexes(true));
+  // Rings 0: the first pass's region is its seeds.
+  const OptimizeOptions all{.improve_passes = 1, .improve_below = below, .improve_rings = 0};
+  OptimizeOptions layered = all;
+  layered.improve_max_surface_faces = 1;
+  HexMesh a = m, b = m;
+  const OptimizeReport ra = optimize_hexes(a, nullptr, {}, all);
+  const OptimizeReport rb = optimize_hexes(b, nullptr, {}, layered);
+  EXPECT_EQ(ra.max_region_hexes, energy_hexes(true));
+  EXPECT_EQ(rb.max_region_hexes, energy_hexes(false));
+  EXPECT_LT(rb.hex_evaluations, ra.hex_evaluations);
+  EXPECT_EQ(num_not_proven_valid(b), 0);
+  EXPECT_GE(min_scaled_jacobian(b), min_scaled_jacobian(m) - 1e-12);
+  EXPECT_GT(rb.mean_scaled_jacobian_after, rb.mean_scaled_jacobian_before);
+  // The pulled node is a corner of no seed left: it stays.
+  bool other_seed_at_it = false;
+  for (size_t h = 0; h < sj.size(); ++h)
+    if (sj[h] < below && faces[h] < 2)
+      for (Index n : m.hexes[h]) other_seed_at_it = other_seed_at_it || n == g.node(4, 1, 1);
+  ASSERT_FALSE(other_seed_at_it);
+  EXPECT_EQ(b.nodes[g.node(4, 1, 1)], m.nodes[g.node(4, 1, 1)]);
+  EXPECT_NE(b.nodes[g.node(4, 4, 4)], m.nodes[g.node(4, 4, 4)]);
+}
+
+// With a hex invalid when the improvement starts, every hex seeds: the same
+// result bit for bit.
+TEST(OptimizeHexes, LetsEveryHexSeedWhenAHexIsInvalid) {
+  HexMesh m = cube_grid(8);
+  const BlockGrid g{{8, 8, 8}};
+  m.nodes[g.node(4, 1, 1)] += Vec3(0, -0.45, -0.45);
+  m.nodes[g.node(4, 4, 4)] += Vec3(1.6, 1.5, 1.4);  // folds its hexes
+  ASSERT_GT(num_not_proven_valid(m), 0);
+  // A valid hex with two faces on the boundary below improve_below (0.3).
+  const std::vector<int> faces = faces_on_surface(m);
+  const std::vector<double> sj = compute_hex_quality(m.nodes, m.hexes)[HexMetric::scaled_jacobian];
+  bool flat_seed = false;
+  for (size_t h = 0; h < sj.size(); ++h) {
+    HexCorners x;
+    for (int k = 0; k < 8; ++k) x[k] = m.nodes[m.hexes[h][k]];
+    flat_seed = flat_seed || (faces[h] >= 2 && sj[h] < 0.3 && min_jacobian_bound(x) > 0);
+  }
+  ASSERT_TRUE(flat_seed);
+  const OptimizeOptions all{.max_passes = 0, .improve_rings = 0};  // left invalid
+  OptimizeOptions layered = all;
+  layered.improve_max_surface_faces = 1;
+  HexMesh a = m, b = m;
+  const OptimizeReport ra = optimize_hexes(a, nullptr, {}, all);
+  const OptimizeReport rb = optimize_hexes(b, nullptr, {}, layered);
+  EXPECT_GT(ra.improve_passes, 0);
+  EXPECT_EQ(ra.max_region_hexes, rb.max_region_hexes);
+  for (Index n = 0; n < m.num_nodes(); ++n) ASSERT_EQ(a.nodes[n], b.nodes[n]) << "node " << n;
+}
+
 TEST(OptimizeHexes, RejectsFlagsOfTheWrongSize) {
   HexMesh m = cube_grid(2);
   EXPECT_THROW(optimize_hexes(m, nullptr, std::vector<std::uint8_t>(3, 0)), InputError);

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "femesh/core/error.hpp"
+#include "femesh/core/hex_convention.hpp"
 #include "femesh/mesh/hex_region_energy.hpp"
 #include "femesh/mesh/hex_submesh.hpp"
 #include "femesh/mesh/hexes_within_rings.hpp"
@@ -62,6 +63,29 @@ Summary summarize(const HexStates& s) {
   }
   r.mean_sj = sum / static_cast<double>(n);
   return r;
+}
+
+// Per hex: how many of its faces have all four corners on the surface.
+std::vector<std::uint8_t> faces_on_surface(const HexMesh& mesh) {
+  std::vector<std::uint8_t> count(mesh.hexes.size(), 0);
+  if (mesh.node_on_surface.empty()) return count;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.hexes.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t h = r.begin(); h != r.end(); ++h) {
+                        const Hex& hex = mesh.hexes[h];
+                        for (const auto& face : hex::kFaces) {
+                          bool on = true;
+                          for (int c : face) on = on && mesh.node_on_surface[hex[c]] == 1;
+                          count[h] += on ? 1 : 0;
+                        }
+                      }
+                    });
+  return count;
+}
+
+// Whether a valid hex may seed the improvement region (OptimizeOptions::improve_max_surface_faces).
+bool seeds_improvement(const std::vector<std::uint8_t>& faces_on, Index h, int max_faces) {
+  return faces_on.empty() || faces_on[h] <= max_faces;
 }
 
 double chi(double d, double eps) { return 0.5 * (d + std::sqrt(eps * eps + d * d)); }
@@ -119,6 +143,7 @@ class Optimizer {
     std::vector<Index> all(static_cast<size_t>(num_hexes));
     for (Index h = 0; h < num_hexes; ++h) all[h] = h;
     states_.update(mesh, inverse_size_, all);
+    if (options.improve_max_surface_faces < 6) faces_on_surface_ = faces_on_surface(mesh);
   }
 
   const HexStates& states() const { return states_; }
@@ -182,6 +207,12 @@ class Optimizer {
   }
 
   void improve(OptimizeReport& report) {
+    // Only on a valid mesh (improve_max_surface_faces): where hexes are left
+    // invalid, the improvement around the flat hexes too is what the
+    // fallbacks' first build is judged by (measured: the femur's 0.36 fell to
+    // 0.06 without it).
+    const bool skip_flat =
+        options_.improve_max_surface_faces < 6 && summarize(states_).invalid == 0;
     double budget = work_budget(options_.improve_work);
     for (int pass = 0; pass < options_.improve_passes && budget > 0; ++pass) {
       const Summary s = summarize(states_);
@@ -193,7 +224,10 @@ class Optimizer {
       for (Index h = 0; h < mesh_.num_hexes(); ++h) {
         const bool valid = states_.min_coefficient[h] > 0;
         if (valid) floor = std::min(floor, states_.scaled_jacobian[h]);
-        if (valid && states_.scaled_jacobian[h] < options_.improve_below) seeds.push_back(h);
+        if (valid && states_.scaled_jacobian[h] < options_.improve_below &&
+            (!skip_flat ||
+             seeds_improvement(faces_on_surface_, h, options_.improve_max_surface_faces)))
+          seeds.push_back(h);
       }
       if (seeds.empty()) return;
       HexRegionEnergy problem =
@@ -322,6 +356,7 @@ class Optimizer {
   std::vector<std::uint8_t> movable_, sliding_;
   std::vector<double> inverse_size_;
   HexStates states_;
+  std::vector<std::uint8_t> faces_on_surface_;  // per hex, if improve_max_surface_faces < 6
 };
 
 void check_input(const HexMesh& mesh, const std::vector<std::uint8_t>& fixed) {
@@ -368,7 +403,13 @@ constexpr Index kRegionFrom = 20000;
 
 OptimizeReport optimize_hexes(HexMesh& mesh, const SurfaceConstraint* surface,
                               const std::vector<std::uint8_t>& fixed,
-                              const OptimizeOptions& options) {
+                              const OptimizeOptions& given) {
+  OptimizeOptions options = given;
+  // Every hex may seed from kRegionFrom hexes (improve_max_surface_faces): on
+  // the 80^3 sphere, leaving its edge hexes to the layer halved the pre-layer
+  // run's work but raised the runs' after it from 10.7 M hex evaluations to
+  // 15.1 M (more hexes below 0.5 after the layer's).
+  if (mesh.num_hexes() >= kRegionFrom) options.improve_max_surface_faces = 6;
   const auto start = std::chrono::steady_clock::now();
   check_input(mesh, fixed);
   OptimizeReport report;

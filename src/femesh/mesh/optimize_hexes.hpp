@@ -74,6 +74,14 @@ struct OptimizeOptions {
   int improve_iterations = 100;
   double improve_below = 0.3;
   int improve_rings = 2;
+  // On a mesh that is valid when the improvement starts and small enough to
+  // be optimized whole (below 20 000 hexes), hexes with more than this many
+  // faces on the surface (all four corners with node_on_surface == 1) do not
+  // seed the improvement region (they may still be in it, near other seeds).
+  // Before a boundary layer: 1. The layer gives every hex at most one face on
+  // the surface and the run after it moves their nodes freely, so improving
+  // them before it is work the layer undoes. 6: every hex may seed.
+  int improve_max_surface_faces = 6;
   // Energy: weight of the volume terms against the shape terms.
   double volume_weight = 0.5;
   // Regularisation (relative to size^3) of the valid hexes' barrier: keeps

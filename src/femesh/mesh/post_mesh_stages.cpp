@@ -132,7 +132,14 @@ void improve_before_layer(HexMesh& mesh, const SurfaceConstraint& surface,
                         [&] { return guarded_smooth(mesh, &surface, held, options.guarded); });
   }
   if (options.optimize) {
-    optimize(mesh, surface, options.optimizer, options.release_features, held, r.optimize, log);
+    // The layer that follows gives every hex at most one face on the
+    // surface, and the run after it moves their nodes freely: improving the
+    // hexes with more before it is work the layer undoes (the phalanx: 1.0 M
+    // hex evaluations over 3 668 hexes for a minimum of 0.022, against 0.25 M
+    // over 680 for the same).
+    OptimizeOptions optimizer = options.optimizer;
+    if (options.boundary_layer) optimizer.improve_max_surface_faces = 1;
+    optimize(mesh, surface, optimizer, options.release_features, held, r.optimize, log);
   }
 }
 
