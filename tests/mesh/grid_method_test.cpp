@@ -27,6 +27,7 @@
 #include "femesh/quality/jacobian_bernstein.hpp"
 #include "femesh/surface/cap_holes.hpp"
 #include "femesh/surface/read_surface.hpp"
+#include "femesh/surface/sample_phalanx.hpp"
 #include "femesh/surface/sample_shapes.hpp"
 #include "support/boundary_distance.hpp"
 #include "support/sanitized_run.hpp"
@@ -233,6 +234,62 @@ TEST(AutoMethod, AbandonsABlockThatLiesOffTheSurfaceBeforeRepair) {
   EXPECT_EQ(std::count_if(phases.begin(), phases.end(),
                           [](const PhaseTime& p) { return p.name == "trilinear nodes"; }),
             1);
+}
+
+// Divisions given to auto are a resolution: the block keeps them where its
+// projection lies on the surface (the phalanx); where the block is abandoned
+// (the lunate) or cannot keep the genus (the torus), the grid gets as many
+// cells in the surface's volume as the divisions give the block.
+TEST(AutoMethod, DivisionsAreTheBlocksOrTheGridsResolution) {
+  if (test::sanitized_run())
+    GTEST_SKIP() << "sanitized run: MeshBlockStructure.AbandonsBeyondItsDistance covers the path";
+  MeshSurfaceOptions options = options_for(MeshMethod::automatic);
+  options.seeds.divisions = Divisions{12, 12, 12};
+  PhaseLog log;
+  const TriangleSurface torus = make_torus();
+  const MeshSurfaceResult ring = mesh_surface(torus, options, log);
+  EXPECT_EQ(ring.method, MeshMethod::grid);
+  EXPECT_TRUE(ring.acceptable());
+  ASSERT_TRUE(ring.grid.has_value());
+  EXPECT_NE(ring.grid->size_reason.find("divisions 12x12x12"), std::string::npos)
+      << ring.grid->size_reason;
+  // The grid's cells inside: 12^3 in the torus's volume, within what the
+  // cells along its surface add or leave out.
+  EXPECT_GT(ring.grid->cells_inside, 0.7 * 1728);
+  EXPECT_LT(ring.grid->cells_inside, 1.4 * 1728);
+
+  // The sample phalanx at 6 x 6 x 20: the block lies 4.6 % off, the grid at
+  // 720 cells further still: the block the divisions were given for stands.
+  options.seeds.divisions = Divisions{6, 6, 20};
+  const MeshSurfaceResult coarse = mesh_surface(make_sample_phalanx(), options, log);
+  EXPECT_EQ(coarse.method, MeshMethod::block);
+  EXPECT_NE(coarse.method_reason.find("the grid at their resolution had"), std::string::npos)
+      << coarse.method_reason;
+  EXPECT_EQ(coarse.summary.num_invalid, 0);
+
+  const auto lunate_path = kData / "surfaces" / "lunate.vtp";
+  const auto phalanx_path = kData / "surfaces" / "phalanx_index_proximal.vtp";
+  if (!std::filesystem::exists(lunate_path) || !std::filesystem::exists(phalanx_path))
+    GTEST_SKIP() << "shared data absent: " << lunate_path;
+  options.seeds.divisions = Divisions{26, 26, 26};
+  const MeshSurfaceResult lunate =
+      mesh_surface(read_surface(lunate_path, {.scale = 1000}).surface, options, log);
+  EXPECT_EQ(lunate.method, MeshMethod::grid);
+  EXPECT_NE(lunate.method_reason.find("as many cells as the divisions give the block"),
+            std::string::npos)
+      << lunate.method_reason;
+  EXPECT_TRUE(lunate.acceptable());
+  EXPECT_LE(lunate.fidelity.worst_relative(), 0.01);
+  ASSERT_TRUE(lunate.grid.has_value());
+  EXPECT_GT(lunate.grid->cells_inside, 0.7 * 26 * 26 * 26);
+  EXPECT_LT(lunate.grid->cells_inside, 1.4 * 26 * 26 * 26);
+
+  options.seeds.divisions = Divisions{8, 30, 11};
+  const MeshSurfaceResult phalanx =
+      mesh_surface(read_surface(phalanx_path, {.scale = 1000}).surface, options, log);
+  EXPECT_EQ(phalanx.method, MeshMethod::block);
+  EXPECT_EQ(phalanx.method_reason, "divisions of the block were given");
+  EXPECT_EQ(phalanx.divisions, (Divisions{8, 30, 11}));
 }
 
 // MeshingOptions::abandon_beyond on one block of the phalanx (projected: about
