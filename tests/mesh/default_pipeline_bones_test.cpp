@@ -64,8 +64,9 @@ class DefaultPipeline : public ::testing::TestWithParam<Case> {};
 // (targets_met; a listed row that meets them unflagged fails too); on
 // 2026-12-22 no default row does, the lunate's O-grid does
 // (docs/pipeline.md, "Thickness": shortest / median, boundary edge ratio):
-// phalanx 0.107, 14.5; lowres_open
-// 0.0028, 477; lunate 0.104, 13.6; femur 0.00036, 9134; ct_femur 0.0018,
+// phalanx 0.107, 14.5 (0.114, 13.6 since the pre-layer seed rule,
+// optimize_hexes' improve_max_surface_faces); lowres_open
+// 0.0028, 477; lunate 0.104, 13.6 (0.152, 8.02 since it); femur 0.00036, 9134; ct_femur 0.0018,
 // 3570; iafemesh_surface2 0.00045, 1049. The femurs', the IA-FEMesh
 // bone's and the open phalanx's worst edges are not the layer's: surface quads collapsed where the
 // box's corners and edges project, the copies' edges behind them, interior
@@ -76,9 +77,9 @@ struct LayerFigures {
 };
 constexpr double kShortestOverMedianTarget = 0.2, kBoundaryEdgeRatioTarget = 6;
 const std::map<std::string, LayerFigures> kLayerFigures = {
-    {"phalanx", {0.8 * 0.107, 1.25 * 14.52}},
+    {"phalanx", {0.8 * 0.114, 1.25 * 13.64}},
     {"lowres_open", {0.8 * 0.0028, 1.25 * 477.2}},
-    {"lunate", {0.8 * 0.104, 1.25 * 13.60}},
+    {"lunate", {0.8 * 0.152, 1.25 * 8.02}},
     {"femur", {0.8 * 0.000355, 1.25 * 9134}},
     {"ct_femur", {0.8 * 0.00182, 1.25 * 3570}},
     {"iafemesh_surface2", {0.8 * 0.000447, 1.25 * 1049}},
@@ -226,7 +227,8 @@ INSTANTIATE_TEST_SUITE_P(
                            .axis_aligned = true,
                            .max_invalid = 0,
                            .check_volume = true,
-                           .min_scaled_jacobian = -0.033},
+                           // 0.551 since the pre-layer seed rule (2026-12-22; -0.033 before).
+                           .min_scaled_jacobian = 0.501},
                       Case{.name = "phalanx_ogrid_axis_aligned",
                            .file = "phalanx_index_proximal.vtp",
                            .scale = 1000,
