@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -98,27 +99,37 @@ TEST(HexBarrierEnergy, MeasuresAreBernsteinAndVerdict) {
   }
 }
 
+// Checks the energy's gradient at x against central differences; false if
+// the energy is infinite there (nothing to check). Sizes: one size or three.
+template <class Sizes>
+bool gradient_matches_differences(const HexCorners& x, const Sizes& sizes,
+                                  const HexBarrierParams& p, unsigned seed) {
+  HexGradient g;
+  const HexBarrierValue v = hex_barrier_energy(x, sizes, p, &g);
+  if (!std::isfinite(v.energy)) return false;
+  const double h = 1e-6;
+  for (int c = 0; c < 8; ++c)
+    for (int d = 0; d < 3; ++d) {
+      HexCorners plus = x, minus = x;
+      plus[c][d] += h;
+      minus[c][d] -= h;
+      const double fd = (hex_barrier_energy(plus, sizes, p, nullptr).energy -
+                         hex_barrier_energy(minus, sizes, p, nullptr).energy) /
+                        (2 * h);
+      EXPECT_NEAR(g[c][d], fd, 1e-6 * std::max(1.0, std::abs(fd)))
+          << "seed " << seed << " corner " << c << " axis " << d;
+    }
+  return true;
+}
+
 TEST(HexBarrierEnergy, GradientMatchesFiniteDifferences) {
-  // Valid hexes with the pure barrier, and folded ones with eps > 0.
+  // Valid hexes with the pure barrier, and folded ones with eps > 0 (a valid
+  // draw that is invalid has nothing to check).
   for (unsigned seed = 1; seed <= 12; ++seed) {
     const bool folded = seed > 6;
     const HexCorners x = distorted_cube(seed, folded ? 1.6 : 0.5);
     const HexBarrierParams p{.eps = folded ? 0.3 : 0.0, .volume_weight = 0.7};
-    HexGradient g;
-    const HexBarrierValue v = hex_barrier_energy(x, 0.45, p, &g);
-    if (!std::isfinite(v.energy)) continue;  // a valid draw was invalid: nothing to check
-    const double h = 1e-6;
-    for (int c = 0; c < 8; ++c)
-      for (int d = 0; d < 3; ++d) {
-        HexCorners plus = x, minus = x;
-        plus[c][d] += h;
-        minus[c][d] -= h;
-        const double fd = (hex_barrier_energy(plus, 0.45, p, nullptr).energy -
-                           hex_barrier_energy(minus, 0.45, p, nullptr).energy) /
-                          (2 * h);
-        EXPECT_NEAR(g[c][d], fd, 1e-6 * std::max(1.0, std::abs(fd)))
-            << "seed " << seed << " corner " << c << " axis " << d;
-      }
+    gradient_matches_differences(x, 0.45, p, seed);
   }
 }
 
@@ -209,22 +220,7 @@ TEST(HexBarrierEnergy, GradientMatchesFiniteDifferencesWithAnisotropicSizes) {
     HexCorners x = distorted_cube(seed, folded ? 1.6 : 0.5);
     for (Vec3& c : x) c.x() *= 7.0;
     const HexBarrierParams p{.eps = folded ? 0.3 : 0.0, .volume_weight = 0.7};
-    HexGradient g;
-    const HexBarrierValue v = hex_barrier_energy(x, sizes, p, &g);
-    if (!std::isfinite(v.energy)) continue;
-    ++checked;
-    const double h = 1e-6;
-    for (int c = 0; c < 8; ++c)
-      for (int d = 0; d < 3; ++d) {
-        HexCorners plus = x, minus = x;
-        plus[c][d] += h;
-        minus[c][d] -= h;
-        const double fd = (hex_barrier_energy(plus, sizes, p, nullptr).energy -
-                           hex_barrier_energy(minus, sizes, p, nullptr).energy) /
-                          (2 * h);
-        EXPECT_NEAR(g[c][d], fd, 1e-6 * std::max(1.0, std::abs(fd)))
-            << "seed " << seed << " corner " << c << " axis " << d;
-      }
+    checked += gradient_matches_differences(x, sizes, p, seed) ? 1 : 0;
   }
   EXPECT_GE(checked, 8);
 }
@@ -264,19 +260,32 @@ TEST(MinimizeLbfgs, FindsTheMinimumOfRosenbrock) {
   for (double v : x) EXPECT_NEAR(v, 1.0, 1e-4);
 }
 
+// Four interior nodes of an 8^3 grid pushed by `by` (past their neighbours
+// where a move exceeds a cell): folds all around each.
+void fold_four_nodes(HexMesh& m, const std::array<Vec3, 4>& by) {
+  const BlockGrid g{{8, 8, 8}};
+  m.nodes[g.node(2, 2, 2)] += by[0];
+  m.nodes[g.node(4, 4, 4)] += by[1];
+  m.nodes[g.node(6, 2, 5)] += by[2];
+  m.nodes[g.node(5, 6, 3)] += by[3];
+}
+
+// The grid's boundary nodes as fixed flags; they no longer slide.
+std::vector<std::uint8_t> fix_boundary(HexMesh& m) {
+  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
+  m.node_on_surface.clear();
+  return fixed;
+}
+
 TEST(OptimizeHexes, UntanglesAFoldedGridWithItsBoundaryFixedBitForBit) {
   HexMesh m = cube_grid(8);
-  const BlockGrid g{{8, 8, 8}};
-  // Interior nodes pushed past their neighbours (unit cells): folds all around.
-  m.nodes[g.node(2, 2, 2)] += Vec3(1.4, 1.2, 0.9);
-  m.nodes[g.node(4, 4, 4)] -= Vec3(1.2, 1.1, 1.3);
-  m.nodes[g.node(6, 2, 5)] += Vec3(-1.3, 1.5, 0.0);
-  m.nodes[g.node(5, 6, 3)] += Vec3(0.0, -1.6, 1.2);
+  // Interior nodes pushed past their neighbours (unit cells).
+  fold_four_nodes(
+      m, {Vec3(1.4, 1.2, 0.9), Vec3(-1.2, -1.1, -1.3), Vec3(-1.3, 1.5, 0.0), Vec3(0.0, -1.6, 1.2)});
   const HexMesh before = m;
   const Index folded = num_not_proven_valid(m);
   ASSERT_GT(folded, 8);
-  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
-  m.node_on_surface.clear();  // the boundary is fixed, not sliding
+  const std::vector<std::uint8_t> fixed = fix_boundary(m);
   const OptimizeReport r = optimize_hexes(m, nullptr, fixed);
   EXPECT_EQ(r.invalid_before, folded);
   EXPECT_EQ(r.invalid_after, 0);
@@ -297,8 +306,7 @@ TEST(OptimizeHexes, UntanglesWhatTheNodeWiseUntanglerCannotReach) {
   ASSERT_GT(num_not_proven_valid(m), 20);
   HexMesh local = m;
   EXPECT_GT(untangle_hexes(local, nullptr).num_inverted_after, 0);  // boundary fixed there too
-  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
-  m.node_on_surface.clear();
+  const std::vector<std::uint8_t> fixed = fix_boundary(m);
   const OptimizeReport r = optimize_hexes(m, nullptr, fixed);
   EXPECT_EQ(r.invalid_after, 0);
   EXPECT_EQ(num_not_proven_valid(m), 0);
@@ -315,15 +323,11 @@ HexMesh elongated_grid(Index n) {
 TEST(OptimizeHexes, UntanglesFoldedElongatedCellsAndKeepsTheirShape) {
   // Folds along the long axis and across it; boundary fixed.
   HexMesh m = elongated_grid(8);
-  const BlockGrid g{{8, 8, 8}};
-  m.nodes[g.node(2, 2, 2)] += Vec3(9.0, 1.2, 0.9);
-  m.nodes[g.node(4, 4, 4)] -= Vec3(1.0, 1.3, 1.3);
-  m.nodes[g.node(6, 2, 5)] += Vec3(-8.0, 1.5, 0.0);
-  m.nodes[g.node(5, 6, 3)] += Vec3(0.0, -1.6, 1.2);
+  fold_four_nodes(
+      m, {Vec3(9.0, 1.2, 0.9), Vec3(-1.0, -1.3, -1.3), Vec3(-8.0, 1.5, 0.0), Vec3(0.0, -1.6, 1.2)});
   const Index folded = num_not_proven_valid(m);
   ASSERT_GT(folded, 8);
-  std::vector<std::uint8_t> fixed(m.node_on_surface.begin(), m.node_on_surface.end());
-  m.node_on_surface.clear();
+  const std::vector<std::uint8_t> fixed = fix_boundary(m);
   double worst[2] = {0, 0};  // min SJ: [0] against boxes, [1] against cubes
   for (int cubes = 0; cubes < 2; ++cubes) {
     HexMesh run = m;
