@@ -109,7 +109,10 @@ TEST(BoundaryLayerOptions, SurfaceFixedImprovementKeepsTheBoundary) {
   const double v0 = mesh_volume(without.mesh);
   EXPECT_NEAR(mesh_volume(with.mesh), v0, 1e-9 * v0);
   EXPECT_EQ(with.summary.num_invalid, 0);
-  const double before = without.summary[HexMetric::scaled_jacobian].min;
+  // `with` starts its surface-fixed phases where `without` ended its layer's
+  // guarded smoothing (the layer's thickness is restored after both, so it
+  // may move either's final minimum).
+  const double before = without.layer.guarded.min_scaled_jacobian_after;
   EXPECT_NEAR(with.layer.interior->min_scaled_jacobian_before, before, 1e-9);
   EXPECT_GE(with.summary[HexMetric::scaled_jacobian].min, before);
 }
