@@ -224,9 +224,8 @@ HexInverseSizes hex_target_inverse_sizes(const HexCorners& x, double max_anisotr
   const HexInverseSizes cube{1.0 / m, 1.0 / m, 1.0 / m};
   if (!(max_anisotropy >= kElongatedFrom)) return cube;
   const std::array<double, 3> h = hex_axis_mean_edges(x);
-  const double middle = std::max(std::min(h[0], h[1]), std::min(std::max(h[0], h[1]), h[2]));
-  const double longest = std::max({h[0], h[1], h[2]});
-  if (!(longest >= kElongatedFrom * middle)) return cube;
+  if (!hex_is_elongated(h)) return cube;
+  const double middle = middle_axis(h);
   HexInverseSizes inverse;
   for (int a = 0; a < 3; ++a) inverse[a] = 1.0 / std::clamp(h[a], middle, max_anisotropy * middle);
   return inverse;

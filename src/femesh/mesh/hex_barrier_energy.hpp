@@ -33,6 +33,7 @@
 // Cost: about 3000 flops a hex with the gradient, no allocation.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -105,5 +106,14 @@ std::array<double, 3> hex_axis_mean_edges(const HexCorners& x);
 // all 0 (the caller substitutes).
 inline constexpr double kElongatedFrom = 2.0;
 HexInverseSizes hex_target_inverse_sizes(const HexCorners& x, double max_anisotropy);
+
+// The middle of three axis means, and whether the longest is at least
+// kElongatedFrom times it (the one test of an elongated hex).
+inline double middle_axis(const std::array<double, 3>& e) {
+  return std::max(std::min(e[0], e[1]), std::min(std::max(e[0], e[1]), e[2]));
+}
+inline bool hex_is_elongated(const std::array<double, 3>& e) {
+  return std::max({e[0], e[1], e[2]}) >= kElongatedFrom * middle_axis(e);
+}
 
 }  // namespace femesh

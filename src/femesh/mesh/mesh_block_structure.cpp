@@ -141,10 +141,7 @@ MeshingResult mesh_block_structure(const BlockStructure& structure,
                                  static_cast<double>(blocks + layer) * 250e-9));
   }
   MeshingResult r = mesh_attempt(structure, surface, options, log);
-  if (r.abandoned_at) {
-    measure(r, 0, log);
-    return r;
-  }
+  if (r.abandoned_at) return r;  // auto meshes the grid instead, or this whole again
   // Hexes left invalid stand, as a rule, on surface quads that projection
   // and smoothing left almost flat-angled (where three blocks' faces meet, or
   // over a hole's rim); the whole pipeline again from a surface whose quads'

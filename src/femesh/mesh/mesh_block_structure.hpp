@@ -153,7 +153,7 @@ struct InteriorFallbackReport : VariantTrial {
 struct MeshingResult : MultiblockMesh {
   // Set if MeshingOptions::abandon_beyond abandoned the mesh: its boundary's
   // distance from the surface then (the worst of both ways, over the
-  // diagonal). The mesh is the projected one, unrepaired.
+  // diagonal). The mesh is the projected one, unrepaired and unmeasured.
   std::optional<double> abandoned_at;
   BoundaryLayerReport layer;
   UntangleReport untangle;

@@ -226,7 +226,9 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
       const Index chi = surface_euler_characteristic(surface);
       if (chi != 2) {
         const Divisions d =
-            block_divisions(fit_block(surface, options.block).corners, options.seeds);
+            options.seeds.divisions
+                ? block_divisions(fit_block(surface, options.block).corners, options.seeds)
+                : Divisions{};
         grid_at(d, r);
         r.method_reason = fmt::format(
             "the surface's Euler characteristic is {} (a ball's is 2: it has {}), which a {} "
@@ -263,20 +265,18 @@ MeshSurfaceResult mesh_surface(const TriangleSurface& surface, const MeshSurface
         r = MeshSurfaceResult{};
         r.diagnosis = diagnosis;
         mesh_by_blocks(surface, constraint, options, ogrid, r, log);
-      } else if (options.seeds.divisions) {
-        // Divisions are the block's: asked for, and its projection lies on
-        // the surface, the block it is.
-        measure(surface, index, r, log);
-        r.method_reason = "divisions of the block were given";
-        break;
       }
       measure(surface, index, r, log);
       if (options.seeds.divisions) {
-        // The grid at the divisions' resolution missed a requirement: the
-        // block they were given for stands, whatever it misses.
+        // Divisions are the block's: its projection lay on the surface, or
+        // the grid at their resolution missed a requirement too; the block
+        // they were given for stands, whatever it misses.
         r.method_reason =
-            fmt::format("divisions of the block were given (the grid at their resolution had {})",
-                        shortfall(*grid_first, options.auto_tolerance));
+            grid_first ? fmt::format(
+                             "divisions of the block were given (the grid at their resolution "
+                             "had {})",
+                             shortfall(*grid_first, options.auto_tolerance))
+                       : "divisions of the block were given";
         break;
       }
       const std::string missing = shortfall(r, options.auto_tolerance);

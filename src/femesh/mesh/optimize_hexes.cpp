@@ -80,9 +80,7 @@ bool is_elongated_grid(const HexMesh& mesh) {
   tbb::parallel_for(tbb::blocked_range<Index>(0, n, 4096), [&](const tbb::blocked_range<Index>& r) {
     Index count = 0;
     for (Index h = r.begin(); h != r.end(); ++h) {
-      const auto e = hex_axis_mean_edges(corners_of(mesh.nodes, mesh.hexes[h]));
-      const double middle = std::max(std::min(e[0], e[1]), std::min(std::max(e[0], e[1]), e[2]));
-      count += std::max({e[0], e[1], e[2]}) >= kElongatedFrom * middle ? 1 : 0;
+      count += hex_is_elongated(hex_axis_mean_edges(corners_of(mesh.nodes, mesh.hexes[h]))) ? 1 : 0;
     }
     elongated += count;
   });
